@@ -1,0 +1,184 @@
+cmake_minimum_required(VERSION 3.25)
+project(uavtrack VERSION 0.1 LANGUAGES C CXX)
+
+# ---------------------------------------------------------------------------------------------
+# Options
+option(UAVTRACK_WERROR "Treat warnings as errors" OFF)
+option(UAVTRACK_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(UAVTRACK_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(UAVTRACK_TESTS "Build the tests" ON)
+option(UAVTRACK_BENCH "Build the benchmarks" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# No -march=native / -mavx here: Debian's PCL is built for baseline x86-64 and Eigen objects
+# crossing into it must keep its alignment. Hot kernels use function multiversioning instead.
+# -ffp-contract=off keeps float results identical across those versions (no FMA contraction).
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+if(UAVTRACK_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(UAVTRACK_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(UAVTRACK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# Dependencies (installed by scripts/install-deps)
+find_package(Eigen3 REQUIRED NO_MODULE)
+# Always with COMPONENTS: a bare find_package(PCL) drags in VTK.
+find_package(PCL 1.12 REQUIRED COMPONENTS common kdtree octree search filters)
+find_package(octomap REQUIRED)
+find_package(TBB REQUIRED)
+find_package(nanoflann REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+# OpenCV's CMake config ships only in the meta package libopencv-dev (which pulls in VTK and
+# much more); the three modules the report layer needs are found directly.
+find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+add_library(uavtrack_opencv_deps INTERFACE)
+target_include_directories(uavtrack_opencv_deps SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
+foreach(module core imgproc imgcodecs)
+  find_library(OPENCV_${module}_LIBRARY opencv_${module} REQUIRED)
+  target_link_libraries(uavtrack_opencv_deps INTERFACE ${OPENCV_${module}_LIBRARY})
+endforeach()
+find_package(Freetype REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+find_package(Threads REQUIRED)
+
+# ROS 1 bag reading through Debian's librosbag-storage (no ROS runtime). Debian's packaging pulls
+# ROS 2 helpers' headers in, hence the extra include directories.
+add_library(uavtrack_rosbag_deps INTERFACE)
+target_include_directories(uavtrack_rosbag_deps SYSTEM INTERFACE
+  /usr/include/pluginlib /usr/include/class_loader /usr/include/rcpputils /usr/include/rcutils
+  /usr/include/ament_index_cpp)
+target_link_libraries(uavtrack_rosbag_deps INTERFACE
+  rosbag_storage roscpp_serialization rostime cpp_common console_bridge class_loader rcpputils
+  rcutils ament_index_cpp boost_filesystem)
+
+# PCL's exported flags: definitions and includes only (never its compile options).
+add_library(uavtrack_pcl_deps INTERFACE)
+target_include_directories(uavtrack_pcl_deps SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
+target_link_libraries(uavtrack_pcl_deps INTERFACE ${PCL_LIBRARIES})
+
+# ---------------------------------------------------------------------------------------------
+# Layers: one static library each; a layer links (and includes) only layers to its left.
+#   io -> sim -> search -> track -> eval -> engine -> report -> cli
+set(UAVTRACK_SOURCE_DIR_DEFINE UAVTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+function(uavtrack_layer layer)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${layer}/*.cpp)
+  if(NOT sources)  # a header-only layer
+    add_library(uavtrack_${layer} INTERFACE)
+    target_include_directories(uavtrack_${layer} INTERFACE ${PROJECT_SOURCE_DIR}/include)
+    target_link_libraries(uavtrack_${layer} INTERFACE ${ARG_DEPS})
+    return()
+  endif()
+  add_library(uavtrack_${layer} STATIC ${sources})
+  target_include_directories(uavtrack_${layer} PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                               PRIVATE ${PROJECT_SOURCE_DIR}/src/${layer})
+  target_compile_definitions(uavtrack_${layer} PRIVATE ${UAVTRACK_SOURCE_DIR_DEFINE})
+  target_link_libraries(uavtrack_${layer} PUBLIC ${ARG_DEPS})
+endfunction()
+
+uavtrack_layer(io DEPS Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::XXHASH Threads::Threads)
+uavtrack_layer(sim DEPS uavtrack_io TBB::tbb)
+uavtrack_layer(search DEPS uavtrack_io uavtrack_pcl_deps nanoflann::nanoflann ${OCTOMAP_LIBRARIES})
+target_include_directories(uavtrack_search SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+uavtrack_layer(track DEPS uavtrack_search)
+uavtrack_layer(eval DEPS uavtrack_track)
+uavtrack_layer(engine DEPS uavtrack_eval uavtrack_sim TBB::tbb)
+uavtrack_layer(report DEPS uavtrack_engine uavtrack_opencv_deps Freetype::Freetype)
+
+# ROS bag importer: its own library so only the importer pays for the rosbag headers.
+file(GLOB rosbag_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/rosbag/*.cpp)
+if(rosbag_sources)
+  add_library(uavtrack_io_rosbag STATIC ${rosbag_sources})
+  target_include_directories(uavtrack_io_rosbag PRIVATE ${PROJECT_SOURCE_DIR}/src/io/rosbag)
+  target_link_libraries(uavtrack_io_rosbag PUBLIC uavtrack_io PRIVATE uavtrack_rosbag_deps)
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# CLI: subcommands register themselves, so they are compiled straight into the executable.
+file(GLOB cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(uavtrack ${cli_sources})
+target_link_libraries(uavtrack PRIVATE uavtrack_report CLI11::CLI11)
+if(TARGET uavtrack_io_rosbag)
+  target_link_libraries(uavtrack PRIVATE uavtrack_io_rosbag)
+endif()
+target_compile_definitions(uavtrack PRIVATE ${UAVTRACK_SOURCE_DIR_DEFINE})
+
+# ---------------------------------------------------------------------------------------------
+# Benchmarks: one binary, every bench/*.cpp. No report layer (OpenCV's imgcodecs start-up).
+if(UAVTRACK_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB bench_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+endif()
+if(UAVTRACK_BENCH AND bench_sources)
+  add_executable(uavtrack_bench ${bench_sources})
+  target_link_libraries(uavtrack_bench PRIVATE uavtrack_engine benchmark::benchmark_main)
+  target_include_directories(uavtrack_bench PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+  target_compile_definitions(uavtrack_bench PRIVATE ${UAVTRACK_SOURCE_DIR_DEFINE})
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# Tests: one executable per layer, tests/<layer>/*.cpp, sharing tests/support/.
+if(UAVTRACK_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  set(layer_libs io uavtrack_io sim uavtrack_sim search uavtrack_search track uavtrack_track
+      eval uavtrack_eval engine uavtrack_engine report uavtrack_report)
+  foreach(layer io sim search track eval engine report cli)
+    file(GLOB test_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${layer}/*.cpp)
+    if(NOT test_sources)
+      continue()
+    endif()
+    set(target uavtrack_test_${layer})
+    add_executable(${target} ${test_sources})
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src/${layer})
+    target_compile_definitions(${target} PRIVATE ${UAVTRACK_SOURCE_DIR_DEFINE}
+      UAVTRACK_CLI_PATH="$<TARGET_FILE:uavtrack>")
+    if(layer STREQUAL "cli")
+      target_link_libraries(${target} PRIVATE uavtrack_report)
+      add_dependencies(${target} uavtrack)
+    else()
+      target_link_libraries(${target} PRIVATE uavtrack_${layer})
+    endif()
+    if(layer STREQUAL "io" AND TARGET uavtrack_io_rosbag)
+      target_link_libraries(${target} PRIVATE uavtrack_io_rosbag uavtrack_rosbag_deps)
+      add_dependencies(${target} uavtrack)
+    endif()
+    target_link_libraries(${target} PRIVATE GTest::gtest GTest::gmock GTest::gtest_main)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+                         PROPERTIES ENVIRONMENT "UAVTRACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# Fuzzers (clang): every tests/fuzz/fuzz_*.cpp becomes a libFuzzer target with ASan + UBSan.
+if(UAVTRACK_FUZZ)
+  file(GLOB fuzz_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_*.cpp)
+  foreach(source ${fuzz_sources})
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} ${source})
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${name} PRIVATE uavtrack_eval)
+    if(TARGET uavtrack_io_rosbag)
+      target_link_libraries(${name} PRIVATE uavtrack_io_rosbag)
+    endif()
+  endforeach()
+endif()

@@ -1,0 +1,100 @@
+#pragma once
+// A recording: what a Horizon produced in one session. On disk it is a directory
+//   recording.json    metadata (human-readable)
+//   groundtruth.tum   ground truth, world frame (evo reads it as it is); absent when unknown
+//   scans.utr         the scans: checksummed, indexed, memory-mappable blocks (see README)
+// Writers stage everything in a temporary sibling directory and rename it into place at the
+// end, so a recording that exists is complete; a writer that dies leaves only the staging
+// directory, whose scans.utr has no footer and is rejected by the reader.
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "uavtrack/io/scan.hpp"
+#include "uavtrack/io/trajectory.hpp"
+
+namespace uavtrack {
+
+inline constexpr int kRecordingFormatVersion = 1;
+
+struct SensorInfo {
+  std::string model = "livox-horizon";
+  double fov_horizontal_deg = 81.7;
+  double fov_vertical_deg = 25.1;
+  double point_rate_hz = 240000.0;
+  int lasers = 6;
+  nlohmann::json parameters = nlohmann::json::object();  // model-specific (noise, ranges, ...)
+};
+
+struct TargetInfo {
+  std::string name = "uav";
+  double size_m = 0.5;              // largest dimension (motor to motor for a quadrotor)
+  double bounding_radius_m = 0.35;  // sphere around the centre holding the whole target
+};
+
+enum class NoReturnPolicy { dropped, flagged };  // flagged: kept as (0,0,0), as the Livox recorder does
+
+struct RecordingMeta {
+  int format_version = kRecordingFormatVersion;
+  SensorInfo sensor;
+  double scan_period_s = 0.01;
+  Eigen::Matrix4d sensor_to_world = Eigen::Matrix4d::Identity();
+  TargetInfo target;
+  double initial_time_s = 0.0;  // clock of the scans and of the ground truth
+  Eigen::Vector3d initial_position_world = Eigen::Vector3d::Zero();
+  NoReturnPolicy no_return = NoReturnPolicy::dropped;
+  nlohmann::json provenance = nlohmann::json::object();  // simulator preset/seed/trajectory, or importer/source/hash
+  std::string notes;
+};
+
+nlohmann::json to_json(const RecordingMeta& meta);
+RecordingMeta meta_from_json(const nlohmann::json& j, const std::filesystem::path& source);
+
+enum class Verify { all, lazy };  // all: every block's checksum and coordinates checked on open
+
+/// A memory-mapped recording. Scans are views into the map: no copies.
+class Recording {
+ public:
+  static Recording open(const std::filesystem::path& dir, Verify verify = Verify::all);
+
+  Recording(Recording&&) noexcept;
+  Recording& operator=(Recording&&) noexcept;
+  ~Recording();
+
+  const std::filesystem::path& path() const;
+  const RecordingMeta& meta() const;
+  const Trajectory& ground_truth() const;  // empty when the recording has none
+  std::size_t scan_count() const;
+  std::uint64_t point_count() const;
+  ScanView scan(std::size_t k) const;      // random access through the index
+  std::vector<ScanView> scans() const;     // all, in time order
+
+ private:
+  struct Impl;
+  explicit Recording(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Streams scans to disk in constant memory (only a 24-byte index entry per scan is kept).
+class RecordingWriter {
+ public:
+  RecordingWriter(std::filesystem::path dir, RecordingMeta meta);
+  RecordingWriter(RecordingWriter&&) noexcept;
+  ~RecordingWriter();  // unfinished: the staging directory is removed
+
+  /// Rejects NaN/Inf coordinates and start times going back (UsageError-free: std::invalid_argument).
+  void write_scan(const ScanView& scan);
+  void set_ground_truth(Trajectory ground_truth);
+  void set_meta(RecordingMeta meta);  // e.g. provenance known only at the end
+  void finish();                      // index, footer, metadata, ground truth; rename into place
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace uavtrack

@@ -1,0 +1,37 @@
+#pragma once
+// Trajectories in TUM form (evo's rules): stamp in seconds, position in metres, unit quaternion.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace uavtrack {
+
+struct Trajectory {
+  std::vector<double> stamps;  // seconds, strictly increasing
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<Eigen::Quaterniond> orientations;  // unit; identity where unknown
+
+  std::size_t size() const { return stamps.size(); }
+  bool empty() const { return stamps.empty(); }
+  void push_back(double stamp, const Eigen::Vector3d& position,
+                 const Eigen::Quaterniond& orientation = Eigen::Quaterniond::Identity()) {
+    stamps.push_back(stamp);
+    positions.push_back(position);
+    orientations.push_back(orientation);
+  }
+};
+
+/// Parses TUM text: `t tx ty tz qx qy qz qw`, single spaces, `#` comment lines, strictly
+/// increasing stamps, unit quaternions (|q| within 1e-3 of 1, then normalised).
+/// Throws InputError naming `source` and the line.
+Trajectory parse_tum(std::string_view text, const std::filesystem::path& source);
+Trajectory read_tum(const std::filesystem::path& path);
+
+/// Full precision (shortest round-trip form), so evo reads back the very same doubles.
+std::string format_tum(const Trajectory& trajectory);
+void write_tum(const std::filesystem::path& path, const Trajectory& trajectory);  // atomically
+
+}  // namespace uavtrack

@@ -1,0 +1,43 @@
+#pragma once
+// Subcommands register themselves: each lives in its own cmd_<name>.cpp with a static
+// CommandRegistration, so adding one touches no other file. Example:
+//
+//   static CommandRegistration reg{"info", [](CLI::App& app) {
+//     auto* sub = app.add_subcommand("info", "Summarise a recording");
+//     auto opts = std::make_shared<InfoOptions>();
+//     sub->add_option("REC", opts->path)->required();
+//     on_run(sub, [opts] { return run_info(*opts); });
+//   }};
+//
+// Nested commands share a parent through group(app, "import", "...").
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace uavtrack::cli {
+
+/// Returns the process exit code; InputError / UsageError escape to main (exit 2).
+using Action = std::function<int()>;
+using Setup = std::function<void(CLI::App& app)>;
+
+struct Command {
+  std::string name;  // registration order does not matter: commands are set up sorted by name
+  Setup setup;
+};
+
+std::vector<Command>& commands();
+
+struct CommandRegistration {
+  CommandRegistration(std::string name, Setup setup) {
+    commands().push_back({std::move(name), std::move(setup)});
+  }
+};
+
+/// Runs `action` after parsing when `sub` was chosen.
+void on_run(CLI::App* sub, Action action);
+
+/// The subcommand `name` of `app`, created (requiring one subcommand of its own) if missing.
+CLI::App* group(CLI::App& app, const std::string& name, const std::string& description);
+
+}  // namespace uavtrack::cli

@@ -169,16 +169,21 @@ endif()
 
 # ---------------------------------------------------------------------------------------------
 # Fuzzers (clang): every tests/fuzz/fuzz_*.cpp becomes a libFuzzer target with ASan + UBSan.
+# Each links the smallest library holding its parser (only the config fuzzer needs the track
+# layer), and `uavtrack_fuzzers` builds them all without the rest of the project.
 if(UAVTRACK_FUZZ)
   file(GLOB fuzz_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_*.cpp)
+  add_custom_target(uavtrack_fuzzers)
   foreach(source ${fuzz_sources})
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})
     target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_libraries(${name} PRIVATE uavtrack_eval)
-    if(TARGET uavtrack_io_rosbag)
-      target_link_libraries(${name} PRIVATE uavtrack_io_rosbag)
+    if(name STREQUAL "fuzz_config")
+      target_link_libraries(${name} PRIVATE uavtrack_track)
+    else()
+      target_link_libraries(${name} PRIVATE uavtrack_io)
     endif()
+    add_dependencies(uavtrack_fuzzers ${name})
   endforeach()
 endif()

@@ -43,7 +43,7 @@ perf: build
 FUZZ_SECONDS ?= 30
 fuzz: deps
 	CC=clang CXX=clang++ cmake -S . -B $(BUILD_FUZZ) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DUAVTRACK_FUZZ=ON -DUAVTRACK_TESTS=OFF -DUAVTRACK_BENCH=OFF
-	cmake --build $(BUILD_FUZZ) -j $(JOBS)
+	cmake --build $(BUILD_FUZZ) -j $(JOBS) --target uavtrack_fuzzers
 	@scripts/fuzz $(BUILD_FUZZ) $(FUZZ_SECONDS)
 
 fuzz-long:

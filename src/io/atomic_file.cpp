@@ -36,7 +36,9 @@ void write_file_atomically(const fs::path& path, const std::function<void(std::o
 }
 
 void write_text_atomically(const fs::path& path, std::string_view text) {
-  write_file_atomically(path, [&](std::ostream& out) { out.write(text.data(), static_cast<std::streamsize>(text.size())); });
+  write_file_atomically(path, [&](std::ostream& out) {
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  });
 }
 
 void replace_directory(const fs::path& staged, const fs::path& target) {

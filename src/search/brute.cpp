@@ -1,5 +1,7 @@
-// The reference: one linear pass over every point of the window with the canonical in_ball().
+// The reference and the physical baseline: one vectorised pass over every point of the window
+// (kernel.cpp), nothing built, nothing copied.
 #include "backends.hpp"
+#include "kernel.hpp"
 #include "window.hpp"
 
 namespace uavtrack {
@@ -17,25 +19,24 @@ class BruteSearch final : public NeighborSearch {
 
   PointSum radius_sum(const Eigen::Vector3f& c, float radius) const override {
     PointSum sum;
-    const float r2 = radius * radius;
-    for (const ScanView& s : window_)
-      for (std::size_t i = 0; i < s.size(); ++i)
-        if (in_ball(s.x[i], s.y[i], s.z[i], c.x(), c.y(), c.z(), r2)) sum.add(s.x[i], s.y[i], s.z[i]);
+    const Ball ball = make_ball(c, radius);
+    for (const ScanView& s : window_) add_ball_sum(s.x, s.y, s.z, {}, ball, sum);
     return sum;
   }
 
   std::vector<PointRef> radius_points(const Eigen::Vector3f& c, float radius) const override {
     std::vector<PointRef> out;
-    const float r2 = radius * radius;
+    std::vector<std::uint32_t> hits;
+    const Ball ball = make_ball(c, radius);
     for (std::uint32_t k = 0; k < window_.size(); ++k) {
-      const ScanView& s = window_[k];
-      for (std::uint32_t i = 0; i < s.size(); ++i)
-        if (in_ball(s.x[i], s.y[i], s.z[i], c.x(), c.y(), c.z(), r2)) out.push_back({k, i});
+      hits.clear();
+      append_ball_hits(window_[k].x, window_[k].y, window_[k].z, ball, hits);
+      for (const std::uint32_t i : hits) out.push_back({k, i});
     }
     return out;
   }
 
-  std::size_t memory_bytes() const override { return sizeof(*this); }
+  std::size_t memory_bytes() const override { return sizeof(*this) + window_.memory_bytes(); }
 
  private:
   ScanWindow window_;

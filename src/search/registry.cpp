@@ -1,5 +1,4 @@
 #include <array>
-#include <functional>
 
 #include "backends.hpp"
 #include "uavtrack/io/error.hpp"
@@ -14,6 +13,12 @@ struct Backend {
 
 constexpr std::array kBackends{
     Backend{"brute", &make_brute_search},
+    Backend{"pcl-kdtree", &make_pcl_kdtree_search},
+    Backend{"nanoflann", &make_nanoflann_search},
+    Backend{"pcl-octree", &make_pcl_octree_search},
+    Backend{"octomap", &make_octomap_search},
+    Backend{"voxel-hash", &make_voxel_hash_search},
+    Backend{"pcl-voxelgrid", &make_pcl_voxelgrid_search},
 };
 
 }  // namespace

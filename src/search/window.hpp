@@ -19,6 +19,8 @@ class ScanWindow {
   const ScanView& operator[](std::size_t i) const { return scans_[i]; }
   auto begin() const { return scans_.begin(); }
   auto end() const { return scans_.end(); }
+  /// The views themselves (the points belong to the recording).
+  std::size_t memory_bytes() const { return scans_.size() * sizeof(ScanView); }
   std::size_t point_count() const {
     std::size_t n = 0;
     for (const auto& s : scans_) n += s.size();

@@ -1,7 +1,9 @@
 #pragma once
 // What a run is judged by: APE over the tracked frames, track quality (because APE over tracked
 // frames hides lost tracks) and per-frame latency.
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <vector>
 
 #include "uavtrack/eval/ape.hpp"
@@ -15,16 +17,23 @@ struct QualityOptions {
   double loss_min_s = 0.5;  // a loss event: error above D for longer than this
 };
 
+/// Track quality is measured at the ground-truth stamps from the first frame's stamp on (before
+/// it the tracker has output nothing). At a ground-truth stamp t the estimate is the latest frame
+/// at or before t (zero-order hold: what a consumer of the tracker had at that moment), so a
+/// tracker's output lag counts against it. Each ground-truth sample stands for the time until the
+/// next one (the last sample for the interval before it).
 struct TrackQuality {
-  double coverage = 0;              // share of ground-truth time with the estimate within D
-  std::size_t loss_events = 0;
-  double time_to_first_loss_s = -1; // from the start; -1: never lost
-  double detection_rate = 0;        // frames with at least one point
-  double points_per_detection = 0;
+  double coverage = 0;               // share of that ground-truth time with the estimate within D
+  std::size_t loss_events = 0;       // runs of samples beyond D lasting longer than loss_min_s
+                                     // (from the run's first sample to the next one within D)
+  double time_to_first_loss_s = -1;  // from the first evaluated ground-truth stamp to the
+                                     // first loss event's start; -1: never lost
+  double detection_rate = 0;         // share of frames with at least one point
+  double points_per_detection = 0;   // mean points found over the detecting frames
 };
 
 struct Percentiles {
-  double p50 = 0, p95 = 0, p99 = 0, max = 0;  // seconds
+  double p50 = 0, p95 = 0, p99 = 0, max = 0;  // seconds (numpy-style linear interpolation)
 };
 
 struct LatencyStats {
@@ -33,11 +42,15 @@ struct LatencyStats {
 
 LatencyStats latency_stats(const std::vector<FrameResult>& frames);
 
-/// Estimates as a TUM trajectory in the world frame (through meta.sensor_to_world).
+/// Estimates as a TUM trajectory in the world frame (through meta.sensor_to_world); identity
+/// orientations (the tracker estimates positions only).
 Trajectory estimate_in_world(const std::vector<FrameResult>& frames, const RecordingMeta& meta);
 
 TrackQuality track_quality(const std::vector<FrameResult>& frames, const Trajectory& estimate_world,
                            const Trajectory& ground_truth, const QualityOptions& options = {});
+
+/// The trajectory's position at t, linearly interpolated; nullopt outside its time span.
+std::optional<Eigen::Vector3d> position_at(const Trajectory& trajectory, double t);
 
 struct RunEvaluation {
   Trajectory estimate_world;
@@ -46,11 +59,15 @@ struct RunEvaluation {
   LatencyStats latency;
 };
 
-/// Throws std::invalid_argument when the ground truth is empty.
+/// APE is ape(ground_truth, estimate_world, ape_options). Throws std::invalid_argument when the
+/// ground truth or the frames are empty, or when no frame can be associated.
 RunEvaluation evaluate_run(const std::vector<FrameResult>& frames, const RecordingMeta& meta,
                            const Trajectory& ground_truth, const ApeOptions& ape_options = {},
                            const QualityOptions& quality_options = {});
 
+nlohmann::json to_json(const ApeStats& ape);  // rmse mean median std min max sse matched
+nlohmann::json to_json(const TrackQuality& quality);
+nlohmann::json to_json(const LatencyStats& latency);
 nlohmann::json to_json(const RunEvaluation& evaluation);  // summary.json: no per-pose arrays
 
 }  // namespace uavtrack

@@ -44,14 +44,20 @@ struct PointSum {
     ++points;
   }
   void merge(const PointSum& o) {
-    sx += o.sx; sy += o.sy; sz += o.sz; count += o.count; points += o.points;
+    sx += o.sx;
+    sy += o.sy;
+    sz += o.sz;
+    count += o.count;
+    points += o.points;
   }
   bool empty() const { return count == 0; }
   Eigen::Vector3d mean() const {
     const double n = static_cast<double>(count) * kScale;
     return {static_cast<double>(sx) / n, static_cast<double>(sy) / n, static_cast<double>(sz) / n};
   }
-  static std::int64_t fixed(float v) { return static_cast<std::int64_t>(static_cast<double>(v) * kScale); }
+  static std::int64_t fixed(float v) {
+    return static_cast<std::int64_t>(static_cast<double>(v) * kScale);
+  }
   friend bool operator==(const PointSum&, const PointSum&) = default;
 };
 
@@ -67,7 +73,7 @@ struct PointRef {
 struct SearchParams {
   double octree_resolution_m = 0.1;   // pcl-octree
   double octomap_resolution_m = 0.1;  // octomap
-  double voxel_cell_m = 0.5;          // voxel-hash
+  double voxel_cell_m = 1.0;          // voxel-hash (about 2R: fewest lookups per query)
   double voxelgrid_leaf_m = 0.05;     // pcl-voxelgrid
   int kdtree_leaf_size = 10;          // nanoflann
 };
@@ -88,7 +94,8 @@ class NeighborSearch {
 
   virtual PointSum radius_sum(const Eigen::Vector3f& centre, float radius) const = 0;
   /// Exact backends only (others throw std::logic_error): the matching points, sorted.
-  virtual std::vector<PointRef> radius_points(const Eigen::Vector3f& centre, float radius) const = 0;
+  virtual std::vector<PointRef> radius_points(const Eigen::Vector3f& centre,
+                                              float radius) const = 0;
 
   /// Bytes held by the backend's own structures (not the scans it views).
   virtual std::size_t memory_bytes() const = 0;

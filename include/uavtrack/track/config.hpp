@@ -1,6 +1,10 @@
 #pragma once
 // Plain configuration structs with documented defaults. Settable from the CLI and from a JSON
-// config file (same key names as the fields; see config_from_json).
+// config file (same key names as the fields, nested as the structs are; see config_from_json).
+//
+// The defaults are chosen for a Horizon-like recording (docs/tracking.md explains them): a
+// 0.5 m quadrotor at 2-25 m, a handful to ~100 points per 10 ms scan when hit, often missed,
+// speeds up to ~4 m/s, manoeuvres of a few m/s^2. They are the same for every N.
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -12,25 +16,28 @@ enum class FilterKind { kf, ekf, cv };
 FilterKind parse_filter(const std::string& name);  // "kf" | "ekf" | "cv", else UsageError
 std::string to_string(FilterKind kind);
 
-/// Linear KF, state [p, v], constant velocity, white-noise acceleration.
+/// Linear KF, state [p, v], constant velocity, white-noise acceleration
+/// (Q = sigma_a^2 [[dt^4/4, dt^3/2], [dt^3/2, dt^2]] per axis).
 struct KfParams {
-  double sigma_a = 2.0;            // m/s^2, process noise (white acceleration)
-  double sigma_z = 0.05;           // m, measurement noise per axis
-  double initial_pos_sigma = 0.1;  // m
+  double sigma_a = 5.0;            // m/s^2, process noise (white acceleration): a quadrotor
+                                   // tilting 30 deg accelerates at g tan(30 deg) = 5.7 m/s^2
+  double sigma_z = 0.1;            // m, measurement noise per axis: centroid of a few surface
+                                   // points of a 0.5 m target, smeared by the window's motion
+  double initial_pos_sigma = 0.1;  // m (the start position is known)
   double initial_vel_sigma = 1.0;  // m/s (starts at rest)
 };
 
-/// EKF over a CTRV-type state [px, py, pz, v, yaw, yaw_rate, vz].
+/// EKF over a CTRV-type state [px, py, pz, v, yaw, yaw_rate, vz] (v: horizontal speed along yaw).
 struct EkfParams {
-  double sigma_a = 2.0;             // m/s^2, longitudinal acceleration noise
-  double sigma_yaw_acc = 1.0;       // rad/s^2
-  double sigma_vz_acc = 1.0;        // m/s^2
-  double sigma_z = 0.05;            // m
-  double initial_pos_sigma = 0.1;   // m
-  double initial_speed_sigma = 1.0; // m/s
-  double initial_yaw_sigma = 3.14;  // rad (heading unknown at start)
-  double initial_yaw_rate_sigma = 0.5;
-  double initial_vz_sigma = 0.5;
+  double sigma_a = 5.0;                 // m/s^2, longitudinal acceleration noise (as KfParams)
+  double sigma_yaw_acc = 1.0;           // rad/s^2
+  double sigma_vz_acc = 1.0;            // m/s^2
+  double sigma_z = 0.1;                 // m, as KfParams::sigma_z
+  double initial_pos_sigma = 0.1;       // m
+  double initial_speed_sigma = 1.0;     // m/s (starts at rest)
+  double initial_yaw_sigma = 3.14;      // rad (heading unknown at start)
+  double initial_yaw_rate_sigma = 0.5;  // rad/s
+  double initial_vz_sigma = 0.5;        // m/s
 };
 
 struct IntegrationConfig {
@@ -40,13 +47,15 @@ struct IntegrationConfig {
 
 enum class MissPolicy {
   predict,  // no points: KF/EKF predict only, CV extrapolates (the paper's behaviour)
-  hold,     // no points: the search centre stays where it was
+  hold,     // no points: the position stays where it was (KF/EKF keep the grown covariance)
 };
+MissPolicy parse_miss_policy(const std::string& name);  // "predict" | "hold", else UsageError
+std::string to_string(MissPolicy policy);
 
 struct TrackerConfig {
   FilterKind filter = FilterKind::kf;
   IntegrationConfig integration;
-  double radius_m = 0.5;  // search radius around the predicted position
+  double radius_m = 0.5;  // search radius around the predicted position (target 0.5 m + margin)
   KfParams kf;
   EkfParams ekf;
   MissPolicy miss = MissPolicy::predict;
@@ -54,7 +63,12 @@ struct TrackerConfig {
   SearchParams search;
 };
 
-/// Reads the keys present in `j` over `base` (unknown keys are a UsageError naming them).
+/// Throws UsageError naming the first bad field (N < 1, radius <= 0, a sigma <= 0, NaN ...).
+void validate(const TrackerConfig& config);
+
+/// Reads the keys present in `j` over `base` (unknown keys are a UsageError naming them, as are
+/// values of the wrong type). Keys: filter, integration {scans, sliding}, radius_m, kf {...},
+/// ekf {...}, miss, backend, search {...}: the field names above. The result is validated.
 TrackerConfig config_from_json(const nlohmann::json& j, TrackerConfig base = {});
 nlohmann::json to_json(const TrackerConfig& config);
 

@@ -12,12 +12,14 @@
 namespace uavtrack {
 
 struct FrameResult {
-  double stamp_s = 0;               // see frame_stamp(): the window's end
+  double stamp_s = 0;  // the window's end: the newest point's time (see WindowStream)
   Eigen::Vector3d estimate = Eigen::Vector3d::Zero();       // sensor frame
   Eigen::Vector3d search_centre = Eigen::Vector3d::Zero();  // the prediction searched around
-  bool detected = false;            // at least one point found
-  std::uint64_t points = 0;         // points found (weight, for approximate backends)
-  double integrate_s = 0, search_s = 0, filter_s = 0;  // wall time of each part of the frame
+  bool detected = false;                                    // at least one point found
+  std::uint64_t points = 0;  // points found (weight, for approximate backends)
+  // Wall time of each part of the frame (steady clock). integrate = window update + build(); in
+  // track_group() the window is shared, so every configuration reports the same integrate_s.
+  double integrate_s = 0, search_s = 0, filter_s = 0;
 };
 
 struct TrackStart {
@@ -26,8 +28,18 @@ struct TrackStart {
 };
 
 /// Runs the tracker over `scans` (time order). Throws UsageError on a bad config
-/// (N < 1, unknown backend) and InputError-free std::invalid_argument on no scans.
+/// (N < 1, unknown backend, see validate()) and std::invalid_argument on no scans.
+/// Tumbling: floor(scans / N) frames (an incomplete last group is dropped); sliding: a frame at
+/// every scan from the N-th on (scans - N + 1 frames; none when there are fewer than N scans).
 std::vector<FrameResult> track(std::span<const ScanView> scans, const TrackStart& start,
                                const TrackerConfig& config);
+
+/// Several configurations over ONE window stream in lockstep: the window is updated and built
+/// once per frame and every configuration queries it. All configurations must share
+/// integration (N, sliding), backend and search parameters (else UsageError). Result k equals
+/// track(scans, start, configs[k]) in everything but the wall times.
+std::vector<std::vector<FrameResult>> track_group(std::span<const ScanView> scans,
+                                                  const TrackStart& start,
+                                                  std::span<const TrackerConfig> configs);
 
 }  // namespace uavtrack

@@ -1,0 +1,225 @@
+// Neighbour-search backends per frame, as the tracker uses them:
+//   Search/<backend>/<tumbling|sliding>/N:<n>/Q:<queries>
+// one iteration = one frame: update the window (tumbling: clear + N scans; sliding: add the
+// newest scan, evict the oldest), build(), then Q radius queries (R = 0.5 m) around the target.
+// Counters: build_us, query_us, total_us (per frame, this thread's CPU time), mem_bytes (the
+// backend's own estimate), heap_bytes (live heap growth measured with mallinfo2, PCL's and
+// OctoMap's internals included), window_points, and Gpts_per_s (window points x queries / query
+// time; brute's throughput).
+//   Track/<backend>/<tumbling|sliding>/N:<n>
+// the whole tracker (KF) over a 1 s stream: frame_us per frame (CPU time); integrate_us and
+// search_us as the tracker reports them (wall time).
+// (No MinTime/Iterations here: they would append "/min_time:..." to the names. Pass
+// --benchmark_min_time=0.1: the whole set then takes about four minutes of CPU.)
+//
+// Windows come from the default simulator recording datasets/generated/open-field-paper when
+// it exists, else from synthetic Horizon-density scans: 2,400 points per 10 ms in a thin
+// 60 x 10 deg band at 2-30 m, with a 0.5 m target at ~10 m taking ~20 of them.
+#include <benchmark/benchmark.h>
+#include <malloc.h>
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <optional>
+#include <random>
+#include <string>
+
+#include "uavtrack/io/recording.hpp"
+#include "uavtrack/search/neighbor_search.hpp"
+#include "uavtrack/track/tracker.hpp"
+
+namespace uavtrack {
+namespace {
+
+/// This thread's CPU time: the per-part counters stay meaningful on a shared, loaded machine.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+struct Stream {
+  std::string source;
+  std::vector<ScanBuffer> owned;  // synthetic scans
+  std::optional<Recording> recording;
+  std::vector<ScanView> scans;
+  std::vector<Eigen::Vector3f> target;  // per scan, sensor frame
+};
+
+Eigen::Vector3f synthetic_target(double t) {
+  return {10.0f + 1.5f * static_cast<float>(std::sin(0.7 * t)),
+          -1.0f + 2.0f * static_cast<float>(t), 0.5f};
+}
+
+void synthesise(Stream& s, int scans) {
+  constexpr float kDeg = 3.14159265f / 180;
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<float> u(0, 1);
+  for (int k = 0; k < scans; ++k) {
+    ScanBuffer& scan = s.owned.emplace_back();
+    scan.start_ns = 1'000'000'000 + std::int64_t{k} * 10'000'000;
+    const Eigen::Vector3f t = synthetic_target(k * 0.01);
+    s.target.push_back(t);
+    for (int i = 0; i < 2400; ++i) {
+      const auto offset = static_cast<std::uint32_t>(i * 4167);
+      if (i % 120 == 7) {  // ~20 target returns: points on a 0.25 m sphere around the centre
+        Eigen::Vector3f d(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f);
+        const Eigen::Vector3f p = t + 0.25f * d.normalized();
+        scan.push_back({p.x(), p.y(), p.z(), 100, 0, static_cast<std::uint8_t>(i % 6), offset});
+        continue;
+      }
+      const float az = (60 * u(rng) - 30) * kDeg, el = (10 * u(rng) - 5) * kDeg;
+      const float range = 2 + 28 * u(rng);
+      scan.push_back({range * std::cos(el) * std::cos(az), range * std::cos(el) * std::sin(az),
+                      range * std::sin(el), 50, 0, static_cast<std::uint8_t>(i % 6), offset});
+    }
+  }
+  for (const ScanBuffer& b : s.owned) s.scans.push_back(b.view());
+  s.source = "synthetic Horizon-density scans";
+}
+
+const Stream& stream() {
+  static const Stream s = [] {
+    Stream s;
+    const auto dir =
+        std::filesystem::path(UAVTRACK_SOURCE_DIR) / "datasets" / "generated" / "open-field-paper";
+    if (std::filesystem::exists(dir / "recording.json")) {
+      try {
+        s.recording = Recording::open(dir, Verify::lazy);
+        s.scans = s.recording->scans();
+        const RecordingMeta& meta = s.recording->meta();
+        const Eigen::Matrix4d world_to_sensor = meta.sensor_to_world.inverse();
+        const Trajectory& gt = s.recording->ground_truth();
+        for (const ScanView& scan : s.scans) {
+          Eigen::Vector3d p = meta.initial_position_world;
+          if (!gt.stamps.empty()) {  // the ground-truth sample nearest the scan (10 ms apart)
+            const auto it = std::lower_bound(gt.stamps.begin(), gt.stamps.end(), scan.start_s());
+            p = gt.positions[std::min<std::size_t>(it - gt.stamps.begin(), gt.stamps.size() - 1)];
+          }
+          s.target.push_back((world_to_sensor * p.homogeneous()).head<3>().cast<float>());
+        }
+        s.source = dir.string();
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "search_bench: %s; using synthetic scans\n", e.what());
+        s = Stream{};
+      }
+    }
+    if (s.scans.size() < 200) {
+      s = Stream{};
+      synthesise(s, 300);
+    }
+    return s;
+  }();
+  return s;
+}
+
+std::size_t heap_in_use() {
+  const struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;
+}
+
+void bench_search(benchmark::State& state, const std::string& backend, bool sliding, int n,
+                  int queries) {
+  const Stream& s = stream();
+  const std::size_t pool = s.scans.size();
+  const std::size_t heap_before = heap_in_use();
+  auto search = make_search(backend);
+  std::size_t next = 0;  // the next scan to enter the window
+  if (sliding) {
+    for (int k = 0; k < n; ++k) search->add_scan(s.scans[next++ % pool]);
+    search->build();
+  }
+  double build_s = 0, query_s = 0;
+  std::uint64_t found = 0, window_points = 0;
+  for (auto _ : state) {
+    const double t0 = cpu_seconds();
+    if (sliding) {
+      search->add_scan(s.scans[next++ % pool]);
+      search->evict_oldest();
+    } else {
+      search->clear();
+      for (int k = 0; k < n; ++k) search->add_scan(s.scans[next++ % pool]);
+    }
+    search->build();
+    const double t1 = cpu_seconds();
+    const Eigen::Vector3f target = s.target[(next - 1) % pool];
+    for (int q = 0; q < queries; ++q) {
+      // The prediction is never quite on the target: spread the centres a few cm around it.
+      const float a = 0.7f * static_cast<float>(q);
+      const PointSum sum =
+          search->radius_sum(target + 0.05f * Eigen::Vector3f(std::cos(a), std::sin(a), 0), 0.5f);
+      found += sum.count;
+      benchmark::DoNotOptimize(sum);
+    }
+    const double t2 = cpu_seconds();
+    build_s += t1 - t0;
+    query_s += t2 - t1;
+    window_points = 0;
+    for (std::size_t k = next - static_cast<std::size_t>(n); k < next; ++k)
+      window_points += s.scans[k % pool].size();
+  }
+  const double frames = static_cast<double>(state.iterations());
+  state.counters["build_us"] = 1e6 * build_s / frames;
+  state.counters["query_us"] = 1e6 * query_s / frames;
+  state.counters["total_us"] = 1e6 * (build_s + query_s) / frames;
+  state.counters["found"] = static_cast<double>(found) / frames / queries;
+  state.counters["window_points"] = static_cast<double>(window_points);
+  state.counters["Gpts_per_s"] =
+      query_s > 0 ? 1e-9 * static_cast<double>(window_points) * queries * frames / query_s : 0;
+  state.counters["mem_bytes"] = static_cast<double>(search->memory_bytes());
+  state.counters["heap_bytes"] = static_cast<double>(heap_in_use() - heap_before);
+  state.SetLabel(s.source);
+}
+
+void bench_track(benchmark::State& state, const std::string& backend, bool sliding, int n) {
+  const Stream& s = stream();
+  const std::span<const ScanView> scans(s.scans.data(), std::min<std::size_t>(s.scans.size(), 100));
+  TrackerConfig config;
+  config.backend = backend;
+  config.integration.scans = n;
+  config.integration.sliding = sliding;
+  const TrackStart start{scans.front().start_s(), s.target.front().cast<double>()};
+  std::size_t frames = 0;
+  double integrate_s = 0, search_s = 0, total_s = 0;
+  for (auto _ : state) {
+    const double t0 = cpu_seconds();
+    const std::vector<FrameResult> result = track(scans, start, config);
+    total_s += cpu_seconds() - t0;
+    frames += result.size();
+    for (const FrameResult& r : result) {
+      integrate_s += r.integrate_s;
+      search_s += r.search_s;
+    }
+    benchmark::DoNotOptimize(result.data());
+  }
+  state.counters["frames"] = static_cast<double>(frames) / static_cast<double>(state.iterations());
+  state.counters["frame_us"] = 1e6 * total_s / static_cast<double>(frames);
+  state.counters["integrate_us"] = 1e6 * integrate_s / static_cast<double>(frames);
+  state.counters["search_us"] = 1e6 * search_s / static_cast<double>(frames);
+}
+
+const int kRegistered = [] {
+  for (const std::string& backend : search_backend_names()) {
+    for (const bool sliding : {false, true}) {
+      const std::string mode = sliding ? "sliding" : "tumbling";
+      for (const int n : {1, 2, 5, 10, 20, 50})
+        for (const int q : {1, 10, 100})
+          benchmark::RegisterBenchmark(("Search/" + backend + "/" + mode +
+                                        "/N:" + std::to_string(n) + "/Q:" + std::to_string(q))
+                                           .c_str(),
+                                       bench_search, backend, sliding, n, q)
+              ->Unit(benchmark::kMicrosecond);
+      for (const int n : {2, 50})
+        benchmark::RegisterBenchmark(
+            ("Track/" + backend + "/" + mode + "/N:" + std::to_string(n)).c_str(), bench_track,
+            backend, sliding, n)
+            ->Unit(benchmark::kMillisecond);
+    }
+  }
+  return 0;
+}();
+
+}  // namespace
+}  // namespace uavtrack

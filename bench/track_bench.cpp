@@ -1,0 +1,126 @@
+// The tracking core, apart from the neighbour search (search_bench.cpp covers the backends):
+//   Filter/<kf|ekf|cv>          one predict + update step
+//   TrackGroup/<backend>/N:<n>/configs:<c>  c configurations over ONE shared window stream
+//   TrackSeparate/<backend>/N:<n>/configs:<c>  the same c configurations as c track() calls
+// Group vs separate shows what sharing the window saves the sweep (the build is paid once).
+// Counter frames_per_s: tracker frames per second of wall time, all configurations together.
+// Stream: 1 s of synthetic Horizon-density scans (2,400 points per 10 ms, a 0.5 m target at
+// ~10 m taking ~20 of them), so the benchmark needs no recording.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "uavtrack/track/filter.hpp"
+#include "uavtrack/track/tracker.hpp"
+
+namespace uavtrack {
+namespace {
+
+Eigen::Vector3d target_at(double t) {
+  return {10.0 + std::sin(0.7 * t), -1.0 + 2.0 * t, 0.5};
+}
+
+const std::vector<ScanBuffer>& stream() {
+  static const std::vector<ScanBuffer> scans = [] {
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<ScanBuffer> out(100);
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      ScanBuffer& s = out[k];
+      s.start_ns = static_cast<std::int64_t>(k) * 10'000'000;
+      for (int i = 0; i < 2400; ++i) {
+        const auto offset = static_cast<std::uint32_t>(i * 4166);
+        const double t = static_cast<double>(s.start_ns + offset) * 1e-9;
+        Eigen::Vector3d p;
+        if (i % 120 == 0) {  // target
+          p = target_at(t) + 0.25 * Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
+        } else {  // background band: 60 x 10 deg at 2-30 m
+          const double az = (u(rng) - 0.5) * 1.05, el = (u(rng) - 0.5) * 0.17, r = 2 + 28 * u(rng);
+          p = r * Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                                  std::sin(el));
+        }
+        s.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()),
+                     static_cast<float>(p.z()), 10, 0, 0, offset});
+      }
+    }
+    return out;
+  }();
+  return scans;
+}
+
+std::vector<ScanView> views() {
+  std::vector<ScanView> v;
+  for (const ScanBuffer& b : stream()) v.push_back(b.view());
+  return v;
+}
+
+std::vector<TrackerConfig> configs(const std::string& backend, int n, int count) {
+  std::vector<TrackerConfig> out(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) {
+    TrackerConfig& c = out[static_cast<std::size_t>(i)];
+    c.filter = static_cast<FilterKind>(i % 3);
+    c.radius_m = 0.5 + 0.1 * (i / 3);
+    c.integration.scans = n;
+    c.backend = backend;
+  }
+  return out;
+}
+
+void filter_step(benchmark::State& state, FilterKind kind) {
+  TrackerConfig config;
+  config.filter = kind;
+  auto filter = make_filter(config, 0.0, target_at(0));
+  double t = 0;
+  for (auto _ : state) {
+    t += 0.02;
+    benchmark::DoNotOptimize(filter->predict(t));
+    filter->update(target_at(t));
+  }
+}
+
+void track_group_bench(benchmark::State& state, const std::string& backend, bool shared) {
+  const auto scans = views();
+  const auto group =
+      configs(backend, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const TrackStart start{0.0, target_at(0)};
+  std::size_t frames = 0;
+  for (auto _ : state) {
+    if (shared) {
+      const auto results = track_group(scans, start, group);
+      for (const auto& r : results) frames += r.size();
+    } else {
+      for (const TrackerConfig& c : group) frames += track(scans, start, c).size();
+    }
+  }
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK_CAPTURE(filter_step, kf, FilterKind::kf);
+BENCHMARK_CAPTURE(filter_step, ekf, FilterKind::ekf);
+BENCHMARK_CAPTURE(filter_step, cv, FilterKind::cv);
+
+void group_args(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"N", "configs"});
+  for (const int n : {2, 10, 50}) b->Args({n, 6});
+}
+
+void register_groups() {
+  for (const std::string& backend : search_backend_names()) {
+    benchmark::RegisterBenchmark(("TrackGroup/" + backend).c_str(), track_group_bench, backend,
+                                 true)
+        ->Apply(group_args)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("TrackSeparate/" + backend).c_str(), track_group_bench, backend,
+                                 false)
+        ->Apply(group_args)
+        ->Unit(benchmark::kMillisecond);
+  }
+}
+
+const bool registered = (register_groups(), true);
+
+}  // namespace
+}  // namespace uavtrack

@@ -1,0 +1,94 @@
+#pragma once
+// A sweep: every combination of recording x filter x N x mode x backend x radius. The plan is a
+// pure function of the spec and the recordings, so every process (shards of a cluster job, a
+// resumed run) derives the same combinations, the same hashes and the same order.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "uavtrack/eval/evaluation.hpp"
+#include "uavtrack/io/recording.hpp"
+#include "uavtrack/track/config.hpp"
+
+namespace uavtrack::engine {
+
+struct SweepSpec {
+  std::vector<std::filesystem::path> recordings;
+  std::vector<FilterKind> filters{FilterKind::kf, FilterKind::ekf, FilterKind::cv};
+  std::vector<int> scans{2, 5, 10, 20, 50};
+  std::vector<bool> sliding{false};  // the integration modes: false = tumbling, true = sliding
+  std::vector<std::string> backends{"brute"};
+  std::vector<double> radii{0.5};
+  TrackerConfig base;  // every other tracker parameter
+  ApeOptions ape;
+  QualityOptions quality;
+};
+
+/// Reads a sweep config file's keys over `base`: recordings, filters, scans, modes
+/// ("tumbling"/"sliding"), backends ("all" allowed), radii, tracker {config_from_json keys},
+/// ape {align, correct_scale, t_max_diff}, quality {distance_m, loss_min_s}. Unknown keys and
+/// wrong types are a UsageError naming `source`.
+SweepSpec spec_from_json(const nlohmann::json& j, const std::filesystem::path& source,
+                         SweepSpec base = {});
+/// Throws UsageError for empty axes, duplicates, N < 1, radius <= 0 or an unknown backend.
+void validate(const SweepSpec& spec);
+std::vector<std::string> expand_backends(const std::vector<std::string>& names);  // "all"
+
+/// What identifies a recording in results: its folder name and a fingerprint of its metadata,
+/// scan count, point count and time span (not its path, which differs between machines).
+struct RecordingInfo {
+  std::string id;  // "<name>-<8 hex>"
+  std::string name;
+  std::size_t scans = 0;
+  std::uint64_t points = 0;
+  double duration_s = 0;
+};
+RecordingInfo describe(const Recording& recording);
+
+std::string mode_name(bool sliding);  // "tumbling" | "sliding"
+
+struct Combination {
+  std::size_t recording = 0;  // index into Plan::recordings
+  TrackerConfig config;
+  std::string hash;  // of the recording id, the tracker config and the evaluation options
+};
+
+/// Combinations sharing recording, N, mode and backend: one window stream serves them all.
+struct Group {
+  std::size_t recording = 0;
+  int scans = 0;
+  bool sliding = false;
+  std::string backend;
+  std::vector<std::size_t> members;  // indices into Plan::combinations
+  std::string hash;                  // of the group's key (names its timing file)
+};
+
+struct Plan {
+  std::vector<RecordingInfo> recordings;
+  std::vector<Combination> combinations;  // recording, mode, N, backend, filter, radius order
+  std::vector<Group> groups;
+};
+
+Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordings);
+
+/// The canonical identity of a combination (what its hash is taken over).
+nlohmann::json combination_key(const RecordingInfo& recording, const TrackerConfig& config,
+                               const ApeOptions& ape, const QualityOptions& quality);
+/// 16 hex digits of XXH3-64 over the compact JSON dump (keys sorted).
+std::string hash_json(const nlohmann::json& j);
+
+/// --shard K/N: groups i (plan order) with i % N == K - 1. Whole groups, so a shard never
+/// builds a window another shard builds too.
+struct Shard {
+  int index = 1, count = 1;
+  bool whole() const { return count == 1; }
+};
+Shard parse_shard(const std::string& text);  // "K/N", 1 <= K <= N, else UsageError
+bool in_shard(std::size_t group_index, const Shard& shard);
+
+/// The manifest (sweep.json): spec, recordings and every planned combination, shard-free, so
+/// shards of one sweep and the unsharded sweep write byte-identical manifests.
+nlohmann::json manifest(const SweepSpec& spec, const Plan& plan);
+
+}  // namespace uavtrack::engine

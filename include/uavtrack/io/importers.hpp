@@ -1,0 +1,96 @@
+#pragma once
+// Importers turn real data into a recording (recording.hpp): ROS 1 bags, Livox LVX files and
+// PCD sequences. They share ImportSettings and RecordingImport, which orders frames, re-cuts
+// them to a scan period if asked, and writes the recording atomically (nothing on error).
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "uavtrack/io/recording.hpp"
+
+namespace uavtrack {
+
+struct ImportSettings {
+  /// Scan period of the recording; 0 keeps the source's frames as scans.
+  double scan_period_s = 0.0;
+  Eigen::Matrix4d sensor_to_world = Eigen::Matrix4d::Identity();
+  std::optional<double> target_size_m;  // else TargetInfo's default
+};
+
+struct ImportSummary {
+  std::size_t frames = 0;
+  std::size_t scans = 0;
+  std::uint64_t points = 0;
+  std::size_t dropped_non_finite = 0;
+  std::size_t ground_truth_poses = 0;
+  std::size_t duplicate_poses = 0;  // same stamp as the previous pose: dropped
+  double scan_period_s = 0.0;
+  std::string summary() const;  // one line
+};
+
+/// The shared back end of every importer.
+class RecordingImport {
+ public:
+  /// Frames may arrive out of order by up to kReorderWindow frames (bags are ordered by receive
+  /// time, not by the sensor's stamp).
+  static constexpr std::size_t kReorderWindow = 64;
+
+  RecordingImport(std::filesystem::path output, std::filesystem::path source,
+                  ImportSettings settings);
+  ~RecordingImport();
+
+  /// `where` names the frame in errors ("message 12", "frame 3").
+  void add_frame(ScanBuffer frame, std::size_t dropped_non_finite, const std::string& where);
+  /// Ground truth poses in any order (sorted; a repeated stamp is dropped).
+  void add_pose(double stamp_s, const Eigen::Vector3d& position, const Eigen::Quaterniond& q);
+  void set_ground_truth(const Trajectory& trajectory);
+
+  /// Writes the recording; `provenance` gets the importer-independent fields added (source
+  /// file, its XXH3, settings). InputError when no scan was imported.
+  ImportSummary finish(nlohmann::json provenance);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// 4x4 sensor-to-world transform from JSON (an array of 4 rows, 16 numbers, or an object with
+/// "sensor_to_world") or text (16 numbers). A rigid transform: InputError otherwise.
+Eigen::Matrix4d read_extrinsic(const std::filesystem::path& path);
+
+/// XXH3-64 of the file's bytes, 16 hex digits.
+std::string file_xxh3(const std::filesystem::path& path);
+
+struct BagImportOptions {
+  std::string lidar_topic;  // empty: the only CustomMsg / PointCloud2 topic
+  std::string gt_topic;     // empty: the only PoseStamped / Odometry topic (none is fine)
+  ImportSettings settings;
+};
+/// Defined in uavtrack_io_rosbag (link it to use this).
+ImportSummary import_bag(const std::filesystem::path& bag, const std::filesystem::path& output,
+                         const BagImportOptions& options);
+
+struct LvxImportOptions {
+  ImportSettings settings;  // scan_period_s 0 means 0.01 here: LVX frames are storage units
+  std::optional<std::filesystem::path> ground_truth;  // TUM
+  int device = -1;                                    // -1: every device's points
+};
+ImportSummary import_lvx(const std::filesystem::path& lvx, const std::filesystem::path& output,
+                         const LvxImportOptions& options);
+
+struct PcdImportOptions {
+  ImportSettings settings;
+  std::optional<std::filesystem::path> ground_truth;  // TUM
+  /// One stamp (seconds) per line for the files in name order; else stamps from the names
+  /// (seconds with a fraction, or integer nanoseconds).
+  std::optional<std::filesystem::path> stamps;
+};
+ImportSummary import_pcd(const std::filesystem::path& dir, const std::filesystem::path& output,
+                         const PcdImportOptions& options);
+
+}  // namespace uavtrack

@@ -1,0 +1,56 @@
+#pragma once
+// Analytic primitives with a cheap ray test. Every primitive carries a bounding sphere, tested
+// first, so a scene of a few dozen primitives costs little more than a few dot products a ray.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace uavtrack::sim {
+
+struct Ray {
+  Eigen::Vector3d origin;
+  Eigen::Vector3d direction;  // unit
+};
+
+enum class Shape {
+  box,       // half extents (x, y, z) in its own frame
+  cylinder,  // radius, half length along its own z; capped
+  sphere,    // radius
+  room,      // the inside of a box: a ray from within hits the walls (an indoor hall)
+};
+
+struct Primitive {
+  Shape shape = Shape::box;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // own frame -> parent frame
+  Eigen::Vector3d size = Eigen::Vector3d::Ones();  // box/room: half extents; cylinder: (r, r, h/2)
+  double reflectivity = 0.2;                       // diffuse, 0..1
+  double fill = 1.0;             // share of the surface that reflects (propellers, foliage)
+  double bounding_radius = 0.0;  // set by finalize()
+
+  void finalize();  // computes bounding_radius from shape and size
+};
+
+struct Hit {
+  double range = 0.0;
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // facing the ray
+  double reflectivity = 0.0;
+  double fill = 1.0;
+};
+
+/// Closest intersection with range in (min_range, max_range), or nothing.
+std::optional<Hit> intersect(const Primitive& p, const Ray& ray, double max_range);
+
+/// The closest intersection with any of `primitives` before max_range.
+std::optional<Hit> nearest_hit(std::span<const Primitive> primitives, const Ray& ray,
+                               double max_range);
+
+/// True when the ray passes within `radius` of `centre` before max_range.
+bool passes_near(const Ray& ray, const Eigen::Vector3d& centre, double radius, double max_range);
+
+/// Rotation taking the z axis onto `axis` (any unit vector).
+Eigen::Matrix3d rotation_from_z(const Eigen::Vector3d& axis);
+
+}  // namespace uavtrack::sim

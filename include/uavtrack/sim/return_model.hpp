@@ -1,0 +1,52 @@
+#pragma once
+// What the Horizon reports for one laser shot: noise, range limits, false alarms, and the echo
+// of a footprint that only partly falls on a surface.
+//
+// A mixed footprint (part UAV, part background) is sampled with sub-rays across the beam's
+// divergence. Sub-ray hits closer than echo_separation_m merge into one echo; the sensor, in
+// single-return mode, reports the STRONGEST echo (energy ~ covered share x reflectivity x
+// cos(incidence) / range^2), at the energy-weighted mean range of its sub-rays. That echo must
+// also be detectable: its footprint-averaged reflectivity sets its maximum range, so a
+// propeller edge filling a fifth of the footprint is seen only at short range.
+#include <cstdint>
+#include <span>
+
+namespace uavtrack::sim {
+
+struct ReturnModelConfig {
+  double range_noise_m = 0.02;      // 1 sigma
+  double angular_noise_deg = 0.05;  // 1 sigma, per axis
+  double divergence_vertical_deg = 0.28;
+  double divergence_horizontal_deg = 0.03;
+  int footprint_samples = 8;  // sub-rays, cast only where the beam passes near the UAV
+  double echo_separation_m = 0.3;
+  double min_range_m = 0.5;
+  double false_alarm_rate = 1e-4;
+  double false_alarm_max_range_m = 100.0;
+};
+
+/// The published ranges (90 m at 10 %, 130 m at 20 %, 260 m at 80 %), interpolated linearly
+/// between them and following the radiometric sqrt law outside.
+double max_range_for_reflectivity(double reflectivity);
+
+/// Livox's reflectivity byte: 0..150 for 0..100 % diffuse.
+std::uint8_t reflectivity_byte(double reflectivity);
+
+struct SubHit {
+  double range = 0.0;
+  double reflectivity = 0.0;  // apparent: surface reflectivity x cos(incidence)
+  bool target = false;        // on the UAV
+};
+
+struct Echo {
+  double range = 0.0;
+  double reflectivity = 0.0;  // footprint-averaged
+  bool target = false;        // most of its energy came from the UAV
+};
+
+/// The reported echo of a footprint sampled by `samples` sub-rays of which `hits` hit
+/// something (sorted or not), or false when nothing detectable returns.
+bool strongest_echo(std::span<SubHit> hits, int samples, const ReturnModelConfig& config,
+                    Echo& out);
+
+}  // namespace uavtrack::sim

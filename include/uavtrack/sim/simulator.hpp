@@ -1,0 +1,92 @@
+#pragma once
+// The simulated Horizon: the scan pattern cast into a scene with a flying UAV. Every point is
+// cast at its own time (the UAV is where it is at that microsecond) and all randomness is keyed
+// by (seed, point index), so scans can be generated in any order, on any number of threads,
+// with identical bytes.
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <vector>
+
+#include "uavtrack/io/recording.hpp"
+#include "uavtrack/io/scan.hpp"
+#include "uavtrack/io/trajectory.hpp"
+#include "uavtrack/sim/flight.hpp"
+#include "uavtrack/sim/return_model.hpp"
+#include "uavtrack/sim/scan_pattern.hpp"
+#include "uavtrack/sim/scene.hpp"
+#include "uavtrack/sim/uav_model.hpp"
+
+namespace uavtrack::sim {
+
+/// Bumped whenever the simulator's output for the same inputs changes (it is part of the
+/// input hash that decides whether a generated recording can be reused).
+inline constexpr const char* kSimulatorVersion = "uavtrack-sim 1";
+
+struct World {
+  Scene scene;
+  std::optional<UavModel> uav;  // none: the scene alone
+  Flight flight;
+  AttitudeConfig attitude;
+  Eigen::Isometry3d sensor_to_world = Eigen::Isometry3d::Identity();
+};
+
+struct SimulationConfig {
+  std::uint64_t seed = 1;
+  double duration_s = 10.0;
+  double clock_start_s = 0.0;  // the recording's clock at the first point
+  double scan_period_s = 0.01;
+  NoReturnPolicy no_return = NoReturnPolicy::dropped;
+  ReturnModelConfig returns;
+  ScanPatternConfig pattern;
+};
+
+struct UavPose {
+  Eigen::Vector3d position;  // world
+  Eigen::Matrix3d rotation;  // body -> world
+};
+
+class Simulator {
+ public:
+  Simulator(World world, SimulationConfig config);
+
+  const World& world() const { return world_; }
+  const SimulationConfig& config() const { return config_; }
+  const HorizonScanPattern& pattern() const { return pattern_; }
+  std::size_t scan_count() const;
+  std::size_t points_per_scan() const { return points_per_scan_; }
+
+  /// Scan k into `out` (sensor frame). `on_target`, when given, gets 1 per point whose echo
+  /// came from the UAV (for measurements; a recording does not store it).
+  void scan(std::size_t k, ScanBuffer& out, std::vector<std::uint8_t>* on_target = nullptr) const;
+  /// Any run of `count` shots from point index `first` (offsets from that shot's time).
+  void points(std::uint64_t first, std::size_t count, ScanBuffer& out,
+              std::vector<std::uint8_t>* on_target = nullptr) const;
+
+  UavPose uav_pose(double t) const;  // t from the start of the recording
+  /// World-frame pose of the UAV centre at `rate_hz`, omitting times without ground truth.
+  Trajectory ground_truth(double rate_hz = 100.0) const;
+
+ private:
+  bool cast_point(std::uint64_t index, PointRecord& point, bool& on_target) const;
+
+  World world_;
+  SimulationConfig config_;
+  HorizonScanPattern pattern_;
+  std::size_t points_per_scan_;
+};
+
+/// Writes the whole simulation as a recording at `dir` (atomically, through RecordingWriter),
+/// casting batches of scans in parallel with TBB. `progress` is called with the scans done.
+struct WrittenRecording {
+  std::size_t scans = 0;
+  std::uint64_t points = 0;
+  std::uint64_t rays = 0;  // shots cast (points plus dropped no-returns)
+  std::size_t ground_truth_poses = 0;
+};
+WrittenRecording write_recording(
+    const Simulator& simulator, const std::filesystem::path& dir, RecordingMeta meta,
+    const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+}  // namespace uavtrack::sim

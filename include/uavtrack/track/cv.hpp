@@ -1,0 +1,33 @@
+#pragma once
+// "Tracking by detection" (the paper's CV): no filter. The estimate is the measurement; the next
+// search centre is the last measurement plus the last measured velocity times the elapsed time.
+#include <Eigen/Core>
+
+#include "uavtrack/track/filter.hpp"
+
+namespace uavtrack {
+
+class ConstantVelocityTracker final : public Filter {
+ public:
+  ConstantVelocityTracker(double stamp_s, const Eigen::Vector3d& position);
+
+  Eigen::Vector3d predict(double stamp_s) override;
+  void update(const Eigen::Vector3d& measurement) override;
+  void miss(MissPolicy policy) override;
+  Eigen::Vector3d position() const override { return estimate_; }
+
+  /// Between the last two measurements (the start counts as one); zero until the first.
+  const Eigen::Vector3d& velocity() const { return velocity_; }
+
+ private:
+  double stamp_s_;     // the current frame
+  double measured_s_;  // the last measurement (or the start): velocity
+  Eigen::Vector3d measured_;
+  double anchor_s_;  // where extrapolation starts: the last measurement, or a held position
+  Eigen::Vector3d anchor_;
+  Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d estimate_;
+  Eigen::Vector3d previous_estimate_;
+};
+
+}  // namespace uavtrack

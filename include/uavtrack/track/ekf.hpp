@@ -1,0 +1,45 @@
+#pragma once
+// Extended Kalman filter over a CTRV-type model: state [px, py, pz, v, yaw, yaw_rate, vz], where
+// v is the horizontal speed along the heading yaw, turning at yaw_rate; vz is the climb rate.
+// The state itself is propagated through the nonlinear motion (not only the covariance through
+// the Jacobian); the measurement is the position, so the update is linear.
+#include <Eigen/Core>
+
+#include "uavtrack/track/filter.hpp"
+
+namespace uavtrack {
+
+class ExtendedKalmanFilter final : public Filter {
+ public:
+  using State = Eigen::Matrix<double, 7, 1>;
+  using Matrix = Eigen::Matrix<double, 7, 7>;
+  enum Index { kPx, kPy, kPz, kV, kYaw, kYawRate, kVz };
+
+  ExtendedKalmanFilter(const EkfParams& params, double stamp_s, const Eigen::Vector3d& position);
+
+  Eigen::Vector3d predict(double stamp_s) override;
+  void update(const Eigen::Vector3d& measurement) override;
+  void miss(MissPolicy policy) override;
+  Eigen::Vector3d position() const override { return x_.head<3>(); }
+
+  const State& state() const { return x_; }
+  const Matrix& covariance() const { return P_; }
+
+  /// The CTRV motion over dt; smooth through yaw_rate = 0 (series form there, no branch jump).
+  static State motion(const State& x, double dt);
+  /// d motion / d x at x.
+  static Matrix jacobian(const State& x, double dt);
+  /// Longitudinal, yaw and vertical white accelerations mapped into the state.
+  static Matrix process_noise(const EkfParams& params, const State& x, double dt);
+
+ private:
+  EkfParams params_;
+  double stamp_s_;
+  State x_;
+  State x_before_predict_;
+  Matrix P_;
+  Eigen::Vector3d start_;
+  bool has_heading_ = false;
+};
+
+}  // namespace uavtrack

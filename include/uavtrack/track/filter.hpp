@@ -1,0 +1,36 @@
+#pragma once
+// The filters behind the tracking loop, one per file (kf.cpp, ekf.cpp, cv.cpp). Per frame the
+// loop calls predict(stamp) for the search centre, then update(measurement) when points were
+// found or miss(policy) when none were; position() is the frame's estimate.
+#include <Eigen/Core>
+#include <memory>
+
+#include "uavtrack/track/config.hpp"
+
+namespace uavtrack {
+
+class Filter {
+ public:
+  virtual ~Filter() = default;
+  /// Moves the state to `stamp_s` (not before the last stamp) and returns the predicted position.
+  virtual Eigen::Vector3d predict(double stamp_s) = 0;
+  /// Corrects the prediction of the current stamp with a measured position.
+  virtual void update(const Eigen::Vector3d& measurement) = 0;
+  /// No measurement at the current stamp. predict: the prediction stands (KF/EKF) or the
+  /// extrapolation does (CV); hold: the position of the previous stamp is kept.
+  virtual void miss(MissPolicy policy) = 0;
+  virtual Eigen::Vector3d position() const = 0;
+};
+
+/// The filter `config.filter` with its parameters, at rest at `position` at `stamp_s`.
+std::unique_ptr<Filter> make_filter(const TrackerConfig& config, double stamp_s,
+                                    const Eigen::Vector3d& position);
+
+// Individual factories (config.filter ignored), for tests and for code that wants one directly.
+std::unique_ptr<Filter> make_kf(const KfParams& params, double stamp_s,
+                                const Eigen::Vector3d& position);
+std::unique_ptr<Filter> make_ekf(const EkfParams& params, double stamp_s,
+                                 const Eigen::Vector3d& position);
+std::unique_ptr<Filter> make_cv(double stamp_s, const Eigen::Vector3d& position);
+
+}  // namespace uavtrack

@@ -1,0 +1,37 @@
+#pragma once
+// Linear Kalman filter, state [px, py, pz, vx, vy, vz], constant velocity driven by white-noise
+// acceleration; the measurement is the position.
+#include <Eigen/Core>
+
+#include "uavtrack/track/filter.hpp"
+
+namespace uavtrack {
+
+class KalmanFilter final : public Filter {
+ public:
+  using State = Eigen::Matrix<double, 6, 1>;
+  using Matrix = Eigen::Matrix<double, 6, 6>;
+
+  KalmanFilter(const KfParams& params, double stamp_s, const Eigen::Vector3d& position);
+
+  Eigen::Vector3d predict(double stamp_s) override;
+  void update(const Eigen::Vector3d& measurement) override;
+  void miss(MissPolicy policy) override;
+  Eigen::Vector3d position() const override { return x_.head<3>(); }
+
+  const State& state() const { return x_; }
+  const Matrix& covariance() const { return P_; }
+
+  static Matrix transition(double dt);
+  /// sigma_a^2 [[dt^4/4, dt^3/2], [dt^3/2, dt^2]] per axis.
+  static Matrix process_noise(double sigma_a, double dt);
+
+ private:
+  KfParams params_;
+  double stamp_s_;
+  State x_;
+  State x_before_predict_;
+  Matrix P_;
+};
+
+}  // namespace uavtrack

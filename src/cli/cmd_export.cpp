@@ -1,0 +1,57 @@
+// `uavtrack export pcd|tum`: a recording's scans (or integrated windows) and ground truth out.
+#include <iostream>
+#include <memory>
+
+#include "command.hpp"
+#include "uavtrack/io/error.hpp"
+#include "uavtrack/io/export.hpp"
+
+namespace uavtrack::cli {
+namespace {
+
+struct ExportOptions {
+  std::string recording, output;
+  int window = 1;
+  bool ascii = false, world = false;
+};
+
+CommandRegistration reg{
+    "export", [](CLI::App& app) {
+      CLI::App* group = cli::group(app, "export", "Export a recording for other tools");
+      {
+        auto* sub =
+            group->add_subcommand("pcd", "Scans or integrated windows as <start>.pcd files");
+        auto o = std::make_shared<ExportOptions>();
+        sub->add_option("REC", o->recording, "Recording directory")->required();
+        sub->add_option("-o,--output", o->output, "Directory to write (replaced)")->required();
+        sub->add_option("--window", o->window, "Integrate N consecutive scans per file")
+            ->check(CLI::PositiveNumber);
+        sub->add_flag("--ascii", o->ascii, "ASCII PCD (default binary)");
+        sub->add_flag("--world", o->world, "Points in the world frame (default sensor frame)");
+        on_run(sub, [o] {
+          const Recording rec = Recording::open(o->recording);
+          const std::size_t files = export_pcd(
+              rec, o->output,
+              {o->window, o->ascii ? PcdEncoding::ascii : PcdEncoding::binary, o->world});
+          std::cout << o->output << ": " << files << " PCD files\n";
+          return 0;
+        });
+      }
+      {
+        auto* sub = group->add_subcommand("tum", "The ground truth as a TUM trajectory");
+        auto o = std::make_shared<ExportOptions>();
+        sub->add_option("REC", o->recording, "Recording directory")->required();
+        sub->add_option("-o,--output", o->output, "TUM file to write")->required();
+        on_run(sub, [o] {
+          const Recording rec = Recording::open(o->recording);
+          if (rec.ground_truth().empty())
+            throw InputError(o->recording, "ground truth", "the recording has none");
+          write_tum(o->output, rec.ground_truth());
+          std::cout << o->output << ": " << rec.ground_truth().size() << " poses\n";
+          return 0;
+        });
+      }
+    }};
+
+}  // namespace
+}  // namespace uavtrack::cli

@@ -1,0 +1,316 @@
+// `uavtrack perf ...`: the pieces scripts/perf (`make perf`) is made of (docs/perf.md).
+//   perf backends the search backends, one a line (what scripts/perf replays)
+//   perf replay   a fixed tracker replay for callgrind (collection toggled on measured_replay)
+//   perf simulate a short simulation for callgrind (toggled on measured_simulation)
+//   perf record   Google Benchmark JSON + callgrind outputs -> one record appended to the history
+//   perf compare  the newest record against the previous one and a baseline -> latest.md/.png
+#include <oneapi/tbb/global_control.h>
+#include <sys/utsname.h>
+
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "command.hpp"
+#include "uavtrack/engine/machine.hpp"
+#include "uavtrack/io/atomic_file.hpp"
+#include "uavtrack/io/error.hpp"
+#include "uavtrack/io/recording.hpp"
+#include "uavtrack/report/perf.hpp"
+#include "uavtrack/search/neighbor_search.hpp"
+#include "uavtrack/sim/preset.hpp"
+#include "uavtrack/track/tracker.hpp"
+
+namespace uavtrack::cli {
+
+/// Everything callgrind counts for a replay happens inside this function: scripts/perf runs
+/// valgrind with --collect-atstart=no --toggle-collect='*measured_replay*'. Kept out of line
+/// (and out of the anonymous namespace) so its name survives optimisation.
+[[gnu::noinline]] std::vector<FrameResult> measured_replay(std::span<const ScanView> scans,
+                                                           const TrackStart& start,
+                                                           const TrackerConfig& config) {
+  return track(scans, start, config);
+}
+
+/// The simulator's share: every scan of `simulator` cast on this thread, nothing written.
+[[gnu::noinline]] std::uint64_t measured_simulation(const sim::Simulator& simulator,
+                                                    ScanBuffer& scan) {
+  std::uint64_t points = 0;
+  for (std::size_t k = 0; k < simulator.scan_count(); ++k) {
+    simulator.scan(k, scan);
+    points += scan.size();
+  }
+  return points;
+}
+
+namespace {
+
+constexpr int kExitRegression = 3;
+
+struct ReplayOptions {
+  std::string recording;
+  std::string backend = "brute";
+  std::string filter = "kf";
+  int scans = 10;
+  bool sliding = false;
+  std::size_t max_scans = 0;  // 0: all
+};
+
+/// FNV-1a over the estimates: a replay prints it so two runs can be seen to agree.
+std::uint64_t checksum(const std::vector<FrameResult>& frames) {
+  std::uint64_t h = 1469598103934665603ULL;
+  const auto mix = [&h](const void* data, std::size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < size; ++k) h = (h ^ bytes[k]) * 1099511628211ULL;
+  };
+  for (const FrameResult& f : frames) {
+    mix(f.estimate.data(), sizeof(double) * 3);
+    mix(&f.points, sizeof f.points);
+  }
+  return h;
+}
+
+int run_replay(const ReplayOptions& o) {
+  // One thread: instruction counts must not depend on how TBB splits (or spins on) the work.
+  tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+  const Recording recording = Recording::open(o.recording);
+  std::vector<ScanView> scans = recording.scans();
+  if (o.max_scans > 0 && scans.size() > o.max_scans) scans.resize(o.max_scans);
+
+  const RecordingMeta& meta = recording.meta();
+  const Eigen::Vector4d world(meta.initial_position_world.x(), meta.initial_position_world.y(),
+                              meta.initial_position_world.z(), 1.0);
+  const TrackStart start{meta.initial_time_s, (meta.sensor_to_world.inverse() * world).head<3>()};
+  TrackerConfig config;
+  config.filter = parse_filter(o.filter);
+  config.backend = o.backend;
+  config.integration.scans = o.scans;
+  config.integration.sliding = o.sliding;
+  make_search(config.backend);  // an unknown name fails here, before anything is measured
+
+  const std::vector<FrameResult> frames = measured_replay(scans, start, config);
+  std::size_t detected = 0;
+  for (const FrameResult& f : frames) detected += f.detected ? 1 : 0;
+  std::cout << "replay " << o.backend << " " << (o.sliding ? "sliding" : "tumbling")
+            << " N=" << o.scans << ": " << scans.size() << " scans, " << frames.size()
+            << " frames, " << detected << " detected, checksum " << std::hex << std::setw(16)
+            << std::setfill('0') << checksum(frames) << std::dec << "\n";
+  return 0;
+}
+
+struct SimulateOptions {
+  std::string preset = "open-field-paper";
+  double duration_s = 0.2;
+  std::uint64_t seed = 1;
+};
+
+int run_simulate(const SimulateOptions& o) {
+  tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+  sim::PresetOverrides overrides;
+  overrides.duration_s = o.duration_s;
+  overrides.seed = o.seed;
+  const sim::PreparedSimulation prepared =
+      sim::prepare_simulation(sim::find_preset(o.preset), overrides);
+  ScanBuffer scan;
+  const std::uint64_t points = measured_simulation(prepared.simulator, scan);
+  std::cout << "simulate " << o.preset << ": " << prepared.simulator.scan_count() << " scans, "
+            << points << " points\n";
+  return 0;
+}
+
+struct RecordOptions {
+  std::string benchmarks;                 // Google Benchmark JSON
+  std::vector<std::string> instructions;  // NAME=CALLGRIND_OUT
+  std::string history;
+  std::string commit = "unknown";
+  std::string subject;
+  bool dirty = false;
+  std::string valgrind;
+  std::string clock = "cpu";
+};
+
+nlohmann::json machine_summary() {
+  nlohmann::json m = {{"cpu", engine::cpu_model()},
+                      {"cpus", std::thread::hardware_concurrency()},
+                      {"compiler", "GCC " __VERSION__}};
+  utsname u{};
+  if (uname(&u) == 0) {
+    m["host"] = u.nodename;
+    m["kernel"] = std::string(u.sysname) + " " + u.release;
+  }
+  return m;
+}
+
+int run_record(const RecordOptions& o) {
+  perf::Record record;
+  record.commit = o.commit;
+  record.subject = o.subject;
+  record.dirty = o.dirty;
+  record.clock = o.clock;
+  record.date = engine::utc_now();
+  record.machine = machine_summary();
+  if (!o.valgrind.empty()) record.machine["valgrind"] = o.valgrind;
+  if (!o.benchmarks.empty()) perf::read_benchmark_json(o.benchmarks, record);
+  for (const std::string& spec : o.instructions) {
+    const auto eq = spec.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
+      throw UsageError("--instructions wants NAME=CALLGRIND_OUT, got '" + spec + "'");
+    record.instructions[spec.substr(0, eq)] = perf::read_callgrind_total(spec.substr(eq + 1));
+  }
+  if (record.times.empty() && record.instructions.empty())
+    throw UsageError("nothing to record: no benchmark times and no instruction counts");
+  perf::append_history(o.history, record);
+  std::cout << o.history << ": record #" << perf::read_history(o.history).size() - 1 << " ("
+            << record.times.size() << " benchmarks, " << record.instructions.size()
+            << " instruction counts)\n";
+  return 0;
+}
+
+struct CompareOptions {
+  std::string history;
+  std::string baseline;
+  std::string out_dir;
+  bool fail_on_regression = false;
+  std::size_t last = 30;
+  perf::Thresholds thresholds;
+};
+
+void print_summary(const std::vector<perf::Record>& history, const perf::Comparison& c) {
+  std::size_t regressions = 0;
+  for (const perf::Delta& d : c.deltas) regressions += d.regression() ? 1 : 0;
+  std::cout << "against the " << c.label << " run #" << c.old_index << " ("
+            << history[c.old_index].commit.substr(0, 10) << "): ";
+  if (c.normalised)
+    std::cout << "reference kernel x" << std::setprecision(3) << c.reference_ratio << ", ";
+  if (regressions)
+    std::cout << regressions << " regression(s)\n";
+  else
+    std::cout << "no regression\n";
+  for (const perf::Delta& d : c.deltas) {
+    if (d.time && d.time->regression)
+      std::cout << "  REGRESSION time " << d.name << ": x" << std::setprecision(3)
+                << d.time->normalised_ratio << " (normalised), p = " << std::setprecision(2)
+                << *d.time->p_value << "\n";
+    if (d.instructions && d.instructions->regression)
+      std::cout << "  REGRESSION instructions " << d.name << ": " << d.instructions->old_count
+                << " -> " << d.instructions->new_count << " (x" << std::setprecision(4)
+                << d.instructions->ratio << ")\n";
+  }
+}
+
+int run_compare(const CompareOptions& o) {
+  const std::vector<perf::Record> history = perf::read_history(o.history);
+  if (history.empty()) throw UsageError(o.history + ": the history is empty (run perf record)");
+  const std::size_t newest = history.size() - 1;
+
+  std::vector<perf::Comparison> comparisons;
+  const auto add = [&](std::size_t old_index, const char* label) {
+    perf::Comparison c = perf::compare(history[old_index], history[newest], o.thresholds);
+    c.label = label;
+    c.old_index = old_index;
+    c.new_index = newest;
+    comparisons.push_back(std::move(c));
+  };
+  if (newest > 0) add(newest - 1, "previous");
+  if (!o.baseline.empty()) {
+    const std::size_t base = perf::find_record(history, o.baseline);
+    if (base == newest) throw UsageError("baseline " + o.baseline + " is the newest record itself");
+    if (base != newest - 1) add(base, "baseline");
+  }
+
+  const std::filesystem::path out(o.out_dir);
+  std::filesystem::create_directories(out);
+  write_text_atomically(out / "latest.md",
+                        perf::format_markdown(history, comparisons, o.thresholds));
+  perf::TrendOptions trend;
+  trend.last = o.last;
+  perf::write_trend_png(out / "latest.png", history, trend);
+
+  std::cout << "perf: record #" << newest << " (" << history[newest].commit.substr(0, 10) << ")\n";
+  bool regression = false;
+  for (const perf::Comparison& c : comparisons) {
+    print_summary(history, c);
+    regression = regression || c.regression();
+  }
+  std::cout << "wrote " << (out / "latest.md").string() << " and " << (out / "latest.png").string()
+            << "\n";
+  return regression && o.fail_on_regression ? kExitRegression : 0;
+}
+
+CommandRegistration reg{
+    "perf", [](CLI::App& app) {
+      CLI::App* perf =
+          group(app, "perf", "Per-commit performance tracking (scripts/perf, make perf)");
+
+      auto* backends = perf->add_subcommand("backends", "The search backends built in, one a line");
+      on_run(backends, [] {
+        for (const std::string& name : search_backend_names()) std::cout << name << "\n";
+        return 0;
+      });
+
+      auto* replay = perf->add_subcommand("replay", "A fixed tracker replay, for callgrind");
+      auto r = std::make_shared<ReplayOptions>();
+      replay->add_option("--rec", r->recording, "Recording directory")->required();
+      replay->add_option("--backend", r->backend, "Search backend")->capture_default_str();
+      replay->add_option("--filter", r->filter, "kf | ekf | cv")->capture_default_str();
+      replay->add_option("--scans", r->scans, "N: scans per frame")
+          ->capture_default_str()
+          ->check(CLI::PositiveNumber);
+      replay->add_flag("--sliding", r->sliding, "Sliding window (default tumbling)");
+      replay->add_option("--max-scans", r->max_scans, "Only the first scans (0: all)")
+          ->capture_default_str();
+      on_run(replay, [r] { return run_replay(*r); });
+
+      auto* simulate =
+          perf->add_subcommand("simulate", "A short in-memory simulation, for callgrind");
+      auto s = std::make_shared<SimulateOptions>();
+      simulate->add_option("--preset", s->preset, "Preset name or file")->capture_default_str();
+      simulate->add_option("--duration", s->duration_s, "Seconds to simulate")
+          ->capture_default_str()
+          ->check(CLI::PositiveNumber);
+      simulate->add_option("--seed", s->seed, "Random seed")->capture_default_str();
+      on_run(simulate, [s] { return run_simulate(*s); });
+
+      auto* record = perf->add_subcommand("record", "Append one run's measurements to the history");
+      auto rec = std::make_shared<RecordOptions>();
+      record->add_option("--benchmarks", rec->benchmarks, "Google Benchmark JSON report")
+          ->check(CLI::ExistingFile);
+      record->add_option("--instructions", rec->instructions,
+                         "NAME=FILE: callgrind output of a replay (repeatable)");
+      record->add_option("--history", rec->history, "History file (JSON lines)")->required();
+      record->add_option("--commit", rec->commit, "Commit measured")->capture_default_str();
+      record->add_option("--subject", rec->subject, "Its subject line");
+      record->add_flag("--dirty", rec->dirty, "The work tree had uncommitted changes");
+      record->add_option("--clock", rec->clock, "Time recorded: cpu (cpu_time) or real (real_time)")
+          ->check(CLI::IsMember({"cpu", "real"}))
+          ->capture_default_str();
+      record->add_option("--valgrind", rec->valgrind,
+                         "valgrind --version, for the machine summary");
+      on_run(record, [rec] { return run_record(*rec); });
+
+      auto* cmp = perf->add_subcommand(
+          "compare", "Compare the newest record with the previous one (and a baseline)");
+      auto c = std::make_shared<CompareOptions>();
+      cmp->add_option("--history", c->history, "History file (JSON lines)")->required();
+      cmp->add_option("--baseline", c->baseline,
+                      "Record index (0 oldest, -1 newest) or commit prefix (4+ hex digits)");
+      cmp->add_option("-o,--out-dir", c->out_dir, "Where latest.md and latest.png go")->required();
+      cmp->add_flag("--fail-on-regression", c->fail_on_regression,
+                    "Exit 3 when anything is flagged");
+      cmp->add_option("--last", c->last, "Runs shown in the PNG")
+          ->capture_default_str()
+          ->check(CLI::PositiveNumber);
+      cmp->add_option("--instructions-threshold", c->thresholds.instructions,
+                      "Flag instruction counts above 1 + this")
+          ->capture_default_str();
+      cmp->add_option("--time-threshold", c->thresholds.time,
+                      "Flag significant normalised slowdowns above 1 + this")
+          ->capture_default_str();
+      cmp->add_option("--alpha", c->thresholds.alpha, "U test significance level")
+          ->capture_default_str();
+      on_run(cmp, [c] { return run_compare(*c); });
+    }};
+
+}  // namespace
+}  // namespace uavtrack::cli

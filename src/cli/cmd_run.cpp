@@ -1,0 +1,160 @@
+// `uavtrack run REC`: track the target through a recording with one configuration, evaluate it
+// against the ground truth and write estimate.tum, frames.csv and summary.json.
+#include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "command.hpp"
+#include "uavtrack/eval/evaluation.hpp"
+#include "uavtrack/io/atomic_file.hpp"
+#include "uavtrack/io/error.hpp"
+#include "uavtrack/io/recording.hpp"
+#include "uavtrack/track/tracker.hpp"
+
+namespace uavtrack::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunOptions {
+  std::string recording, output, config_file, filter, backend, miss;
+  int scans = 0;
+  bool sliding = false;
+  double radius = 0;
+  double t_max_diff = ApeOptions{}.t_max_diff;
+  CLI::Option *scans_opt = nullptr, *radius_opt = nullptr;
+};
+
+TrackerConfig read_config_file(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "open", "cannot read the config file");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(path, at_byte(e.byte), "not valid JSON");
+  }
+  try {
+    return config_from_json(j);
+  } catch (const UsageError& e) {
+    std::string what = e.what();
+    if (what.rfind("config: ", 0) == 0) what.erase(0, 8);
+    throw InputError(path, "config", what);
+  }
+}
+
+// The config file (if any) first, then every option given on the command line over it.
+TrackerConfig make_config(const RunOptions& o) {
+  TrackerConfig c = o.config_file.empty() ? TrackerConfig{} : read_config_file(o.config_file);
+  if (!o.filter.empty()) c.filter = parse_filter(o.filter);
+  if (o.scans_opt->count() > 0) c.integration.scans = o.scans;
+  if (o.sliding) c.integration.sliding = true;
+  if (o.radius_opt->count() > 0) c.radius_m = o.radius;
+  if (!o.backend.empty()) c.backend = o.backend;
+  if (!o.miss.empty()) c.miss = parse_miss_policy(o.miss);
+  validate(c);
+  return c;
+}
+
+void append(std::string& out, double v) {
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+  out.append(buffer, end);
+}
+
+// One row per frame, world frame; the ground truth interpolated at the frame's stamp (empty
+// outside the ground truth's span).
+std::string frames_csv(const std::vector<FrameResult>& frames, const RunEvaluation& e,
+                       const Trajectory& gt) {
+  std::string out =
+      "time_s,est_x,est_y,est_z,gt_x,gt_y,gt_z,error_m,detected,points,integrate_s,search_s,"
+      "filter_s\n";
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const FrameResult& f = frames[k];
+    const Eigen::Vector3d& p = e.estimate_world.positions[k];
+    append(out, f.stamp_s);
+    for (int i = 0; i < 3; ++i) (out += ','), append(out, p[i]);
+    if (const auto truth = position_at(gt, f.stamp_s)) {
+      for (int i = 0; i < 3; ++i) (out += ','), append(out, (*truth)[i]);
+      out += ',';
+      append(out, (p - *truth).norm());
+    } else {
+      out += ",,,,";
+    }
+    out += f.detected ? ",1," : ",0,";
+    out += std::to_string(f.points);
+    for (const double t : {f.integrate_s, f.search_s, f.filter_s}) (out += ','), append(out, t);
+    out += '\n';
+  }
+  return out;
+}
+
+int run(const RunOptions& o) {
+  const TrackerConfig config = make_config(o);
+  const Recording rec = Recording::open(o.recording);
+  if (rec.scan_count() == 0) throw InputError(o.recording, "scans", "the recording has no scans");
+  if (rec.ground_truth().empty())
+    throw InputError(o.recording, "ground truth",
+                     "the recording has none (groundtruth.tum), so the run cannot be evaluated");
+  const RecordingMeta& meta = rec.meta();
+  const Eigen::Affine3d world_to_sensor = Eigen::Affine3d(meta.sensor_to_world).inverse();
+  const TrackStart start{meta.initial_time_s, world_to_sensor * meta.initial_position_world};
+
+  const std::vector<ScanView> scans = rec.scans();
+  const std::vector<FrameResult> frames = track(scans, start, config);
+  if (frames.empty())
+    throw InputError(o.recording, "scans",
+                     std::to_string(scans.size()) +
+                         " scans are fewer than N = " + std::to_string(config.integration.scans));
+  ApeOptions ape_options;
+  ape_options.t_max_diff = o.t_max_diff;
+  RunEvaluation e;
+  try {
+    e = evaluate_run(frames, meta, rec.ground_truth(), ape_options);
+  } catch (const std::invalid_argument& error) {
+    throw InputError(o.recording, "ground truth", error.what());
+  }
+
+  nlohmann::json summary = to_json(e);
+  summary["recording"] = fs::path(o.recording).filename().string();
+  summary["config"] = to_json(config);
+
+  const fs::path dir = o.output;
+  fs::create_directories(dir);
+  write_tum(dir / "estimate.tum", e.estimate_world);
+  write_text_atomically(dir / "frames.csv", frames_csv(frames, e, rec.ground_truth()));
+  write_text_atomically(dir / "summary.json", summary.dump(2) + "\n");
+  std::cout << o.output << ": " << frames.size() << " frames, APE mean " << e.ape.mean
+            << " m (rmse " << e.ape.rmse << ", " << e.ape.matched << " matched), coverage "
+            << e.quality.coverage << ", detection rate " << e.quality.detection_rate << "\n";
+  return 0;
+}
+
+CommandRegistration reg{
+    "run", [](CLI::App& app) {
+      auto* sub =
+          app.add_subcommand("run", "Track the UAV through a recording and evaluate the run");
+      auto o = std::make_shared<RunOptions>();
+      sub->add_option("REC", o->recording, "Recording directory")->required();
+      sub->add_option("-o,--output", o->output, "Output directory")->required();
+      sub->add_option("--filter", o->filter, "kf | ekf | cv (default kf)");
+      o->scans_opt =
+          sub->add_option("--scans", o->scans, "N scans integrated per frame (default 2)");
+      sub->add_flag("--sliding", o->sliding,
+                    "A frame at every scan over the last N (default tumbling)");
+      o->radius_opt =
+          sub->add_option("--radius", o->radius, "Search radius in metres (default 0.5)");
+      sub->add_option("--backend", o->backend, "Neighbour-search backend (default brute)");
+      sub->add_option("--miss", o->miss, "predict | hold: what a frame without points does");
+      sub->add_option("--config", o->config_file, "JSON tracker config (CLI options override it)");
+      sub->add_option("--t-max-diff", o->t_max_diff, "APE association tolerance in seconds")
+          ->capture_default_str();
+      on_run(sub, [o] { return run(*o); });
+    }};
+
+}  // namespace
+}  // namespace uavtrack::cli

@@ -1,0 +1,122 @@
+// `uavtrack simulate`: a Horizon recording from a preset (scene, UAV, flight, sensor pose).
+#include <tbb/global_control.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "command.hpp"
+#include "uavtrack/io/error.hpp"
+#include "uavtrack/io/recording.hpp"
+#include "uavtrack/sim/preset.hpp"
+
+namespace uavtrack::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SimulateOptions {
+  std::string preset = "open-field-paper";
+  std::string output;
+  std::string trajectory, uav;
+  std::optional<std::uint64_t> seed;
+  std::optional<double> duration;
+  int threads = 0;
+  bool reuse = false, list = false, quiet = false;
+};
+
+// The input hash a recording at `dir` was generated from, if it is a readable recording.
+std::optional<std::string> existing_input_hash(const fs::path& dir) {
+  if (!fs::is_directory(dir)) return std::nullopt;
+  try {
+    const Recording rec = Recording::open(dir, Verify::lazy);
+    const auto& p = rec.meta().provenance;
+    if (p.contains("input_hash") && p["input_hash"].is_string())
+      return p["input_hash"].get<std::string>();
+  } catch (const std::exception&) {
+    // Unreadable or foreign: regenerate.
+  }
+  return std::nullopt;
+}
+
+int run_simulate(const SimulateOptions& o) {
+  if (o.list) {
+    for (const auto& name : sim::list_presets()) std::cout << name << "\n";
+    return 0;
+  }
+  if (o.output.empty()) throw UsageError("simulate: -o REC is required");
+  if (o.threads < 0) throw UsageError("--threads must be >= 0 (0: all cores)");
+  sim::PresetOverrides overrides;
+  if (!o.trajectory.empty()) overrides.trajectory = o.trajectory;
+  if (!o.uav.empty()) overrides.uav = o.uav;
+  overrides.seed = o.seed;
+  overrides.duration_s = o.duration;
+  const fs::path preset = sim::find_preset(o.preset);
+  sim::PreparedSimulation prepared = sim::prepare_simulation(preset, overrides);
+
+  if (o.reuse && existing_input_hash(o.output) == prepared.input_hash) {
+    std::cout << o.output << ": up to date (inputs unchanged, hash " << prepared.input_hash
+              << "); not regenerated\n";
+    return 0;
+  }
+  std::optional<tbb::global_control> limit;
+  if (o.threads > 0)
+    limit.emplace(tbb::global_control::max_allowed_parallelism,
+                  static_cast<std::size_t>(o.threads));
+
+  const auto started = std::chrono::steady_clock::now();
+  int last_tenth = -1;
+  const auto progress = [&](std::size_t done, std::size_t total) {
+    const int tenth = static_cast<int>(10 * done / std::max<std::size_t>(total, 1));
+    if (o.quiet || tenth == last_tenth) return;
+    last_tenth = tenth;
+    std::cerr << "\rsimulating " << prepared.meta.provenance["preset"].get<std::string>() << ": "
+              << 10 * tenth << " %" << std::flush;
+  };
+  const sim::WrittenRecording written =
+      sim::write_recording(prepared.simulator, o.output, prepared.meta, progress);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (!o.quiet) std::cerr << "\n";
+  const double duration = prepared.simulator.config().duration_s;
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "%s: %zu scans, %llu points (%.0f points/s of sensor time), %zu ground-truth "
+                "poses; %.2f s, %.2f M rays/s (%.1fx real time); inputs %s\n",
+                o.output.c_str(), written.scans, static_cast<unsigned long long>(written.points),
+                static_cast<double>(written.points) / duration, written.ground_truth_poses, seconds,
+                static_cast<double>(written.rays) / seconds * 1e-6, duration / seconds,
+                prepared.input_hash.c_str());
+  std::cout << line;
+  return 0;
+}
+
+CommandRegistration reg{
+    "simulate", [](CLI::App& app) {
+      auto* sub =
+          app.add_subcommand("simulate", "Simulate a Livox Horizon recording from a preset");
+      auto o = std::make_shared<SimulateOptions>();
+      sub->add_option(
+          "--preset", o->preset,
+          "Preset name (datasets/presets/<name>.json) or file; default open-field-paper");
+      sub->add_option("-o,--output", o->output, "Recording directory to write (replaced)");
+      sub->add_option("--trajectory", o->trajectory,
+                      "Fly this instead: waypoints .json, motion-capture .csv or TUM file");
+      sub->add_option("--uav", o->uav, "UAV model name (datasets/uavs/<name>.json) or file");
+      sub->add_option("--seed", o->seed, "Random seed (default: the preset's)");
+      sub->add_option("--duration", o->duration, "Seconds to simulate (default: the preset's)")
+          ->check(CLI::PositiveNumber);
+      sub->add_option("--threads", o->threads, "Worker threads (default: all cores)");
+      sub->add_flag("--reuse", o->reuse,
+                    "Do nothing when REC was generated from the very same inputs");
+      sub->add_flag("--list", o->list, "List the presets and exit");
+      sub->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
+      on_run(sub, [o] { return run_simulate(*o); });
+    }};
+
+}  // namespace
+}  // namespace uavtrack::cli

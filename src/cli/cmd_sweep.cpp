@@ -1,0 +1,150 @@
+// `uavtrack sweep`: every filter x N x mode x backend x radius combination over recordings,
+// resumable, shardable; see docs/sweep.md.
+#include <chrono>
+#include <condition_variable>
+#include <csignal>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "command.hpp"
+#include "uavtrack/engine/runner.hpp"
+#include "uavtrack/engine/store.hpp"
+#include "uavtrack/io/error.hpp"
+
+namespace uavtrack::cli {
+namespace {
+
+struct SweepCliOptions {
+  std::string config, output, shard = "1/1", progress = "auto";
+  std::vector<std::string> recordings, filters, modes, backends;
+  std::vector<int> scans;
+  std::vector<double> radii;
+  bool sliding = false, quiet = false, no_timing = false;
+  int threads = 0;
+  std::size_t timing_frames = 300;
+  double timing_budget_s = 0.25;
+};
+
+std::atomic<bool> g_stop{false};
+
+// First SIGINT/SIGTERM: start nothing new; running tasks (one group each, which can take minutes
+// for a rebuild-per-frame backend over a long recording) get a grace period, then are abandoned:
+// the watchdog takes the store's write lock, so no result file is half-written, and exits 130.
+// Every finished combination is already on disk. A second signal kills at once (default action).
+extern "C" void request_stop(int signal) {
+  g_stop.store(true);
+  std::signal(signal, SIG_DFL);
+}
+
+engine::SweepSpec build_spec(const SweepCliOptions& o, const CLI::App& sub) {
+  engine::SweepSpec spec;
+  if (!o.config.empty())
+    spec = engine::spec_from_json(engine::ResultStore::read_json(o.config), o.config, spec);
+  if (!o.recordings.empty()) spec.recordings.assign(o.recordings.begin(), o.recordings.end());
+  if (sub.count("--filters")) {
+    spec.filters.clear();
+    for (const auto& f : o.filters) spec.filters.push_back(parse_filter(f));
+  }
+  if (sub.count("--scans")) spec.scans = o.scans;
+  if (sub.count("--backends")) spec.backends = engine::expand_backends(o.backends);
+  if (sub.count("--radii")) spec.radii = o.radii;
+  if (sub.count("--modes")) {
+    spec.sliding.clear();
+    for (const auto& m : o.modes) spec.sliding.push_back(m == "sliding");
+  }
+  if (o.sliding && std::find(spec.sliding.begin(), spec.sliding.end(), true) == spec.sliding.end())
+    spec.sliding.push_back(true);
+  return spec;
+}
+
+engine::ProgressMode progress_mode(const SweepCliOptions& o) {
+  if (o.quiet) return engine::ProgressMode::quiet;
+  if (o.progress == "bar") return engine::ProgressMode::bar;
+  if (o.progress == "lines") return engine::ProgressMode::lines;
+  return engine::ProgressMode::automatic;
+}
+
+int run(const SweepCliOptions& o, const CLI::App& sub) {
+  const engine::SweepSpec spec = build_spec(o, sub);
+  engine::SweepOptions options;
+  options.out_dir = o.output;
+  options.threads = o.threads;
+  options.shard = engine::parse_shard(o.shard);
+  options.progress = progress_mode(o);
+  options.stop = &g_stop;
+  options.timing = !o.no_timing;
+  options.timing_max_frames = o.timing_frames;
+  options.timing_budget_s = o.timing_budget_s;
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  std::atomic<bool> finished{false};
+  std::thread watchdog([&] {
+    while (!finished && !g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    for (int i = 0; i < 40 && !finished; ++i)  // 2 s of grace
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (finished) return;
+    std::lock_guard lock(engine::ResultStore::write_mutex());
+    std::cerr << "\nuavtrack: sweep interrupted; running tasks abandoned, finished results kept; "
+                 "run the same command again to resume\n";
+    std::_Exit(130);
+  });
+  engine::SweepOutcome outcome;
+  try {
+    outcome = engine::run_sweep(spec, options);
+  } catch (...) {
+    finished = true;
+    watchdog.join();
+    throw;
+  }
+  finished = true;
+  watchdog.join();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  if (!o.quiet)
+    std::cerr << o.output << ": " << outcome.skipped + outcome.ran << "/" << outcome.in_shard
+              << " combinations (" << outcome.ran << " run now, " << outcome.skipped
+              << " already done) in " << engine::Progress::format_duration(outcome.accuracy_s)
+              << ", timing pass " << engine::Progress::format_duration(outcome.timing_s) << "\n";
+  if (outcome.interrupted) {
+    std::cerr << "uavtrack: sweep interrupted; finished results are kept, run the same command "
+                 "again to resume\n";
+    return 130;
+  }
+  return 0;
+}
+
+CommandRegistration reg{
+    "sweep", [](CLI::App& app) {
+      auto* sub = app.add_subcommand("sweep", "Run every filter x N x mode x backend combination");
+      auto o = std::make_shared<SweepCliOptions>();
+      sub->add_option("REC", o->recordings, "Recording directories");
+      sub->add_option("--config", o->config, "JSON sweep config (axes and tracker parameters)")
+          ->check(CLI::ExistingFile);
+      sub->add_option("--filters", o->filters, "Filters: kf,ekf,cv")->delimiter(',');
+      sub->add_option("--scans", o->scans, "Integration rates N, e.g. 2,5,10,20,50")
+          ->delimiter(',');
+      sub->add_option("--modes", o->modes, "Integration modes: tumbling,sliding")
+          ->delimiter(',')
+          ->check(CLI::IsMember({"tumbling", "sliding"}));
+      sub->add_flag("--sliding", o->sliding, "Also run the sliding mode (tumbling and sliding)");
+      sub->add_option("--backends", o->backends, "Search backends, or 'all'")->delimiter(',');
+      sub->add_option("--radii", o->radii, "Search radii in metres")->delimiter(',');
+      sub->add_option("--threads", o->threads, "Worker threads (default: every core)")
+          ->check(CLI::NonNegativeNumber);
+      sub->add_option("--shard", o->shard, "Run the K-th of N deterministic parts (K/N)");
+      sub->add_option("--progress", o->progress, "auto, bar or lines")
+          ->check(CLI::IsMember({"auto", "bar", "lines"}));
+      sub->add_flag("-q,--quiet", o->quiet, "No progress output");
+      sub->add_flag("--no-timing", o->no_timing, "Skip the latency timing pass");
+      sub->add_option("--timing-frames", o->timing_frames, "Frames timed per group at most")
+          ->check(CLI::PositiveNumber);
+      sub->add_option("--timing-budget", o->timing_budget_s, "Seconds of timing per group (about)")
+          ->check(CLI::PositiveNumber);
+      sub->add_option("-o,--output", o->output, "Result folder (resumed when it exists)")
+          ->required();
+      on_run(sub, [o, sub] { return run(*o, *sub); });
+    }};
+
+}  // namespace
+}  // namespace uavtrack::cli

@@ -1,0 +1,48 @@
+#include "uavtrack/engine/machine.hpp"
+
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <memory>
+#include <thread>
+
+namespace uavtrack::engine {
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
+    }
+  return "unknown";
+}
+
+std::string git_commit() {
+  const std::unique_ptr<FILE, int (*)(FILE*)> pipe(
+      ::popen("git rev-parse --short HEAD 2>/dev/null", "r"), ::pclose);
+  if (!pipe) return "";
+  char buffer[64] = {};
+  if (!std::fgets(buffer, sizeof buffer, pipe.get())) return "";
+  std::string commit(buffer);
+  while (!commit.empty() && (commit.back() == '\n' || commit.back() == '\r')) commit.pop_back();
+  return commit;
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  ::gmtime_r(&now, &tm);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buffer;
+}
+
+nlohmann::json machine_info() {
+  return {{"nproc", std::thread::hardware_concurrency()},
+          {"cpu", cpu_model()},
+          {"commit", git_commit()},
+          {"date", utc_now()}};
+}
+
+}  // namespace uavtrack::engine

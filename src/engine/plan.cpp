@@ -1,0 +1,176 @@
+#include <xxhash.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+
+#include "uavtrack/engine/sweep.hpp"
+#include "uavtrack/io/error.hpp"
+#include "uavtrack/search/neighbor_search.hpp"
+
+namespace uavtrack::engine {
+
+std::string mode_name(bool sliding) {
+  return sliding ? "sliding" : "tumbling";
+}
+
+std::string hash_json(const nlohmann::json& j) {
+  const std::string text = j.dump();
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx",
+                static_cast<unsigned long long>(XXH3_64bits(text.data(), text.size())));
+  return hex;
+}
+
+RecordingInfo describe(const Recording& recording) {
+  RecordingInfo info;
+  info.name = recording.path().filename().string();
+  if (info.name.empty()) info.name = recording.path().parent_path().filename().string();
+  info.scans = recording.scan_count();
+  info.points = recording.point_count();
+  if (info.scans > 0) {
+    const ScanView first = recording.scan(0), last = recording.scan(info.scans - 1);
+    const double end = last.start_s() + recording.meta().scan_period_s;
+    info.duration_s = end - first.start_s();
+  }
+  nlohmann::json fingerprint = {
+      {"meta", to_json(recording.meta())},
+      {"scans", info.scans},
+      {"points", info.points},
+      {"first_ns", info.scans ? recording.scan(0).start_ns : 0},
+      {"last_ns", info.scans ? recording.scan(info.scans - 1).start_ns : 0},
+      {"ground_truth", recording.ground_truth().size()}};
+  info.id = info.name + "-" + hash_json(fingerprint).substr(0, 8);
+  return info;
+}
+
+nlohmann::json combination_key(const RecordingInfo& recording, const TrackerConfig& config,
+                               const ApeOptions& ape, const QualityOptions& quality) {
+  return {{"format", 1},
+          {"recording", recording.id},
+          {"tracker", to_json(config)},
+          {"ape",
+           {{"align", ape.align},
+            {"correct_scale", ape.correct_scale},
+            {"t_max_diff", ape.t_max_diff}}},
+          {"quality", {{"distance_m", quality.distance_m}, {"loss_min_s", quality.loss_min_s}}}};
+}
+
+Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordings) {
+  Plan plan;
+  plan.recordings = recordings;
+  for (std::size_t r = 0; r < recordings.size(); ++r)
+    for (bool sliding : spec.sliding)
+      for (int n : spec.scans)
+        for (const std::string& backend : spec.backends) {
+          Group group{r, n, sliding, backend, {}, {}};
+          group.hash = hash_json({{"recording", recordings[r].id},
+                                  {"scans", n},
+                                  {"sliding", sliding},
+                                  {"backend", backend},
+                                  {"search", to_json(spec.base)["search"]}});
+          for (FilterKind filter : spec.filters)
+            for (double radius : spec.radii) {
+              TrackerConfig config = spec.base;
+              config.filter = filter;
+              config.integration = {n, sliding};
+              config.backend = backend;
+              config.radius_m = radius;
+              const auto key = combination_key(recordings[r], config, spec.ape, spec.quality);
+              group.members.push_back(plan.combinations.size());
+              plan.combinations.push_back({r, config, hash_json(key)});
+            }
+          plan.groups.push_back(std::move(group));
+        }
+  return plan;
+}
+
+Shard parse_shard(const std::string& text) {
+  Shard shard;
+  char slash = 0;
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &shard.index, &slash, &shard.count, &extra) != 3 ||
+      slash != '/' || shard.count < 1 || shard.index < 1 || shard.index > shard.count)
+    throw UsageError("--shard: expected K/N with 1 <= K <= N, got '" + text + "'");
+  return shard;
+}
+
+bool in_shard(std::size_t group_index, const Shard& shard) {
+  return group_index % static_cast<std::size_t>(shard.count) ==
+         static_cast<std::size_t>(shard.index - 1);
+}
+
+std::vector<std::string> expand_backends(const std::vector<std::string>& names) {
+  std::vector<std::string> out;
+  for (const std::string& name : names) {
+    if (name == "all") {
+      for (const std::string& b : search_backend_names())
+        if (std::find(out.begin(), out.end(), b) == out.end()) out.push_back(b);
+    } else if (std::find(out.begin(), out.end(), name) == out.end()) {
+      out.push_back(name);
+    }
+  }
+  return out;
+}
+
+namespace {
+template <typename T>
+void require_unique(const std::vector<T>& values, const std::string& axis) {
+  if (values.empty()) throw UsageError("sweep: no " + axis + " given");
+  std::set<T> seen(values.begin(), values.end());
+  if (seen.size() != values.size()) throw UsageError("sweep: duplicate value in " + axis);
+}
+}  // namespace
+
+void validate(const SweepSpec& spec) {
+  if (spec.recordings.empty()) throw UsageError("sweep: no recording given");
+  std::vector<int> filters;
+  for (FilterKind f : spec.filters) filters.push_back(static_cast<int>(f));
+  require_unique(filters, "--filters");
+  require_unique(spec.scans, "--scans");
+  std::vector<int> modes(spec.sliding.begin(), spec.sliding.end());
+  require_unique(modes, "--modes");
+  require_unique(spec.backends, "--backends");
+  require_unique(spec.radii, "--radii");
+  for (int n : spec.scans)
+    if (n < 1) throw UsageError("sweep: --scans: N must be >= 1, got " + std::to_string(n));
+  for (double r : spec.radii)
+    if (!(r > 0)) throw UsageError("sweep: --radii: a radius must be > 0");
+  const auto known = search_backend_names();
+  for (const std::string& b : spec.backends) make_search(b);  // UsageError listing known names
+  TrackerConfig probe = spec.base;
+  probe.integration.scans = spec.scans.front();
+  probe.radius_m = spec.radii.front();
+  probe.backend = spec.backends.front();
+  uavtrack::validate(probe);
+}
+
+nlohmann::json manifest(const SweepSpec& spec, const Plan& plan) {
+  nlohmann::json filters = nlohmann::json::array(), modes = nlohmann::json::array();
+  for (FilterKind f : spec.filters) filters.push_back(to_string(f));
+  for (bool s : spec.sliding) modes.push_back(mode_name(s));
+  nlohmann::json recordings = nlohmann::json::array();
+  for (const RecordingInfo& r : plan.recordings)
+    recordings.push_back({{"id", r.id},
+                          {"name", r.name},
+                          {"scans", r.scans},
+                          {"points", r.points},
+                          {"duration_s", r.duration_s}});
+  nlohmann::json runs = nlohmann::json::array();
+  for (const Combination& c : plan.combinations) runs.push_back(c.hash);
+  return {{"format", 1},
+          {"filters", filters},
+          {"scans", spec.scans},
+          {"modes", modes},
+          {"backends", spec.backends},
+          {"radii", spec.radii},
+          {"base", to_json(spec.base)},
+          {"ape", combination_key(plan.recordings.empty() ? RecordingInfo{} : plan.recordings[0],
+                                  spec.base, spec.ape, spec.quality)["ape"]},
+          {"quality",
+           {{"distance_m", spec.quality.distance_m}, {"loss_min_s", spec.quality.loss_min_s}}},
+          {"recordings", recordings},
+          {"runs", runs}};
+}
+
+}  // namespace uavtrack::engine

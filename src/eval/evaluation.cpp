@@ -1,0 +1,68 @@
+// A run's evaluation: estimates into the world frame, APE against the ground truth, track
+// quality and latency; and the summary.json form of it.
+#include "uavtrack/eval/evaluation.hpp"
+
+#include <Eigen/Geometry>
+#include <stdexcept>
+
+namespace uavtrack {
+
+Trajectory estimate_in_world(const std::vector<FrameResult>& frames, const RecordingMeta& meta) {
+  const Eigen::Affine3d sensor_to_world(meta.sensor_to_world);
+  Trajectory out;
+  out.stamps.reserve(frames.size());
+  out.positions.reserve(frames.size());
+  out.orientations.reserve(frames.size());
+  for (const FrameResult& f : frames) out.push_back(f.stamp_s, sensor_to_world * f.estimate);
+  return out;
+}
+
+RunEvaluation evaluate_run(const std::vector<FrameResult>& frames, const RecordingMeta& meta,
+                           const Trajectory& ground_truth, const ApeOptions& ape_options,
+                           const QualityOptions& quality_options) {
+  if (ground_truth.empty()) throw std::invalid_argument("evaluation: the ground truth is empty");
+  if (frames.empty()) throw std::invalid_argument("evaluation: the run has no frames");
+  RunEvaluation e;
+  e.estimate_world = estimate_in_world(frames, meta);
+  e.ape = ape(ground_truth, e.estimate_world, ape_options);
+  e.quality = track_quality(frames, e.estimate_world, ground_truth, quality_options);
+  e.latency = latency_stats(frames);
+  return e;
+}
+
+namespace {
+
+nlohmann::json to_json(const Percentiles& p) {
+  return {{"p50", p.p50}, {"p95", p.p95}, {"p99", p.p99}, {"max", p.max}};
+}
+
+}  // namespace
+
+nlohmann::json to_json(const ApeStats& s) {
+  return {{"rmse", s.rmse}, {"mean", s.mean}, {"median", s.median}, {"std", s.std},
+          {"min", s.min},   {"max", s.max},   {"sse", s.sse},       {"matched", s.matched}};
+}
+
+nlohmann::json to_json(const TrackQuality& q) {
+  return {{"coverage", q.coverage},
+          {"loss_events", q.loss_events},
+          {"time_to_first_loss_s", q.time_to_first_loss_s},
+          {"detection_rate", q.detection_rate},
+          {"points_per_detection", q.points_per_detection}};
+}
+
+nlohmann::json to_json(const LatencyStats& l) {
+  return {{"integrate_s", to_json(l.integrate)},
+          {"search_s", to_json(l.search)},
+          {"filter_s", to_json(l.filter)},
+          {"total_s", to_json(l.total)}};
+}
+
+nlohmann::json to_json(const RunEvaluation& e) {
+  return {{"frames", e.estimate_world.size()},
+          {"ape", to_json(e.ape)},
+          {"quality", to_json(e.quality)},
+          {"latency", to_json(e.latency)}};
+}
+
+}  // namespace uavtrack

@@ -1,0 +1,117 @@
+#include <Eigen/Geometry>
+#include <charconv>
+#include <cstdio>
+#include <ostream>
+#include <string>
+
+#include "uavtrack/io/atomic_file.hpp"
+#include "uavtrack/io/error.hpp"
+#include "uavtrack/io/export.hpp"
+
+namespace uavtrack {
+namespace fs = std::filesystem;
+
+namespace {
+template <class T>
+void put_number(std::ostream& out, T v) {
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);  // shortest round trip
+  out.write(buffer, end - buffer);
+}
+
+/// "<seconds>.<9 digits>.pcd": exact, and never mistaken for another unit by import pcd.
+std::string pcd_name(std::int64_t start_ns) {
+  if (start_ns < 0) return std::to_string(start_ns) + ".pcd";
+  char name[48];
+  std::snprintf(name, sizeof name, "%lld.%09lld.pcd",
+                static_cast<long long>(start_ns / 1'000'000'000),
+                static_cast<long long>(start_ns % 1'000'000'000));
+  return name;
+}
+
+template <class T>
+void put_binary(std::ostream& out, T v) {
+  out.write(reinterpret_cast<const char*>(&v), sizeof v);
+}
+}  // namespace
+
+void write_pcd(std::ostream& out, const ScanView& scan, PcdEncoding encoding) {
+  const std::size_t n = scan.size();
+  out << "# .PCD v0.7 - Point Cloud Data file format\n"
+         "VERSION 0.7\n"
+         "FIELDS x y z intensity t tag line\n"
+         "SIZE 4 4 4 4 4 1 1\n"
+         "TYPE F F F F U U U\n"
+         "COUNT 1 1 1 1 1 1 1\n"
+      << "WIDTH " << n << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n << "\nDATA "
+      << (encoding == PcdEncoding::ascii ? "ascii" : "binary") << "\n";
+  for (std::size_t i = 0; i < n; ++i) {
+    const float intensity = scan.reflectivity[i];
+    if (encoding == PcdEncoding::binary) {
+      put_binary(out, scan.x[i]);
+      put_binary(out, scan.y[i]);
+      put_binary(out, scan.z[i]);
+      put_binary(out, intensity);
+      put_binary(out, scan.offset_ns[i]);
+      put_binary(out, scan.tag[i]);
+      put_binary(out, scan.line[i]);
+      continue;
+    }
+    put_number(out, scan.x[i]);
+    out << ' ';
+    put_number(out, scan.y[i]);
+    out << ' ';
+    put_number(out, scan.z[i]);
+    out << ' ';
+    put_number(out, intensity);
+    out << ' ' << scan.offset_ns[i] << ' ' << unsigned{scan.tag[i]} << ' ' << unsigned{scan.line[i]}
+        << '\n';
+  }
+}
+
+std::size_t export_pcd(const Recording& recording, const fs::path& dir,
+                       const PcdExportOptions& options) {
+  if (options.window < 1) throw UsageError("--window must be at least 1");
+  const fs::path staged = temporary_sibling(dir);
+  std::size_t files = 0;
+  try {
+    fs::create_directories(staged);
+    const Eigen::Matrix4f T = recording.meta().sensor_to_world.cast<float>();
+    const std::size_t count = recording.scan_count();
+    const auto window = static_cast<std::size_t>(options.window);
+    ScanBuffer merged;
+    for (std::size_t first = 0; first + window <= count; first += window) {
+      merged.clear();
+      merged.start_ns = recording.scan(first).start_ns;
+      for (std::size_t k = first; k < first + window; ++k) {
+        const ScanView scan = recording.scan(k);
+        const std::int64_t shift = scan.start_ns - merged.start_ns;
+        for (std::size_t i = 0; i < scan.size(); ++i) {
+          PointRecord p = scan.point(i);
+          const std::int64_t t = shift + p.offset_ns;
+          if (t > static_cast<std::int64_t>(UINT32_MAX))
+            throw UsageError("a window of " + std::to_string(window) +
+                             " scans spans more than 4.29 s: choose a smaller --window");
+          p.offset_ns = static_cast<std::uint32_t>(t);
+          if (options.world_frame) {
+            const Eigen::Vector4f w = T * Eigen::Vector4f(p.x, p.y, p.z, 1.0f);
+            p.x = w.x(), p.y = w.y(), p.z = w.z();
+          }
+          merged.push_back(p);
+        }
+      }
+      write_file_atomically(staged / pcd_name(merged.start_ns), [&](std::ostream& out) {
+        write_pcd(out, merged.view(), options.encoding);
+      });
+      ++files;
+    }
+    replace_directory(staged, dir);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove_all(staged, ignored);
+    throw;
+  }
+  return files;
+}
+
+}  // namespace uavtrack

@@ -1,0 +1,30 @@
+#pragma once
+// A read-only private memory map of a whole file (empty files map to an empty span).
+#include <cstddef>
+#include <filesystem>
+#include <span>
+
+namespace uavtrack {
+
+class MappedFile {
+ public:
+  /// InputError "<path>: open: <reason>" when the file cannot be opened or mapped.
+  explicit MappedFile(const std::filesystem::path& path);
+  MappedFile(MappedFile&& other) noexcept;
+  MappedFile& operator=(MappedFile&& other) noexcept;
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  ~MappedFile();
+
+  std::span<const std::byte> bytes() const { return {data_, size_}; }
+  std::size_t size() const { return size_; }
+
+  /// Hints the kernel that the range will be read from start to end (read-ahead).
+  void advise_sequential() const;
+
+ private:
+  const std::byte* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
+}  // namespace uavtrack

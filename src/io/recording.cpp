@@ -1,0 +1,98 @@
+// Recording::open: metadata, ground truth and the memory-mapped, verified scans.
+#include "uavtrack/io/recording.hpp"
+
+#include <string>
+
+#include "mapped_file.hpp"
+#include "recording_files.hpp"
+#include "text_file.hpp"
+#include "uavtrack/io/error.hpp"
+#include "utr_reader.hpp"
+
+namespace uavtrack {
+namespace fs = std::filesystem;
+
+namespace {
+
+RecordingMeta read_meta(const fs::path& path) {
+  const std::string text = read_text(path);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // what() is "[json.exception.parse_error.101] parse error at line L, column C: ..."
+    std::string what = e.what();
+    if (const auto end = what.find("] "); end != std::string::npos) what.erase(0, end + 2);
+    throw InputError(path, at_byte(e.byte), "invalid JSON: " + what);
+  }
+  return meta_from_json(j, path);
+}
+
+}  // namespace
+
+struct Recording::Impl {
+  fs::path dir;
+  RecordingMeta meta;
+  Trajectory ground_truth;
+  MappedFile scans;
+  std::vector<utr::ScanBlock> blocks;
+  std::uint64_t points = 0;
+};
+
+Recording::Recording(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Recording::Recording(Recording&&) noexcept = default;
+Recording& Recording::operator=(Recording&&) noexcept = default;
+Recording::~Recording() = default;
+
+Recording Recording::open(const fs::path& dir, Verify verify) {
+  if (!fs::is_directory(dir))
+    throw InputError(dir, "open",
+                     fs::exists(dir) ? "not a recording directory (expected recording.json, "
+                                       "scans.utr inside)"
+                                     : "no such recording");
+  RecordingMeta meta = read_meta(dir / kMetaFile);
+  Trajectory ground_truth;
+  if (fs::exists(dir / kGroundTruthFile)) ground_truth = read_tum(dir / kGroundTruthFile);
+
+  const fs::path scans_path = dir / kScansFile;
+  MappedFile scans(scans_path);
+  scans.advise_sequential();
+  auto blocks = utr::read_blocks(scans.bytes(), scans_path, verify,
+                                 scan_limits(meta.scan_period_s, meta.sensor.lasers));
+  std::uint64_t points = 0;
+  for (const auto& block : blocks) points += block.points;
+  return Recording(std::make_unique<Impl>(Impl{dir, std::move(meta), std::move(ground_truth),
+                                               std::move(scans), std::move(blocks), points}));
+}
+
+const fs::path& Recording::path() const {
+  return impl_->dir;
+}
+const RecordingMeta& Recording::meta() const {
+  return impl_->meta;
+}
+const Trajectory& Recording::ground_truth() const {
+  return impl_->ground_truth;
+}
+std::size_t Recording::scan_count() const {
+  return impl_->blocks.size();
+}
+std::uint64_t Recording::point_count() const {
+  return impl_->points;
+}
+
+ScanView Recording::scan(std::size_t k) const {
+  if (k >= impl_->blocks.size())
+    throw std::out_of_range("Recording::scan: " + std::to_string(k) +
+                            " >= " + std::to_string(impl_->blocks.size()) + " scans");
+  return utr::view_of(impl_->scans.bytes(), impl_->blocks[k]);
+}
+
+std::vector<ScanView> Recording::scans() const {
+  std::vector<ScanView> all;
+  all.reserve(impl_->blocks.size());
+  for (const auto& block : impl_->blocks) all.push_back(utr::view_of(impl_->scans.bytes(), block));
+  return all;
+}
+
+}  // namespace uavtrack

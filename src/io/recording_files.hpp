@@ -1,0 +1,9 @@
+#pragma once
+// The file names inside a recording directory.
+namespace uavtrack {
+
+inline constexpr const char* kMetaFile = "recording.json";
+inline constexpr const char* kGroundTruthFile = "groundtruth.tum";
+inline constexpr const char* kScansFile = "scans.utr";
+
+}  // namespace uavtrack

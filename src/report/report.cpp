@@ -1,0 +1,420 @@
+#include "uavtrack/report/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numeric>
+#include <sstream>
+
+#include "document.hpp"
+#include "figures.hpp"
+#include "sweep_data.hpp"
+#include "uavtrack/engine/machine.hpp"
+#include "uavtrack/io/atomic_file.hpp"
+#include "uavtrack/report/stats.hpp"
+#include "uavtrack/search/neighbor_search.hpp"
+
+namespace uavtrack::report {
+namespace fs = std::filesystem;
+
+namespace {
+
+// The paper's Table 1 (mean APE in metres); its CV (tracking by detection) has no N.
+const std::map<std::string, std::map<int, double>> kPaperMean{
+    {"kf", {{2, 0.0567}, {5, 0.7947}, {10, 1.270}, {20, 0.6874}, {50, 0.7031}}},
+    {"ekf", {{2, 1.5035}, {5, 3.3204}, {10, 3.4882}, {20, 3.5478}, {50, 3.6881}}}};
+constexpr double kPaperCv = 0.0791;
+
+std::string fixed(double v, int decimals) {
+  if (!std::isfinite(v)) return "—";
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
+  return buffer;
+}
+
+std::string percent(double v) {
+  return fixed(v * 100, 1) + " %";
+}
+
+std::string upper(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::toupper(c); });
+  return s;
+}
+
+std::string paper_mean(const std::string& filter, int n) {
+  if (filter == "cv") return fixed(kPaperCv, 4) + " †";
+  const auto f = kPaperMean.find(filter);
+  if (f == kPaperMean.end()) return "—";
+  const auto v = f->second.find(n);
+  return v == f->second.end() ? "—" : fixed(v->second, 4);
+}
+
+// APE over several recordings: every frame's error pooled; coverage weighted by duration.
+struct Pooled {
+  double mean = NAN, median = NAN, rmse = NAN, coverage = NAN;
+  std::size_t frames = 0, losses = 0;
+};
+
+Pooled pool(const std::vector<const RunData*>& runs, const SweepData& data) {
+  Pooled p;
+  std::vector<double> errors;
+  double covered = 0, duration = 0;
+  for (const RunData* r : runs) {
+    for (double e : r->error)
+      if (std::isfinite(e)) errors.push_back(e);
+    double d = 1;
+    for (const RecordingData& rec : data.recordings)
+      if (rec.id == r->recording) d = rec.duration_s;
+    covered += r->coverage * d;
+    duration += d;
+    p.losses += r->loss_events;
+  }
+  if (runs.size() == 1) {
+    const RunData& r = *runs.front();
+    return {r.ape_mean, r.ape_median, r.ape_rmse, r.coverage, r.matched, r.loss_events};
+  }
+  if (errors.empty()) return p;
+  std::sort(errors.begin(), errors.end());
+  p.frames = errors.size();
+  p.mean = std::accumulate(errors.begin(), errors.end(), 0.0) / errors.size();
+  p.median = quantile_sorted(errors, 0.5);
+  p.rmse = std::sqrt(std::inner_product(errors.begin(), errors.end(), errors.begin(), 0.0) /
+                     errors.size());
+  p.coverage = duration > 0 ? covered / duration : NAN;
+  return p;
+}
+
+void accuracy_tables(Document& doc, const SweepData& data) {
+  const std::string backend = data.reference_backend();
+  std::vector<std::pair<std::string, std::vector<std::string>>> scopes;
+  for (const RecordingData& rec : data.recordings) scopes.push_back({rec.name, {rec.id}});
+  if (data.recordings.size() > 1) {
+    std::vector<std::string> all;
+    for (const RecordingData& rec : data.recordings) all.push_back(rec.id);
+    scopes.push_back({"all recordings pooled", all});
+  }
+  for (const auto& [name, ids] : scopes)
+    for (double radius : data.radii)
+      for (const std::string& mode : data.modes) {
+        doc.heading(3, name + " — " + mode + " windows, " + backend + ", radius " +
+                           fixed(radius, 2) + " m");
+        std::vector<std::vector<std::string>> rows;
+        for (const std::string& f : data.filters)
+          for (int n : data.scans) {
+            std::vector<const RunData*> runs;
+            for (const std::string& id : ids)
+              if (const RunData* r = data.find(id, f, n, mode, backend, radius)) runs.push_back(r);
+            if (runs.empty()) {
+              rows.push_back({upper(f), std::to_string(n), "not run", "", "", "", "", "", ""});
+              continue;
+            }
+            const Pooled p = pool(runs, data);
+            rows.push_back({upper(f), std::to_string(n), fixed(p.mean, 4),
+                            mode == "tumbling" ? paper_mean(f, n) : "—", fixed(p.median, 4),
+                            fixed(p.rmse, 4), percent(p.coverage), std::to_string(p.losses),
+                            std::to_string(p.frames)});
+          }
+        doc.table({"Filter", "N", "APE mean [m]", "paper mean [m]", "APE median [m]",
+                   "APE RMSE [m]", "coverage", "loss events", "frames"},
+                  rows);
+      }
+  doc.paragraph(
+      "† The paper reports one figure for CV (tracking by detection: no filter, constant-velocity "
+      "prediction of the search centre) without an integration rate; it is shown beside every "
+      "CV row. The paper's numbers come from the authors' recording, not from this one: compare "
+      "trends (which filter and which N are best), not digits. Coverage: share of ground-truth "
+      "time with the estimate within " +
+      fixed(data.loss_distance_m, 2) +
+      " m; a loss event is a stretch beyond that distance longer than " +
+      fixed(data.loss_min_s, 2) + " s. The paper's table has no sliding mode.");
+}
+
+std::vector<std::string> approximate_backends(const SweepData& data) {
+  std::vector<std::string> out;
+  for (const std::string& b : data.backends) {
+    try {
+      if (!make_search(b)->exact()) out.push_back(b);
+    } catch (const std::exception&) {
+      // A backend this binary does not have (results from another build): not classified.
+    }
+  }
+  return out;
+}
+
+double max_estimate_difference(const RunData& a, const RunData& b) {
+  if (a.estimate.x.size() != b.estimate.x.size()) return INFINITY;
+  double worst = 0;
+  for (std::size_t k = 0; k < a.estimate.x.size(); ++k)
+    worst = std::max({worst, std::abs(a.estimate.x[k] - b.estimate.x[k]),
+                      std::abs(a.estimate.y[k] - b.estimate.y[k]),
+                      std::abs(a.estimate.z[k] - b.estimate.z[k])});
+  return worst;
+}
+
+void backend_tables(Document& doc, const SweepData& data, const RecordingData& rec,
+                    const std::vector<std::string>& approximate) {
+  std::vector<std::vector<std::string>> rows;
+  for (const std::string& mode : data.modes)
+    for (const std::string& b : data.backends)
+      for (int n : data.scans)
+        if (const TimingData* t = data.timing(rec.id, n, mode, b))
+          rows.push_back({b, mode, std::to_string(n), fixed(t->total.p50 * 1e3, 3),
+                          fixed(t->total.p95 * 1e3, 3), fixed(t->total.p99 * 1e3, 3),
+                          fixed(t->integrate.p50 * 1e3, 3), fixed(t->search.p50 * 1e3, 4),
+                          std::to_string(t->frames)});
+  if (!rows.empty())
+    doc.table({"backend", "mode", "N", "total p50 [ms]", "total p95 [ms]", "total p99 [ms]",
+               "window+build p50 [ms]", "search p50 [ms]", "frames timed"},
+              rows);
+  const std::string ref = data.reference_backend();
+  rows.clear();
+  for (const std::string& b : data.backends) {
+    if (b == ref) continue;
+    for (const std::string& mode : data.modes) {
+      double worst_mean = 0, worst_cov = 0, worst_pos = 0;
+      std::size_t compared = 0, identical = 0;
+      for (const RunData& r : data.runs) {
+        if (r.recording != rec.id || r.backend != b || r.mode != mode) continue;
+        const RunData* base = data.find(rec.id, r.filter, r.scans, mode, ref, r.radius_m);
+        if (!base) continue;
+        ++compared;
+        worst_mean = std::max(worst_mean, std::abs(r.ape_mean - base->ape_mean));
+        worst_cov = std::max(worst_cov, std::abs(r.coverage - base->coverage));
+        const double d = max_estimate_difference(r, *base);
+        worst_pos = std::max(worst_pos, d);
+        identical += d == 0;
+      }
+      if (compared == 0) continue;
+      const bool approx = std::find(approximate.begin(), approximate.end(), b) != approximate.end();
+      rows.push_back({b, mode, approx ? "approximate" : "exact", std::to_string(compared),
+                      std::to_string(identical), fixed(worst_pos, 5), fixed(worst_mean, 5),
+                      fixed(worst_cov * 100, 2)});
+    }
+  }
+  if (!rows.empty()) {
+    doc.paragraph("Accuracy against " + ref +
+                  " (every filter, N and radius of the mode): runs "
+                  "whose estimates are identical frame by frame, the largest difference of an "
+                  "estimate, of the mean APE and of the coverage (percentage points).");
+    doc.table({"backend", "mode", "kind", "runs", "identical", "max |Δ estimate| [m]",
+               "max |Δ mean APE| [m]", "max |Δ coverage| [pp]"},
+              rows);
+  }
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+void results_files(const SweepData& data, const fs::path& dir) {
+  std::ostringstream csv;
+  csv << "recording,filter,scans,mode,backend,radius_m,ape_mean_m,ape_median_m,ape_rmse_m,"
+         "ape_std_m,ape_max_m,matched,coverage,loss_events,time_to_first_loss_s,detection_rate,"
+         "points_per_detection,latency_p50_ms,latency_p95_ms,latency_p99_ms,hash\n";
+  nlohmann::json rows = nlohmann::json::array();
+  auto num = [](double v) { return fixed(v, 9); };
+  for (const RunData& r : data.runs) {
+    std::string name = r.recording;
+    for (const RecordingData& rec : data.recordings)
+      if (rec.id == r.recording) name = rec.name;
+    const TimingData* t = data.timing(r.recording, r.scans, r.mode, r.backend);
+    const double p50 = t ? t->total.p50 * 1e3 : NAN, p95 = t ? t->total.p95 * 1e3 : NAN,
+                 p99 = t ? t->total.p99 * 1e3 : NAN;
+    csv << csv_field(name) << "," << r.filter << "," << r.scans << "," << r.mode << "," << r.backend
+        << "," << num(r.radius_m) << "," << num(r.ape_mean) << "," << num(r.ape_median) << ","
+        << num(r.ape_rmse) << "," << num(r.ape_std) << "," << num(r.ape_max) << "," << r.matched
+        << "," << num(r.coverage) << "," << r.loss_events << "," << num(r.time_to_first_loss_s)
+        << "," << num(r.detection_rate) << "," << num(r.points_per_detection) << ","
+        << (t ? num(p50) : "") << "," << (t ? num(p95) : "") << "," << (t ? num(p99) : "") << ","
+        << r.hash << "\n";
+    nlohmann::json row = {{"recording", name},
+                          {"recording_id", r.recording},
+                          {"filter", r.filter},
+                          {"scans", r.scans},
+                          {"mode", r.mode},
+                          {"backend", r.backend},
+                          {"radius_m", r.radius_m},
+                          {"ape_mean_m", r.ape_mean},
+                          {"ape_median_m", r.ape_median},
+                          {"ape_rmse_m", r.ape_rmse},
+                          {"ape_std_m", r.ape_std},
+                          {"ape_max_m", r.ape_max},
+                          {"matched", r.matched},
+                          {"coverage", r.coverage},
+                          {"loss_events", r.loss_events},
+                          {"time_to_first_loss_s", r.time_to_first_loss_s},
+                          {"detection_rate", r.detection_rate},
+                          {"points_per_detection", r.points_per_detection},
+                          {"hash", r.hash}};
+    if (t)
+      row["latency_ms"] = {{"p50", p50}, {"p95", p95}, {"p99", p99}, {"frames_timed", t->frames}};
+    rows.push_back(std::move(row));
+  }
+  write_text_atomically(dir / "results.csv", csv.str());
+  nlohmann::json paper = {
+      {"kf", nlohmann::json::object()}, {"ekf", nlohmann::json::object()}, {"cv", kPaperCv}};
+  for (const auto& [filter, values] : kPaperMean)
+    for (const auto& [n, v] : values) paper[filter][std::to_string(n)] = v;
+  const nlohmann::json results = {{"sweep",
+                                   {{"filters", data.filters},
+                                    {"scans", data.scans},
+                                    {"modes", data.modes},
+                                    {"backends", data.backends},
+                                    {"radii", data.radii},
+                                    {"missing_runs", data.missing}}},
+                                  {"machine", data.info},
+                                  {"paper_mean_ape_m", paper},
+                                  {"runs", rows}};
+  write_text_atomically(dir / "results.json", results.dump(1) + "\n");
+}
+
+void summary(Document& doc, const SweepData& data, const ReportOptions& options) {
+  const nlohmann::json& info = data.info;
+  auto get = [&](const char* key) -> std::string {
+    if (!info.contains(key)) return "—";
+    const auto& v = info.at(key);
+    return v.is_string() ? v.get<std::string>() : v.dump();
+  };
+  const nlohmann::json* machine = &info;
+  nlohmann::json first;
+  if (info.contains("merged_from") && !info.at("merged_from").empty()) {
+    first = info.at("merged_from").at(0);
+    machine = &first;
+  }
+  auto m = [&](const char* key) -> std::string {
+    if (!machine->contains(key)) return "—";
+    const auto& v = machine->at(key);
+    return v.is_string() ? v.get<std::string>() : v.dump();
+  };
+  std::string recordings;
+  for (const RecordingData& rec : data.recordings)
+    recordings += (recordings.empty() ? "" : ", ") + rec.name + " (" + std::to_string(rec.scans) +
+                  " scans, " + fixed(rec.duration_s, 1) + " s, " + std::to_string(rec.points) +
+                  " points)";
+  auto joined = [](const auto& values) {
+    std::ostringstream out;
+    for (std::size_t i = 0; i < values.size(); ++i) out << (i ? ", " : "") << values[i];
+    return out.str();
+  };
+  doc.table({"item", "value"},
+            {{"sweep folder", options.sweep_dir.string()},
+             {"recordings", recordings},
+             {"filters", joined(data.filters)},
+             {"N (scans per frame)", joined(data.scans)},
+             {"modes", joined(data.modes)},
+             {"backends", joined(data.backends)},
+             {"radii [m]", joined(data.radii)},
+             {"combinations", std::to_string(data.runs.size()) + " finished, " +
+                                  std::to_string(data.missing) + " missing"},
+             {"sweep date (UTC)", m("date")},
+             {"sweep commit", m("commit")},
+             {"machine", m("cpu") + ", " + m("nproc") + " cores"},
+             {"threads", m("threads")},
+             {"accuracy pass [s]", m("accuracy_pass_s")},
+             {"timing pass [s]", m("timing_pass_s")},
+             {"shards merged", info.contains("shards") ? get("shards") : "—"},
+             {"report date (UTC)", engine::utc_now()},
+             {"report commit", engine::git_commit().empty() ? "—" : engine::git_commit()}});
+}
+
+}  // namespace
+
+ReportOutcome write_report(const ReportOptions& options) {
+  const SweepData data = load_sweep(options.sweep_dir);
+  ReportOutcome outcome;
+  outcome.runs = data.runs.size();
+  outcome.missing = data.missing;
+
+  std::vector<std::unique_ptr<Png>> pngs;  // stable addresses for the Document
+  auto keep = [&](Png png) -> const Png& {
+    pngs.push_back(std::make_unique<Png>(std::move(png)));
+    return *pngs.back();
+  };
+  const std::vector<std::string> approximate = approximate_backends(data);
+  const double radius = data.radii.empty() ? 0.5 : data.radii.front();
+
+  Document doc;
+  doc.heading(1, "uavtrack sweep report");
+  doc.paragraph(
+      "Multi-scan integration for LiDAR-based UAV tracking (after Catalano, Peña "
+      "Queralta and Westerlund, 2023): every filter × integration rate N × mode × "
+      "backend over the recordings below.");
+  doc.heading(2, "Summary");
+  summary(doc, data, options);
+  doc.heading(2, "Accuracy (the paper's Table 1)");
+  accuracy_tables(doc, data);
+
+  doc.heading(2, "APE boxplots");
+  for (const RecordingData& rec : data.recordings)
+    doc.image(keep(boxplot_figure(data, rec.id, radius)));
+  if (data.recordings.size() > 1) doc.image(keep(boxplot_figure(data, "", radius)));
+
+  doc.heading(2, "Error over time");
+  for (const RecordingData& rec : data.recordings)
+    doc.image(keep(error_over_time_figure(data, rec, radius)));
+
+  doc.heading(2, "Backends: latency and accuracy");
+  doc.paragraph(
+      "How latency is measured: after the parallel accuracy pass, a separate single-threaded "
+      "timing pass runs one tracker (the group's first filter) per (recording, N, mode, "
+      "backend) over a prefix of the recording (a short probe sizes it to about a fixed time "
+      "budget, at most a few hundred frames) and records the steady-clock wall time of each "
+      "frame's window update + build, radius search and filter step. Nothing else of the sweep "
+      "runs meanwhile, so the figures are not inflated by tasks competing for the core, the "
+      "caches or memory bandwidth, as wall times from the parallel pass would be. They are "
+      "measurements, not results: they live under timing/ in the sweep folder, outside the "
+      "byte-identical result files.");
+  for (const RecordingData& rec : data.recordings) {
+    if (data.recordings.size() > 1) doc.heading(3, rec.name);
+    if (auto png = latency_figure(data, rec.id)) doc.image(keep(std::move(*png)));
+    if (auto png = backend_accuracy_figure(data, rec.id, radius, approximate))
+      doc.image(keep(std::move(*png)));
+    backend_tables(doc, data, rec, approximate);
+  }
+
+  if (options.trajectories) {
+    doc.heading(2, "Trajectories");
+    doc.paragraph("One image per filter, N and mode (backend " + data.reference_backend() +
+                  ", radius " + fixed(radius, 2) + " m): top view and altitude over time.");
+    for (const RecordingData& rec : data.recordings)
+      for (const std::string& mode : data.modes)
+        for (const std::string& f : data.filters)
+          for (int n : data.scans)
+            if (const RunData* r = data.find(rec.id, f, n, mode, data.reference_backend(), radius))
+              doc.image(keep(trajectory_figure(data, *r, rec)));
+  }
+
+  doc.heading(2, "Settings");
+  doc.code(data.manifest.at("base").dump(2));
+
+  // The report folder may hold other things (make bench keeps the sweep and the benchmark JSON
+  // there), so it is not replaced whole: figures/ is staged and swapped in as one directory,
+  // then every file beside it is written atomically.
+  fs::create_directories(options.out_dir);
+  const fs::path staged = temporary_sibling(options.out_dir / "figures");
+  try {
+    fs::create_directories(staged / "trajectories");
+    for (const auto& png : pngs)
+      write_file_atomically(staged / fs::path(png->file).lexically_relative("figures"),
+                            [&](std::ostream& out) {
+                              out.write(reinterpret_cast<const char*>(png->bytes.data()),
+                                        static_cast<std::streamsize>(png->bytes.size()));
+                            });
+    replace_directory(staged, options.out_dir / "figures");
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove_all(staged, ignored);
+    throw;
+  }
+  write_text_atomically(options.out_dir / "report.md", doc.markdown());
+  write_text_atomically(options.out_dir / "report.html", doc.html("uavtrack sweep report"));
+  results_files(data, options.out_dir);
+  outcome.figures = pngs.size();
+  return outcome;
+}
+
+}  // namespace uavtrack::report

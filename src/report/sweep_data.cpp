@@ -1,0 +1,160 @@
+#include "sweep_data.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "uavtrack/engine/store.hpp"
+#include "uavtrack/io/error.hpp"
+
+namespace uavtrack::report {
+namespace fs = std::filesystem;
+using engine::ResultStore;
+
+namespace {
+
+std::vector<double> numbers(const nlohmann::json& j) {
+  std::vector<double> out;
+  out.reserve(j.size());
+  for (const auto& v : j)
+    out.push_back(v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN());
+  return out;
+}
+
+Series series(const nlohmann::json& j) {
+  return {numbers(j.at("t")), numbers(j.at("x")), numbers(j.at("y")), numbers(j.at("z"))};
+}
+
+LatencyData latency(const nlohmann::json& j) {
+  return {j.at("p50").get<double>(), j.at("p95").get<double>(), j.at("p99").get<double>(),
+          j.at("max").get<double>()};
+}
+
+RunData parse_run(const nlohmann::json& j) {
+  RunData r;
+  r.hash = j.at("hash");
+  r.recording = j.at("recording");
+  r.filter = j.at("filter");
+  r.mode = j.at("mode");
+  r.backend = j.at("backend");
+  r.scans = j.at("scans");
+  r.radius_m = j.at("radius_m");
+  const auto& a = j.at("ape");
+  r.ape_mean = a.at("mean");
+  r.ape_median = a.at("median");
+  r.ape_rmse = a.at("rmse");
+  r.ape_std = a.at("std");
+  r.ape_max = a.at("max");
+  r.matched = a.at("matched");
+  const auto& q = j.at("quality");
+  r.coverage = q.at("coverage");
+  r.loss_events = q.at("loss_events");
+  r.time_to_first_loss_s = q.at("time_to_first_loss_s");
+  r.detection_rate = q.at("detection_rate");
+  r.points_per_detection = q.at("points_per_detection");
+  const auto& f = j.at("frames");
+  r.estimate = series(f);
+  r.error = numbers(f.at("error"));
+  for (const auto& d : f.at("detected")) r.detected.push_back(d.get<int>() != 0);
+  return r;
+}
+
+}  // namespace
+
+const RunData* SweepData::find(const std::string& recording, const std::string& filter, int n,
+                               const std::string& mode, const std::string& backend,
+                               double radius) const {
+  for (const RunData& r : runs)
+    if (r.recording == recording && r.filter == filter && r.scans == n && r.mode == mode &&
+        r.backend == backend && r.radius_m == radius)
+      return &r;
+  return nullptr;
+}
+
+const TimingData* SweepData::timing(const std::string& recording, int n, const std::string& mode,
+                                    const std::string& backend) const {
+  for (const TimingData& t : timings)
+    if (t.recording == recording && t.scans == n && t.mode == mode && t.backend == backend)
+      return &t;
+  return nullptr;
+}
+
+std::string SweepData::reference_backend() const {
+  if (std::find(backends.begin(), backends.end(), "brute") != backends.end()) return "brute";
+  return backends.empty() ? "brute" : backends.front();
+}
+
+SweepData load_sweep(const fs::path& dir) {
+  const fs::path manifest_path = dir / "sweep.json";
+  if (!fs::exists(manifest_path))
+    throw InputError(dir, "sweep.json", "not a sweep folder (run `uavtrack sweep -o DIR` first)");
+  SweepData data;
+  data.manifest = ResultStore::read_json(manifest_path);
+  const ResultStore store(dir);
+  try {
+    data.filters = data.manifest.at("filters").get<std::vector<std::string>>();
+    data.modes = data.manifest.at("modes").get<std::vector<std::string>>();
+    data.backends = data.manifest.at("backends").get<std::vector<std::string>>();
+    data.scans = data.manifest.at("scans").get<std::vector<int>>();
+    data.radii = data.manifest.at("radii").get<std::vector<double>>();
+    data.loss_distance_m = data.manifest.at("quality").at("distance_m");
+    data.loss_min_s = data.manifest.at("quality").at("loss_min_s");
+    for (const auto& r : data.manifest.at("recordings")) {
+      RecordingData rec;
+      rec.id = r.at("id");
+      rec.name = r.at("name");
+      rec.duration_s = r.at("duration_s");
+      rec.scans = r.at("scans");
+      rec.points = r.at("points");
+      const fs::path path = store.recording_path(rec.id);
+      if (fs::exists(path))
+        rec.ground_truth = series(ResultStore::read_json(path).at("ground_truth"));
+      data.recordings.push_back(std::move(rec));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(manifest_path, "manifest", e.what());
+  }
+  for (const auto& hash : data.manifest.at("runs")) {
+    const fs::path path = store.run_path(hash.get<std::string>());
+    if (!fs::exists(path)) {
+      ++data.missing;
+      continue;
+    }
+    try {
+      data.runs.push_back(parse_run(ResultStore::read_json(path)));
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(path, "run", e.what());
+    }
+  }
+  if (fs::exists(store.info_path())) data.info = ResultStore::read_json(store.info_path());
+  if (fs::is_directory(dir / "timing")) {
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(dir / "timing"))
+      if (entry.path().extension() == ".json" && entry.path().filename() != "sweep-info.json")
+        files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    for (const fs::path& path : files) {
+      try {
+        const nlohmann::json j = ResultStore::read_json(path);
+        TimingData t;
+        t.recording = j.at("recording");
+        t.mode = j.at("mode");
+        t.backend = j.at("backend");
+        t.filter = j.at("filter");
+        t.scans = j.at("scans");
+        t.frames = j.at("frames_timed");
+        const auto& l = j.at("latency_s");
+        t.integrate = latency(l.at("integrate"));
+        t.search = latency(l.at("search"));
+        t.filter_update = latency(l.at("filter"));
+        t.total = latency(l.at("total"));
+        data.timings.push_back(std::move(t));
+      } catch (const nlohmann::json::exception& e) {
+        throw InputError(path, "timing", e.what());
+      }
+    }
+  }
+  return data;
+}
+
+}  // namespace uavtrack::report

@@ -1,0 +1,70 @@
+#pragma once
+// A sweep folder read back for reporting (see engine/store.hpp for the layout).
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace uavtrack::report {
+
+struct Series {
+  std::vector<double> t, x, y, z;
+};
+
+struct RecordingData {
+  std::string id, name;
+  double duration_s = 0;
+  std::size_t scans = 0;
+  std::uint64_t points = 0;
+  Series ground_truth;
+};
+
+struct RunData {
+  std::string hash, recording, filter, mode, backend;
+  int scans = 0;
+  double radius_m = 0;
+  double ape_mean = 0, ape_median = 0, ape_rmse = 0, ape_std = 0, ape_max = 0;
+  std::size_t matched = 0;
+  double coverage = 0, time_to_first_loss_s = -1, detection_rate = 0, points_per_detection = 0;
+  std::size_t loss_events = 0;
+  Series estimate;
+  std::vector<double> error;  // per frame; NaN without a ground-truth match
+  std::vector<bool> detected;
+};
+
+struct LatencyData {
+  double p50 = 0, p95 = 0, p99 = 0, max = 0;  // seconds
+};
+
+struct TimingData {
+  std::string recording, mode, backend, filter;
+  int scans = 0;
+  std::size_t frames = 0;
+  LatencyData integrate, search, filter_update, total;
+};
+
+struct SweepData {
+  nlohmann::json manifest, info;
+  std::vector<std::string> filters, modes, backends;
+  std::vector<int> scans;
+  std::vector<double> radii;
+  double loss_distance_m = 0.5, loss_min_s = 0.5;
+  std::vector<RecordingData> recordings;
+  std::vector<RunData> runs;  // plan order, finished ones only
+  std::size_t missing = 0;
+  std::vector<TimingData> timings;
+
+  /// The run of one combination, if finished.
+  const RunData* find(const std::string& recording, const std::string& filter, int scans,
+                      const std::string& mode, const std::string& backend, double radius) const;
+  const TimingData* timing(const std::string& recording, int scans, const std::string& mode,
+                           const std::string& backend) const;
+  /// brute when swept, else the first backend: the one accuracy tables and figures use.
+  std::string reference_backend() const;
+};
+
+SweepData load_sweep(const std::filesystem::path& dir);
+
+}  // namespace uavtrack::report

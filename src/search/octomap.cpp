@@ -1,0 +1,169 @@
+// OctoMap as a hit-count map (approximate): each leaf of resolution `octomap_resolution_m`
+// holds the number of window points in it, and a query returns the centres of the occupied
+// leaves within R of the centre, weighted by their counts.
+//
+// The counts live in the log-odds value of an octomap::OcTree (set directly, never clamped or
+// pruned): unlike CountingOcTree, OcTree can delete nodes, so a sliding frame adds the newest
+// scan's counts and subtracts the oldest's, deleting leaves that reach zero, and never rebuilds.
+//
+// Error: every point moves to its leaf centre (at most h = sqrt(3)/2 * resolution away), and a
+// point is found when its leaf centre is within R: all points within R - h are found, none
+// beyond R + h. Points outside OctoMap's key range (+-32768 leaves) are dropped.
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+#include "backends.hpp"
+#include "window.hpp"
+
+namespace uavtrack {
+namespace {
+
+/// One scan as (leaf key, points in it), so a scan leaves exactly as it entered.
+using KeyCounts = std::vector<std::pair<std::uint64_t, std::uint32_t>>;
+
+std::uint64_t pack(const octomap::OcTreeKey& k) {
+  return std::uint64_t(k[0]) << 32 | std::uint64_t(k[1]) << 16 | k[2];
+}
+octomap::OcTreeKey unpack(std::uint64_t p) {
+  return {static_cast<octomap::key_type>(p >> 32), static_cast<octomap::key_type>(p >> 16),
+          static_cast<octomap::key_type>(p)};
+}
+
+class OctomapSearch final : public NeighborSearch {
+ public:
+  explicit OctomapSearch(double resolution) : tree_(resolution) {}
+
+  std::string_view name() const override { return "octomap"; }
+  bool exact() const override { return false; }
+  std::size_t window_scans() const override { return window_.size(); }
+
+  void clear() override {
+    window_.clear();
+    scans_.clear();
+    tree_.clear();
+    leaves_ = 0;
+  }
+
+  void add_scan(const ScanView& scan) override {
+    window_.add(scan);
+    scans_.push_back(key_counts(scan));
+    for (const auto& [packed, n] : scans_.back()) {
+      const octomap::OcTreeKey key = unpack(packed);
+      octomap::OcTreeNode* leaf = tree_.search(key);
+      if (!leaf) {
+        leaf = tree_.updateNode(key, 0.0f, /*lazy_eval=*/true);  // creates it, value 0
+        ++leaves_;
+      }
+      leaf->setLogOdds(leaf->getLogOdds() + static_cast<float>(n));
+    }
+  }
+
+  void evict_oldest() override {
+    window_.evict_oldest();
+    for (const auto& [packed, n] : scans_.front()) {
+      const octomap::OcTreeKey key = unpack(packed);
+      octomap::OcTreeNode* leaf = tree_.search(key);
+      const float left = leaf->getLogOdds() - static_cast<float>(n);
+      if (left > 0.5f) {
+        leaf->setLogOdds(left);
+      } else {
+        remove_leaf(key);
+        --leaves_;
+      }
+    }
+    scans_.pop_front();
+    // An emptied root would stay as a childless node that OcTree later "expands" into eight
+    // spurious leaves: drop it (clear() frees child arrays properly).
+    if (leaves_ == 0) tree_.clear();
+  }
+
+  void build() override {}  // add_scan and evict_oldest keep the counts current
+
+  PointSum radius_sum(const Eigen::Vector3f& c, float radius) const override {
+    PointSum sum;
+    if (leaves_ == 0 || std::isnan(radius) || !c.allFinite()) return sum;
+    const float r2 = radius * radius;
+    const double r = std::abs(static_cast<double>(radius));
+    const octomap::OcTreeKey lo{key(c.x() - r), key(c.y() - r), key(c.z() - r)};
+    const octomap::OcTreeKey hi{key(c.x() + r), key(c.y() + r), key(c.z() + r)};
+    const unsigned depth = tree_.getTreeDepth();
+    for (auto it = tree_.begin_leafs_bbx(lo, hi), end = tree_.end_leafs_bbx(); it != end; ++it) {
+      if (it.getDepth() != depth) continue;
+      const octomap::point3d p = it.getCoordinate();
+      if (in_ball(p.x(), p.y(), p.z(), c.x(), c.y(), c.z(), r2))
+        sum.add(p.x(), p.y(), p.z(), static_cast<std::uint64_t>(it->getLogOdds()));
+    }
+    return sum;
+  }
+
+  std::vector<PointRef> radius_points(const Eigen::Vector3f&, float) const override {
+    throw std::logic_error("octomap is approximate: it keeps counts per leaf, not points");
+  }
+
+  std::size_t memory_bytes() const override {
+    std::size_t bytes = sizeof(*this) + window_.memory_bytes() + tree_.memoryUsage();
+    for (const KeyCounts& s : scans_) bytes += s.capacity() * sizeof(KeyCounts::value_type);
+    return bytes;
+  }
+
+ private:
+  /// The key of coordinate v, clamped into OctoMap's range (a query box may reach beyond it).
+  octomap::key_type key(double v) const {
+    const double scaled = std::floor(v * (1.0 / tree_.getResolution())) + 32768.0;
+    return static_cast<octomap::key_type>(std::clamp(scaled, 0.0, 65535.0));
+  }
+
+  /// OcTree::deleteNode, minus its assertion failure: OctoMap 1.9 deletes an inner node that
+  /// lost its last child without freeing its (empty) child array, and asserts on exactly that.
+  /// Expanding and re-pruning such a node frees the array first.
+  void remove_leaf(const octomap::OcTreeKey& key) {
+    const unsigned depth = tree_.getTreeDepth();
+    std::vector<octomap::OcTreeNode*> path{tree_.getRoot()};
+    std::vector<unsigned> child;
+    for (unsigned d = 0; d < depth; ++d) {
+      child.push_back(octomap::computeChildIdx(key, static_cast<int>(depth - 1 - d)));
+      path.push_back(tree_.getNodeChild(path.back(), child.back()));
+    }
+    for (unsigned d = depth; d >= 1 && !tree_.nodeHasChildren(path[d]); --d) {
+      if (d < depth) {
+        tree_.expandNode(path[d]);
+        tree_.pruneNode(path[d]);
+      }
+      tree_.deleteNodeChild(path[d - 1], child[d - 1]);
+    }
+  }
+
+  KeyCounts key_counts(const ScanView& scan) const {
+    std::vector<std::uint64_t> keys;
+    keys.reserve(scan.size());
+    octomap::OcTreeKey k;
+    for (std::size_t i = 0; i < scan.size(); ++i)
+      if (tree_.coordToKeyChecked(scan.x[i], scan.y[i], scan.z[i], k)) keys.push_back(pack(k));
+    std::sort(keys.begin(), keys.end());
+    KeyCounts counts;
+    for (const std::uint64_t k : keys) {
+      if (counts.empty() || counts.back().first != k)
+        counts.emplace_back(k, 1);
+      else
+        ++counts.back().second;
+    }
+    return counts;
+  }
+
+  ScanWindow window_;
+  std::deque<KeyCounts> scans_;  // scans_[k] belongs to window_[k]
+  octomap::OcTree tree_;
+  std::size_t leaves_ = 0;  // occupied leaves
+};
+
+}  // namespace
+
+std::unique_ptr<NeighborSearch> make_octomap_search(const SearchParams& params) {
+  require_positive(params.octomap_resolution_m, "octomap_resolution_m");
+  return std::make_unique<OctomapSearch>(params.octomap_resolution_m);
+}
+
+}  // namespace uavtrack

@@ -1,0 +1,129 @@
+// A PCL VoxelGrid-downsampled window (approximate): the window's points are replaced by one
+// centroid per leaf of `voxelgrid_leaf_m`, and a query is a vectorised linear pass over the
+// centroids (kernel.cpp). Rebuilt every frame: VoxelGrid has no incremental form.
+//
+// Each centroid is weighted by the number of points it replaces, so the mean of the centroids
+// found is the exact mean of the points of the leaves found. PCL does not return those counts;
+// they are recovered from its documented order: output centroids are sorted by leaf index
+// i + j*dx + k*dx*dy, i.e. by the grid coordinates (k, j, i) that getGridCoordinates() returns.
+//
+// Error: a centroid lies in its leaf, so within d = sqrt(3) * leaf of each of its points; all
+// points within R - d are found, none beyond R + d, and a target whose points all lie within
+// R - d (with nothing else within R + d) gives its exact mean.
+#include <cmath>
+#include <pcl/common/common.h>
+#include <pcl/filters/voxel_grid.h>
+
+#include <array>
+
+#include "backends.hpp"
+#include "kernel.hpp"
+#include "pcl_cloud.hpp"
+
+namespace uavtrack {
+namespace {
+
+class PclVoxelGridSearch final : public NeighborSearch {
+ public:
+  explicit PclVoxelGridSearch(float leaf) : leaf_(leaf) {}
+
+  std::string_view name() const override { return "pcl-voxelgrid"; }
+  bool exact() const override { return false; }
+  void clear() override { window_.clear(); }
+  void add_scan(const ScanView& scan) override { window_.add(scan); }
+  void evict_oldest() override { window_.evict_oldest(); }
+  std::size_t window_scans() const override { return window_.size(); }
+
+  void build() override {
+    cloud_.assign(window_);
+    x_.clear();
+    y_.clear();
+    z_.clear();
+    weights_.clear();
+    if (cloud_.empty()) return;
+    pcl::VoxelGrid<pcl::PointXYZ> grid;
+    const float leaf = leaf_for(*cloud_.cloud());
+    grid.setLeafSize(leaf, leaf, leaf);
+    grid.setInputCloud(cloud_.cloud());
+    pcl::PointCloud<pcl::PointXYZ> centroids;
+    grid.filter(centroids);
+    for (const auto& p : centroids.points) {
+      x_.push_back(p.x);
+      y_.push_back(p.y);
+      z_.push_back(p.z);
+    }
+    weights_ = leaf_counts(grid);
+    if (weights_.size() != centroids.size()) {
+      // VoxelGrid passes the cloud through unchanged when its leaf index would overflow int32
+      // (a tiny leaf over a large window): then every point is its own centroid.
+      if (centroids.size() != cloud_.cloud()->size())
+        throw std::logic_error("pcl-voxelgrid: VoxelGrid output does not match its leaves");
+      weights_.assign(centroids.size(), 1);
+    }
+  }
+
+  PointSum radius_sum(const Eigen::Vector3f& c, float radius) const override {
+    PointSum sum;
+    add_ball_sum(x_, y_, z_, weights_, make_ball(c, radius), sum);
+    return sum;
+  }
+
+  std::vector<PointRef> radius_points(const Eigen::Vector3f&, float) const override {
+    throw std::logic_error("pcl-voxelgrid is approximate: it keeps leaf centroids, not points");
+  }
+
+  std::size_t memory_bytes() const override {
+    return sizeof(*this) + window_.memory_bytes() + cloud_.memory_bytes() +
+           (x_.capacity() + y_.capacity() + z_.capacity()) * sizeof(float) +
+           weights_.capacity() * sizeof(std::uint32_t);
+  }
+
+ private:
+  /// VoxelGrid indexes leaves with int32 and passes the cloud through unfiltered (with a
+  /// console warning) when the window's bounding box holds more leaves than that — e.g. a 5 cm
+  /// leaf over a 260 m field with no-return points at the origin. Such a frame gets the smallest
+  /// leaf that fits instead, so the backend always downsamples (its error bound grows with it).
+  float leaf_for(const pcl::PointCloud<pcl::PointXYZ>& cloud) const {
+    pcl::PointXYZ lo, hi;
+    pcl::getMinMax3D(cloud, lo, hi);
+    const double cells = (double(hi.x - lo.x) / leaf_ + 1) * (double(hi.y - lo.y) / leaf_ + 1) *
+                         (double(hi.z - lo.z) / leaf_ + 1);
+    constexpr double kMaxCells = 1 << 30;  // half of int32's range: margin for rounding
+    if (cells <= kMaxCells) return leaf_;
+    return static_cast<float>(leaf_ * std::cbrt(cells / kMaxCells) * 1.01);
+  }
+
+  /// Points per occupied leaf, in VoxelGrid's output order.
+  std::vector<std::uint32_t> leaf_counts(const pcl::VoxelGrid<pcl::PointXYZ>& grid) const {
+    std::vector<std::array<int, 3>> leaves;  // (k, j, i): VoxelGrid's order
+    leaves.reserve(cloud_.cloud()->size());
+    for (const auto& p : cloud_.cloud()->points) {
+      const Eigen::Vector3i g = grid.getGridCoordinates(p.x, p.y, p.z);
+      leaves.push_back({g.z(), g.y(), g.x()});
+    }
+    std::sort(leaves.begin(), leaves.end());
+    std::vector<std::uint32_t> counts;
+    for (std::size_t i = 0; i < leaves.size(); ++i) {
+      if (i == 0 || leaves[i] != leaves[i - 1])
+        counts.push_back(1);
+      else
+        ++counts.back();
+    }
+    return counts;
+  }
+
+  float leaf_;
+  ScanWindow window_;
+  WindowCloud cloud_;
+  std::vector<float> x_, y_, z_;  // centroids (SoA, for the kernel)
+  std::vector<std::uint32_t> weights_;
+};
+
+}  // namespace
+
+std::unique_ptr<NeighborSearch> make_pcl_voxelgrid_search(const SearchParams& params) {
+  require_positive(params.voxelgrid_leaf_m, "voxelgrid_leaf_m");
+  return std::make_unique<PclVoxelGridSearch>(static_cast<float>(params.voxelgrid_leaf_m));
+}
+
+}  // namespace uavtrack

@@ -1,0 +1,232 @@
+#include "uavtrack/sim/simulator.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "uavtrack/sim/random.hpp"
+
+namespace uavtrack::sim {
+
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kFarthestM = 300.0;
+constexpr std::size_t kMaxFootprintSamples =
+    32;  // beyond the Horizon's reach even at 100 % reflectivity
+
+// Draw numbers of a point's PointRandom.
+enum Draw : std::uint32_t {
+  kFalseAlarm = 0,
+  kFalseAlarmRange = 1,
+  kFillBase = 16,  // + 4 x sub-ray + pass
+};
+enum NormalDraw : std::uint32_t { kRangeNoise = 0, kAzimuthNoise = 1, kElevationNoise = 2 };
+
+struct SurfaceHit {
+  double range;
+  double apparent_reflectivity;  // reflectivity x cos(incidence)
+  double fill;
+  bool target;
+};
+
+}  // namespace
+
+Simulator::Simulator(World world, SimulationConfig config)
+    : world_(std::move(world)), config_(config), pattern_(config.pattern) {
+  const double per_scan = config_.pattern.point_rate_hz * config_.scan_period_s;
+  points_per_scan_ = static_cast<std::size_t>(std::llround(per_scan));
+  if (points_per_scan_ == 0 || std::abs(per_scan - static_cast<double>(points_per_scan_)) > 1e-6)
+    throw std::invalid_argument("simulator: the scan period must hold a whole number of points");
+  if (!(config_.duration_s > 0.0)) throw std::invalid_argument("simulator: duration must be > 0");
+  if (config_.returns.footprint_samples < 1 ||
+      config_.returns.footprint_samples > static_cast<int>(kMaxFootprintSamples))
+    throw std::invalid_argument("simulator: 1 to 32 footprint samples");
+}
+
+std::size_t Simulator::scan_count() const {
+  return static_cast<std::size_t>(std::floor(config_.duration_s / config_.scan_period_s + 1e-9));
+}
+
+UavPose Simulator::uav_pose(double t) const {
+  const FlightState s = world_.flight.state(t);
+  return {s.position, multirotor_attitude(s.velocity, s.acceleration, world_.attitude)};
+}
+
+Trajectory Simulator::ground_truth(double rate_hz) const {
+  Trajectory gt;
+  if (!world_.uav) return gt;
+  const auto n = static_cast<std::size_t>(std::floor(config_.duration_s * rate_hz + 1e-9));
+  for (std::size_t k = 0; k <= n; ++k) {
+    const double t = static_cast<double>(k) / rate_hz;
+    if (!world_.flight.has_ground_truth(t)) continue;
+    const UavPose pose = uav_pose(t);
+    gt.push_back(config_.clock_start_s + t, pose.position, Eigen::Quaterniond(pose.rotation));
+  }
+  return gt;
+}
+
+bool Simulator::cast_point(std::uint64_t index, PointRecord& point, bool& on_target) const {
+  const ReturnModelConfig& rc = config_.returns;
+  const PointRandom random(config_.seed, index);
+  const double t = pattern_.time_s(index);
+  const Beam beam = pattern_.beam(index);
+  const Eigen::Matrix3d& r_sw = world_.sensor_to_world.linear();
+  const Eigen::Vector3d origin = world_.sensor_to_world.translation();
+  const Ray primary{origin, r_sw * direction_from_angles(beam.azimuth_deg, beam.elevation_deg)};
+
+  // Sub-rays across the footprint only where the beam passes near the UAV: elsewhere surfaces
+  // are large against the 0.28 deg footprint and one ray says the same.
+  std::optional<UavPose> uav;
+  int samples = 1;
+  if (world_.uav) {
+    const Eigen::Vector3d centre = world_.flight.state(t).position;
+    const double distance = (centre - origin).norm();
+    const double margin = distance * std::tan(0.5 * rc.divergence_vertical_deg * kDegToRad);
+    if (passes_near(primary, centre, world_.uav->bounding_radius_m + margin, kFarthestM)) {
+      uav = uav_pose(t);
+      samples = rc.footprint_samples;
+    }
+  }
+
+  auto nearest = [&](const Ray& ray, double limit) -> std::optional<SurfaceHit> {
+    std::optional<Hit> hit = world_.scene.cast(ray, limit);
+    bool target = false;
+    if (uav) {
+      const Ray body{uav->rotation.transpose() * (ray.origin - uav->position),
+                     uav->rotation.transpose() * ray.direction};
+      if (auto h = world_.uav->cast_body(body, hit ? hit->range : limit)) {
+        h->normal = uav->rotation * h->normal;
+        hit = h;
+        target = true;
+      }
+    }
+    if (!hit) return std::nullopt;
+    const double cosine = std::abs(hit->normal.dot(ray.direction));
+    return SurfaceHit{hit->range, hit->reflectivity * cosine, hit->fill, target};
+  };
+
+  std::array<SubHit, kMaxFootprintSamples> hits;
+  std::size_t hit_count = 0;
+  for (int s = 0; s < samples; ++s) {
+    Ray ray = primary;
+    if (samples > 1) {
+      // Rows along the footprint's tall (vertical) axis, staggered across the thin one.
+      const double dv = ((s + 0.5) / samples - 0.5) * rc.divergence_vertical_deg;
+      const double dh = (s % 2 == 0 ? -0.25 : 0.25) * rc.divergence_horizontal_deg;
+      ray.direction = r_sw * direction_from_angles(beam.azimuth_deg + dh, beam.elevation_deg + dv);
+    }
+    // Partly reflecting surfaces (spinning propellers, foliage) let some sub-rays through.
+    double travelled = 0.0;
+    for (std::uint32_t pass = 0; pass < 4; ++pass) {
+      const auto hit = nearest(ray, kFarthestM - travelled);
+      if (!hit) break;
+      const std::uint32_t draw = kFillBase + 4 * static_cast<std::uint32_t>(s) + pass;
+      if (hit->fill >= 1.0 || random.uniform(draw) < hit->fill) {
+        hits[hit_count++] = {travelled + hit->range, hit->apparent_reflectivity, hit->target};
+        break;
+      }
+      constexpr double kStep = 1e-4;  // past the surface just crossed
+      travelled += hit->range + kStep;
+      ray.origin += (hit->range + kStep) * ray.direction;
+    }
+  }
+
+  Echo echo;
+  bool returned = strongest_echo(std::span(hits.data(), hit_count), samples, rc, echo);
+  on_target = returned && echo.target;
+  double azimuth = beam.azimuth_deg + rc.angular_noise_deg * random.normal(kAzimuthNoise);
+  double elevation = beam.elevation_deg + rc.angular_noise_deg * random.normal(kElevationNoise);
+  double range = echo.range + rc.range_noise_m * random.normal(kRangeNoise);
+  if (random.uniform(kFalseAlarm) < rc.false_alarm_rate) {
+    // A spurious, weak detection: noise triggering the receiver before any real echo came.
+    const double limit =
+        returned ? std::min(echo.range, rc.false_alarm_max_range_m) : rc.false_alarm_max_range_m;
+    returned = true;
+    on_target = false;
+    range = rc.min_range_m + random.uniform(kFalseAlarmRange) * (limit - rc.min_range_m);
+    echo.reflectivity = 0.02;
+  }
+  point.line = static_cast<std::uint8_t>(beam.laser);
+  point.tag = 0;
+  if (!returned || range < rc.min_range_m) {
+    point.x = point.y = point.z = 0.0f;
+    point.reflectivity = 0;
+    on_target = false;
+    return false;
+  }
+  const Eigen::Vector3d p = range * direction_from_angles(azimuth, elevation);
+  point.x = static_cast<float>(p.x());
+  point.y = static_cast<float>(p.y());
+  point.z = static_cast<float>(p.z());
+  point.reflectivity = reflectivity_byte(echo.reflectivity);
+  return true;
+}
+
+void Simulator::scan(std::size_t k, ScanBuffer& out, std::vector<std::uint8_t>* on_target) const {
+  points(static_cast<std::uint64_t>(k) * points_per_scan_, points_per_scan_, out, on_target);
+}
+
+void Simulator::points(std::uint64_t first, std::size_t count, ScanBuffer& out,
+                       std::vector<std::uint8_t>* on_target) const {
+  out.clear();
+  out.reserve(count);
+  if (on_target) on_target->clear();
+  const double start_s = static_cast<double>(first) * pattern_.point_period_s();
+  out.start_ns = std::llround((config_.clock_start_s + start_s) * 1e9);
+  for (std::size_t j = 0; j < count; ++j) {
+    PointRecord point;
+    bool target = false;
+    const bool returned = cast_point(first + j, point, target);
+    if (!returned && config_.no_return == NoReturnPolicy::dropped) continue;
+    point.offset_ns = static_cast<std::uint32_t>(
+        std::llround(static_cast<double>(j) * pattern_.point_period_s() * 1e9));
+    out.push_back(point);
+    if (on_target) on_target->push_back(target ? 1 : 0);
+  }
+}
+
+WrittenRecording write_recording(const Simulator& simulator, const std::filesystem::path& dir,
+                                 RecordingMeta meta,
+                                 const std::function<void(std::size_t, std::size_t)>& progress) {
+  const SimulationConfig& c = simulator.config();
+  meta.scan_period_s = c.scan_period_s;
+  meta.sensor_to_world = simulator.world().sensor_to_world.matrix();
+  meta.initial_time_s = c.clock_start_s;
+  meta.no_return = c.no_return;
+  if (const auto& uav = simulator.world().uav) {
+    meta.initial_position_world = simulator.uav_pose(0.0).position;
+    meta.target.name = uav->name;
+    meta.target.size_m = uav->size_m;
+    meta.target.bounding_radius_m = uav->bounding_radius_m;
+  }
+  RecordingWriter writer(dir, meta);
+  WrittenRecording written;
+  const std::size_t total = simulator.scan_count();
+  constexpr std::size_t kBatch = 64;  // scans cast together, then written in order
+  std::vector<ScanBuffer> batch(kBatch);
+  for (std::size_t begin = 0; begin < total; begin += kBatch) {
+    const std::size_t n = std::min(kBatch, total - begin);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& range) {
+      for (std::size_t j = range.begin(); j < range.end(); ++j) simulator.scan(begin + j, batch[j]);
+    });
+    for (std::size_t j = 0; j < n; ++j) {
+      writer.write_scan(batch[j].view());
+      written.points += batch[j].size();
+    }
+    if (progress) progress(begin + n, total);
+  }
+  Trajectory gt = simulator.ground_truth(100.0);
+  written.scans = total;
+  written.rays = static_cast<std::uint64_t>(total) * simulator.points_per_scan();
+  written.ground_truth_poses = gt.size();
+  writer.set_ground_truth(std::move(gt));
+  writer.finish();
+  return written;
+}
+
+}  // namespace uavtrack::sim

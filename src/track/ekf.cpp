@@ -1,0 +1,141 @@
+// CTRV extended Kalman filter (see ekf.hpp).
+//
+// With a = yaw_rate * dt the horizontal motion is written through sinc-like functions
+//   px' = px + v dt (cos(yaw) s(a) - sin(yaw) c(a)),  py' = py + v dt (sin(yaw) s(a) + cos(yaw)
+//   c(a)), s(a) = sin(a) / a,  c(a) = (1 - cos(a)) / a,
+// which equals the textbook v / yaw_rate (sin(yaw + a) - sin(yaw)) form but has no division by
+// the yaw rate: near a = 0 the Taylor series of s and c (and of their derivatives) take over,
+// so both the motion and its Jacobian are smooth through straight flight.
+#include "uavtrack/track/ekf.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace uavtrack {
+namespace {
+
+constexpr double kSeriesBelow = 1e-3;  // |a| below: series (error < a^4/120 ~ 1e-14)
+
+struct Turn {
+  double s, c, ds, dc;  // s(a), c(a) and their derivatives d/da
+};
+
+Turn turn(double a) {
+  if (std::abs(a) < kSeriesBelow) {
+    const double a2 = a * a;
+    return {1 - a2 / 6, a / 2 - a * a2 / 24, -a / 3 + a * a2 / 30, 0.5 - a2 / 8};
+  }
+  const double sin_a = std::sin(a), cos_a = std::cos(a);
+  return {sin_a / a, (1 - cos_a) / a, (a * cos_a - sin_a) / (a * a),
+          (a * sin_a - (1 - cos_a)) / (a * a)};
+}
+
+double wrap_angle(double angle) {
+  return std::remainder(angle, 2 * std::numbers::pi);  // (-pi, pi]
+}
+
+}  // namespace
+
+ExtendedKalmanFilter::ExtendedKalmanFilter(const EkfParams& params, double stamp_s,
+                                           const Eigen::Vector3d& position)
+    : params_(params), stamp_s_(stamp_s) {
+  x_.setZero();
+  x_.head<3>() = position;
+  x_before_predict_ = x_;
+  start_ = position;
+  auto sq = [](double v) { return v * v; };
+  P_.setZero();
+  P_.diagonal() << Eigen::Vector3d::Constant(sq(params.initial_pos_sigma)),
+      sq(params.initial_speed_sigma), sq(params.initial_yaw_sigma),
+      sq(params.initial_yaw_rate_sigma), sq(params.initial_vz_sigma);
+}
+
+ExtendedKalmanFilter::State ExtendedKalmanFilter::motion(const State& x, double dt) {
+  const double v = x[kV], yaw = x[kYaw];
+  const Turn t = turn(x[kYawRate] * dt);
+  const double cy = std::cos(yaw), sy = std::sin(yaw);
+  State out = x;
+  out[kPx] += v * dt * (cy * t.s - sy * t.c);
+  out[kPy] += v * dt * (sy * t.s + cy * t.c);
+  out[kPz] += x[kVz] * dt;
+  out[kYaw] += x[kYawRate] * dt;
+  return out;
+}
+
+ExtendedKalmanFilter::Matrix ExtendedKalmanFilter::jacobian(const State& x, double dt) {
+  const double v = x[kV], yaw = x[kYaw];
+  const Turn t = turn(x[kYawRate] * dt);
+  const double cy = std::cos(yaw), sy = std::sin(yaw);
+  const double along_x = cy * t.s - sy * t.c;  // d px' / d(v dt)
+  const double along_y = sy * t.s + cy * t.c;
+  Matrix F = Matrix::Identity();
+  F(kPx, kV) = dt * along_x;
+  F(kPx, kYaw) = -v * dt * along_y;
+  F(kPx, kYawRate) = v * dt * dt * (cy * t.ds - sy * t.dc);
+  F(kPy, kV) = dt * along_y;
+  F(kPy, kYaw) = v * dt * along_x;
+  F(kPy, kYawRate) = v * dt * dt * (sy * t.ds + cy * t.dc);
+  F(kPz, kVz) = dt;
+  F(kYaw, kYawRate) = dt;
+  return F;
+}
+
+ExtendedKalmanFilter::Matrix ExtendedKalmanFilter::process_noise(const EkfParams& params,
+                                                                 const State& x, double dt) {
+  // Noise inputs [longitudinal acc, yaw acc, vertical acc], each held over the interval.
+  Eigen::Matrix<double, 7, 3> G = Eigen::Matrix<double, 7, 3>::Zero();
+  const double half_dt2 = dt * dt / 2;
+  G(kPx, 0) = half_dt2 * std::cos(x[kYaw]);
+  G(kPy, 0) = half_dt2 * std::sin(x[kYaw]);
+  G(kV, 0) = dt;
+  G(kYaw, 1) = half_dt2;
+  G(kYawRate, 1) = dt;
+  G(kPz, 2) = half_dt2;
+  G(kVz, 2) = dt;
+  const Eigen::Vector3d variances(params.sigma_a * params.sigma_a,
+                                  params.sigma_yaw_acc * params.sigma_yaw_acc,
+                                  params.sigma_vz_acc * params.sigma_vz_acc);
+  return G * variances.asDiagonal() * G.transpose();
+}
+
+Eigen::Vector3d ExtendedKalmanFilter::predict(double stamp_s) {
+  const double dt = stamp_s - stamp_s_;
+  if (dt < 0) throw std::logic_error("ExtendedKalmanFilter::predict: stamp goes back in time");
+  x_before_predict_ = x_;
+  const Matrix F = jacobian(x_, dt);
+  P_ = F * P_ * F.transpose() + process_noise(params_, x_, dt);
+  x_ = motion(x_, dt);
+  x_[kYaw] = wrap_angle(x_[kYaw]);
+  stamp_s_ = stamp_s;
+  return position();
+}
+
+void ExtendedKalmanFilter::update(const Eigen::Vector3d& z) {
+  if (!has_heading_) {
+    // At rest (v = 0) the heading has no effect on the motion, so the Jacobian's heading column
+    // vanishes and no measurement could ever turn it: a target leaving at right angles to the
+    // initial yaw would never gain speed. The first measurement's horizontal displacement from
+    // the start gives the heading (two-point initialisation); speed stays the filter's job.
+    const Eigen::Vector2d d = z.head<2>() - start_.head<2>();
+    if (d.norm() > params_.sigma_z) {
+      x_[kYaw] = std::atan2(d.y(), d.x());
+      has_heading_ = true;
+    }
+  }
+  const double r = params_.sigma_z * params_.sigma_z;
+  const Eigen::Matrix3d S = P_.topLeftCorner<3, 3>() + r * Eigen::Matrix3d::Identity();
+  const Eigen::Matrix<double, 7, 3> K = P_.leftCols<3>() * S.inverse();
+  x_ += K * (z - x_.head<3>());
+  x_[kYaw] = wrap_angle(x_[kYaw]);
+  Matrix I_KH = Matrix::Identity();
+  I_KH.leftCols<3>() -= K;
+  P_ = I_KH * P_ * I_KH.transpose() + r * K * K.transpose();
+}
+
+void ExtendedKalmanFilter::miss(MissPolicy policy) {
+  if (policy == MissPolicy::hold) x_ = x_before_predict_;
+}
+
+}  // namespace uavtrack

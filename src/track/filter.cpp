@@ -1,0 +1,35 @@
+// make_filter: the one place that maps FilterKind to a filter.
+#include "uavtrack/track/cv.hpp"
+#include "uavtrack/track/ekf.hpp"
+#include "uavtrack/track/kf.hpp"
+
+namespace uavtrack {
+
+std::unique_ptr<Filter> make_kf(const KfParams& params, double stamp_s,
+                                const Eigen::Vector3d& position) {
+  return std::make_unique<KalmanFilter>(params, stamp_s, position);
+}
+
+std::unique_ptr<Filter> make_ekf(const EkfParams& params, double stamp_s,
+                                 const Eigen::Vector3d& position) {
+  return std::make_unique<ExtendedKalmanFilter>(params, stamp_s, position);
+}
+
+std::unique_ptr<Filter> make_cv(double stamp_s, const Eigen::Vector3d& position) {
+  return std::make_unique<ConstantVelocityTracker>(stamp_s, position);
+}
+
+std::unique_ptr<Filter> make_filter(const TrackerConfig& config, double stamp_s,
+                                    const Eigen::Vector3d& position) {
+  switch (config.filter) {
+    case FilterKind::kf:
+      return make_kf(config.kf, stamp_s, position);
+    case FilterKind::ekf:
+      return make_ekf(config.ekf, stamp_s, position);
+    case FilterKind::cv:
+      return make_cv(stamp_s, position);
+  }
+  return nullptr;
+}
+
+}  // namespace uavtrack

@@ -1,0 +1,62 @@
+// Linear constant-velocity Kalman filter (see kf.hpp).
+#include "uavtrack/track/kf.hpp"
+
+#include <Eigen/LU>
+#include <stdexcept>
+
+namespace uavtrack {
+
+KalmanFilter::KalmanFilter(const KfParams& params, double stamp_s, const Eigen::Vector3d& position)
+    : params_(params), stamp_s_(stamp_s) {
+  x_ << position, Eigen::Vector3d::Zero();
+  x_before_predict_ = x_;
+  P_.setZero();
+  P_.diagonal() << Eigen::Vector3d::Constant(params.initial_pos_sigma * params.initial_pos_sigma),
+      Eigen::Vector3d::Constant(params.initial_vel_sigma * params.initial_vel_sigma);
+}
+
+KalmanFilter::Matrix KalmanFilter::transition(double dt) {
+  Matrix F = Matrix::Identity();
+  F.topRightCorner<3, 3>().diagonal().setConstant(dt);
+  return F;
+}
+
+KalmanFilter::Matrix KalmanFilter::process_noise(double sigma_a, double dt) {
+  const double q = sigma_a * sigma_a;
+  const double dt2 = dt * dt;
+  Matrix Q = Matrix::Zero();
+  Q.topLeftCorner<3, 3>().diagonal().setConstant(q * dt2 * dt2 / 4);
+  Q.topRightCorner<3, 3>().diagonal().setConstant(q * dt2 * dt / 2);
+  Q.bottomLeftCorner<3, 3>().diagonal().setConstant(q * dt2 * dt / 2);
+  Q.bottomRightCorner<3, 3>().diagonal().setConstant(q * dt2);
+  return Q;
+}
+
+Eigen::Vector3d KalmanFilter::predict(double stamp_s) {
+  const double dt = stamp_s - stamp_s_;
+  if (dt < 0) throw std::logic_error("KalmanFilter::predict: stamp goes back in time");
+  x_before_predict_ = x_;
+  const Matrix F = transition(dt);
+  x_ = F * x_;
+  P_ = F * P_ * F.transpose() + process_noise(params_.sigma_a, dt);
+  stamp_s_ = stamp_s;
+  return position();
+}
+
+void KalmanFilter::update(const Eigen::Vector3d& z) {
+  // H = [I 0]: S and K are blocks of P, no products with H needed.
+  const double r = params_.sigma_z * params_.sigma_z;
+  const Eigen::Matrix3d S = P_.topLeftCorner<3, 3>() + r * Eigen::Matrix3d::Identity();
+  const Eigen::Matrix<double, 6, 3> K = P_.leftCols<3>() * S.inverse();
+  x_ += K * (z - x_.head<3>());
+  // Joseph form: stays symmetric positive definite under rounding.
+  Matrix I_KH = Matrix::Identity();
+  I_KH.leftCols<3>() -= K;
+  P_ = I_KH * P_ * I_KH.transpose() + r * K * K.transpose();
+}
+
+void KalmanFilter::miss(MissPolicy policy) {
+  if (policy == MissPolicy::hold) x_ = x_before_predict_;  // the grown covariance stays
+}
+
+}  // namespace uavtrack

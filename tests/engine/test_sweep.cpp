@@ -1,0 +1,274 @@
+// The sweep engine: byte-identical results across thread counts, resuming after an
+// interruption, shards merged into the unsharded result set.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "engine/synthetic_recording.hpp"
+#include "uavtrack/engine/merge.hpp"
+#include "uavtrack/engine/runner.hpp"
+#include "uavtrack/engine/store.hpp"
+#include "uavtrack/io/error.hpp"
+#include "uavtrack/search/neighbor_search.hpp"
+
+namespace uavtrack::engine {
+namespace {
+namespace fs = std::filesystem;
+
+// Every deterministic file of a result folder (sweep.json, recordings/, runs/): path -> bytes.
+std::map<std::string, std::string> result_files(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    if (!entry.is_regular_file()) continue;
+    const std::string rel = fs::relative(entry.path(), dir).string();
+    if (rel.rfind("timing", 0) == 0) continue;
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    files[rel] = bytes.str();
+  }
+  return files;
+}
+
+std::size_t count_partials(const fs::path& dir) {
+  std::size_t n = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    n += entry.path().filename().string().find(".partial-") != std::string::npos;
+  return n;
+}
+
+class SweepTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = new fs::path(fs::path(::testing::TempDir()) /
+                         ("uavtrack_sweep_test_" + std::to_string(::getpid())));
+    fs::remove_all(*root_);
+    fs::create_directories(*root_);
+    testing_support::write_synthetic_recording(*root_ / "synthetic", 1.5, 7);
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*root_);
+    delete root_;
+  }
+
+  static SweepSpec spec() {
+    SweepSpec s;
+    s.recordings = {*root_ / "synthetic"};
+    s.scans = {2, 5};
+    s.sliding = {false, true};
+    s.backends = {"brute"};
+    const auto names = search_backend_names();
+    if (names.size() > 1) s.backends.push_back(names.back());  // an extra (maybe approximate) one
+    return s;
+  }
+  static SweepOptions options(const std::string& name, int threads) {
+    SweepOptions o;
+    o.out_dir = *root_ / name;
+    o.threads = threads;
+    o.progress = ProgressMode::quiet;
+    o.timing = false;
+    return o;
+  }
+
+  static fs::path* root_;
+};
+fs::path* SweepTest::root_ = nullptr;
+
+TEST_F(SweepTest, PlanCoversEveryCombinationOnceWithDistinctHashes) {
+  const SweepSpec s = spec();
+  const Plan plan = make_plan(s, {{"rec-00000000", "rec", 10, 100, 0.1}});
+  EXPECT_EQ(plan.combinations.size(), 3u * 2 * 2 * s.backends.size());
+  EXPECT_EQ(plan.groups.size(), 2u * 2 * s.backends.size());
+  std::set<std::string> hashes;
+  for (const auto& c : plan.combinations) hashes.insert(c.hash);
+  EXPECT_EQ(hashes.size(), plan.combinations.size());
+  // The same spec gives the same hashes (they name result files across processes).
+  EXPECT_EQ(make_plan(s, {{"rec-00000000", "rec", 10, 100, 0.1}}).combinations[3].hash,
+            plan.combinations[3].hash);
+  // Every group member shares the group's window stream.
+  for (const Group& g : plan.groups)
+    for (std::size_t m : g.members) {
+      EXPECT_EQ(plan.combinations[m].config.integration.scans, g.scans);
+      EXPECT_EQ(plan.combinations[m].config.integration.sliding, g.sliding);
+      EXPECT_EQ(plan.combinations[m].config.backend, g.backend);
+    }
+}
+
+TEST_F(SweepTest, ShardsPartitionTheGroups) {
+  EXPECT_THROW(parse_shard("0/3"), UsageError);
+  EXPECT_THROW(parse_shard("4/3"), UsageError);
+  EXPECT_THROW(parse_shard("2"), UsageError);
+  EXPECT_THROW(parse_shard("1/2x"), UsageError);
+  const Shard a = parse_shard("2/3");
+  EXPECT_EQ(a.index, 2);
+  EXPECT_EQ(a.count, 3);
+  for (std::size_t g = 0; g < 10; ++g) {
+    int owners = 0;
+    for (int k = 1; k <= 3; ++k) owners += in_shard(g, {k, 3});
+    EXPECT_EQ(owners, 1);
+  }
+}
+
+TEST_F(SweepTest, ResultsAreByteIdenticalForOneAndTwoThreads) {
+  const SweepOutcome one = run_sweep(spec(), options("threads1", 1));
+  const SweepOutcome two = run_sweep(spec(), options("threads2", 2));
+  EXPECT_EQ(one.ran, one.plan.combinations.size());
+  EXPECT_EQ(two.ran, two.plan.combinations.size());
+  const auto a = result_files(*root_ / "threads1"), b = result_files(*root_ / "threads2");
+  EXPECT_EQ(a.size(), one.plan.combinations.size() + 2);  // runs + manifest + recording
+  EXPECT_EQ(a, b);
+  // A run file holds a real evaluation.
+  const auto run = ResultStore::read_json(
+      ResultStore(*root_ / "threads1").run_path(one.plan.combinations[0].hash));
+  EXPECT_GT(run.at("ape").at("matched").get<int>(), 10);
+  EXPECT_LT(run.at("ape").at("mean").get<double>(), 1.0);
+}
+
+TEST_F(SweepTest, ARerunSkipsFinishedWork) {
+  run_sweep(spec(), options("rerun", 2));
+  const auto before = result_files(*root_ / "rerun");
+  const SweepOutcome again = run_sweep(spec(), options("rerun", 2));
+  EXPECT_EQ(again.ran, 0u);
+  EXPECT_EQ(again.skipped, again.plan.combinations.size());
+  EXPECT_EQ(result_files(*root_ / "rerun"), before);
+}
+
+TEST_F(SweepTest, ResumesAfterAnInterruptionToTheSameBytes) {
+  std::atomic<bool> stop{false};
+  std::size_t stored = 0;
+  SweepOptions o = options("interrupted", 1);
+  o.stop = &stop;
+  o.timing = true;  // the stop also skips the timing pass
+  o.on_run_stored = [&](const Combination&) {
+    if (++stored == 4) stop = true;
+  };
+  const SweepOutcome first = run_sweep(spec(), o);
+  EXPECT_TRUE(first.interrupted);
+  EXPECT_GE(first.ran, 4u);
+  EXPECT_LT(first.ran, first.plan.combinations.size());
+  EXPECT_EQ(count_partials(*root_ / "interrupted"), 0u);
+
+  const SweepOutcome resumed = run_sweep(spec(), options("interrupted", 2));
+  EXPECT_FALSE(resumed.interrupted);
+  EXPECT_EQ(resumed.skipped, first.ran);
+  EXPECT_EQ(resumed.skipped + resumed.ran, resumed.plan.combinations.size());
+
+  run_sweep(spec(), options("uninterrupted", 2));
+  EXPECT_EQ(result_files(*root_ / "interrupted"), result_files(*root_ / "uninterrupted"));
+}
+
+TEST_F(SweepTest, ACorruptRunFileIsRedone) {
+  const SweepOutcome first = run_sweep(spec(), options("corrupt", 2));
+  const ResultStore store(*root_ / "corrupt");
+  const std::string hash = first.plan.combinations[1].hash;
+  const auto good = result_files(*root_ / "corrupt");
+  std::ofstream(store.run_path(hash), std::ios::trunc) << "{\"hash\": \"" << hash;  // truncated
+  EXPECT_FALSE(store.has_run(hash));
+  const SweepOutcome again = run_sweep(spec(), options("corrupt", 2));
+  EXPECT_EQ(again.ran, 1u);
+  EXPECT_EQ(result_files(*root_ / "corrupt"), good);
+}
+
+TEST_F(SweepTest, MergedShardsEqualTheUnshardedSweep) {
+  std::vector<fs::path> shards;
+  std::size_t total = 0;
+  for (int k = 1; k <= 3; ++k) {
+    SweepOptions o = options("shard" + std::to_string(k), 2);
+    o.shard = {k, 3};
+    o.timing = k == 1;  // timing files are merged too, but never compared
+    total += run_sweep(spec(), o).ran;
+    shards.push_back(o.out_dir);
+  }
+  const SweepOutcome whole = run_sweep(spec(), options("unsharded", 2));
+  EXPECT_EQ(total, whole.plan.combinations.size());
+  const MergeOutcome merged = merge_shards(shards, *root_ / "merged");
+  EXPECT_EQ(merged.runs, whole.plan.combinations.size());
+  EXPECT_EQ(merged.missing, 0u);
+  EXPECT_EQ(result_files(*root_ / "merged"), result_files(*root_ / "unsharded"));
+  EXPECT_TRUE(fs::exists(*root_ / "merged" / "timing" / "sweep-info.json"));
+}
+
+TEST_F(SweepTest, MergeRejectsShardsOfDifferentSweeps) {
+  SweepOptions a = options("other_a", 2), b = options("other_b", 2);
+  SweepSpec s = spec();
+  run_sweep(s, a);
+  s.radii = {0.7};
+  run_sweep(s, b);
+  EXPECT_THROW(merge_shards({a.out_dir, b.out_dir}, *root_ / "other_merged"), InputError);
+  EXPECT_FALSE(fs::exists(*root_ / "other_merged"));
+  EXPECT_THROW(merge_shards({*root_ / "synthetic"}, *root_ / "other_merged"), InputError);
+}
+
+TEST_F(SweepTest, TimingPassWritesOneFilePerGroup) {
+  SweepOptions o = options("timed", 2);
+  o.timing = true;
+  o.timing_max_frames = 30;
+  const SweepOutcome outcome = run_sweep(spec(), o);
+  EXPECT_EQ(outcome.timed, outcome.plan.groups.size());
+  const ResultStore store(o.out_dir);
+  for (const Group& g : outcome.plan.groups) {
+    const auto t = ResultStore::read_json(store.timing_path(g.hash));
+    EXPECT_GE(t.at("frames_timed").get<int>(), 1);
+    EXPECT_GT(t.at("latency_s").at("total").at("p50").get<double>(), 0.0);
+  }
+  EXPECT_TRUE(fs::exists(store.info_path()));
+}
+
+TEST_F(SweepTest, SharingBruteForceWithExactBackendsGivesTheSameBytesAsRunningThem) {
+  SweepSpec s = spec();
+  s.backends = {"brute"};
+  for (const auto& b : search_backend_names())
+    if (b != "brute" && make_search(b)->exact()) s.backends.push_back(b);
+  if (s.backends.size() < 2) GTEST_SKIP() << "no exact backend besides brute in this build";
+  SweepOptions shared = options("exact_shared", 2), full = options("exact_full", 2);
+  shared.verify_frames = 10;
+  full.exact_backends = ExactBackends::run;
+  const SweepOutcome a = run_sweep(s, shared);
+  const SweepOutcome b = run_sweep(s, full);
+  EXPECT_EQ(a.shared, (s.backends.size() - 1) * 2 * 2);  // every exact group: 2 N x 2 modes
+  EXPECT_EQ(a.diverged, 0u);
+  EXPECT_EQ(b.shared, 0u);
+  EXPECT_EQ(a.ran, b.ran);
+  EXPECT_EQ(result_files(shared.out_dir), result_files(full.out_dir));
+}
+
+TEST_F(SweepTest, BadSpecsAreUsageErrors) {
+  SweepSpec s = spec();
+  s.scans = {0};
+  EXPECT_THROW(run_sweep(s, options("bad", 1)), UsageError);
+  s = spec();
+  s.backends = {"no-such-backend"};
+  EXPECT_THROW(run_sweep(s, options("bad", 1)), UsageError);
+  s = spec();
+  s.filters = {};
+  EXPECT_THROW(run_sweep(s, options("bad", 1)), UsageError);
+  s = spec();
+  s.scans = {2, 2};
+  EXPECT_THROW(run_sweep(s, options("bad", 1)), UsageError);
+  EXPECT_FALSE(fs::exists(*root_ / "bad" / "sweep.json"));
+}
+
+TEST_F(SweepTest, ConfigFileKeysOverrideTheDefaults) {
+  const nlohmann::json j = {{"filters", {"kf"}},
+                            {"scans", {3, 4}},
+                            {"modes", {"sliding"}},
+                            {"backends", {"all"}},
+                            {"tracker", {{"radius_m", 0.6}}}};
+  const SweepSpec s = spec_from_json(j, "sweep.json");
+  EXPECT_EQ(s.filters, std::vector<FilterKind>{FilterKind::kf});
+  EXPECT_EQ(s.scans, (std::vector<int>{3, 4}));
+  EXPECT_EQ(s.sliding, std::vector<bool>{true});
+  EXPECT_EQ(s.backends, search_backend_names());
+  EXPECT_DOUBLE_EQ(s.base.radius_m, 0.6);
+  EXPECT_THROW(spec_from_json({{"filterz", {"kf"}}}, "sweep.json"), UsageError);
+  EXPECT_THROW(spec_from_json({{"scans", "2"}}, "sweep.json"), UsageError);
+  EXPECT_THROW(spec_from_json({{"modes", {"sideways"}}}, "sweep.json"), UsageError);
+}
+
+}  // namespace
+}  // namespace uavtrack::engine

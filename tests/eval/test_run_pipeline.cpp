@@ -1,0 +1,145 @@
+// The whole run on a recording written to disk: tracking in the sensor frame, evaluation in the
+// world frame through the extrinsic, and (when the CLI is built) `uavtrack run` / `uavtrack ape`
+// with their outputs and bad-input exits.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "track/synthetic.hpp"
+#include "uavtrack/eval/evaluation.hpp"
+#include "uavtrack/io/recording.hpp"
+
+namespace uavtrack {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RecordingFixture : testing::Test {
+  test::SyntheticTarget target;
+  fs::path dir = fs::path(testing::TempDir()) / "uavtrack-eval-pipeline";
+  Eigen::Affine3d sensor_to_world =
+      Eigen::Translation3d(5, -3, 1.5) * Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ());
+
+  void SetUp() override {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    write_recording(dir / "rec", true);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+
+  void write_recording(const fs::path& path, bool with_ground_truth) const {
+    RecordingMeta meta;
+    meta.sensor_to_world = sensor_to_world.matrix();
+    meta.initial_time_s = target.start_s();
+    meta.initial_position_world = sensor_to_world * target.centre(target.start_s());
+    RecordingWriter writer(path, meta);
+    for (const ScanBuffer& scan : target.make()) writer.write_scan(scan.view());
+    if (with_ground_truth) {
+      Trajectory gt;
+      for (int i = 0; i <= target.scans; ++i) {
+        const double t = target.start_s() + 0.01 * i;
+        gt.push_back(t, sensor_to_world * target.centre(t));
+      }
+      writer.set_ground_truth(gt);
+    }
+    writer.finish();
+  }
+
+  static int cli(const std::string& args, const fs::path& log) {
+    const std::string command =
+        std::string(UAVTRACK_CLI_PATH) + " " + args + " >" + log.string() + " 2>&1";
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  static std::string text(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+};
+
+TEST_F(RecordingFixture, TracksAndEvaluatesInTheWorldFrame) {
+  const Recording rec = Recording::open(dir / "rec");
+  const RecordingMeta& meta = rec.meta();
+  const TrackStart start{meta.initial_time_s, Eigen::Affine3d(meta.sensor_to_world).inverse() *
+                                                  meta.initial_position_world};
+  EXPECT_TRUE(start.position_sensor.isApprox(target.centre(target.start_s()), 1e-9));
+  const auto scans = rec.scans();
+  for (const FilterKind filter : {FilterKind::kf, FilterKind::ekf, FilterKind::cv}) {
+    TrackerConfig config;
+    config.filter = filter;
+    const RunEvaluation e = evaluate_run(track(scans, start, config), meta, rec.ground_truth());
+    EXPECT_EQ(e.ape.matched, 150u) << to_string(filter);
+    EXPECT_LT(e.ape.mean, 0.2) << to_string(filter);
+    EXPECT_GT(e.quality.coverage, 0.99) << to_string(filter);
+    EXPECT_EQ(e.quality.loss_events, 0u);
+    EXPECT_DOUBLE_EQ(e.quality.detection_rate, 1.0);
+    // In the sensor frame the estimates would be metres off.
+    RecordingMeta identity = meta;
+    identity.sensor_to_world.setIdentity();
+    EXPECT_GT(evaluate_run(track(scans, start, config), identity, rec.ground_truth()).ape.mean, 3);
+  }
+}
+
+TEST_F(RecordingFixture, CommandLine) {
+  if (!fs::exists(UAVTRACK_CLI_PATH)) GTEST_SKIP() << "the uavtrack CLI is not built";
+  const fs::path log = dir / "log.txt", out = dir / "out";
+  const std::string rec = (dir / "rec").string();
+  ASSERT_EQ(cli("run " + rec + " --filter kf --scans 5 --sliding -o " + out.string(), log), 0)
+      << text(log);
+  const Trajectory estimate = read_tum(out / "estimate.tum");
+  EXPECT_EQ(estimate.size(), 296u);  // 300 scans, sliding N = 5
+  const auto summary = nlohmann::json::parse(text(out / "summary.json"));
+  EXPECT_LT(summary["ape"]["mean"].get<double>(), 0.2);
+  EXPECT_EQ(summary["config"]["integration"]["scans"], 5);
+  EXPECT_TRUE(summary["config"]["integration"]["sliding"].get<bool>());
+  const std::string csv = text(out / "frames.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 297);
+  EXPECT_EQ(csv.rfind("time_s,est_x,est_y,est_z,gt_x,gt_y,gt_z,error_m,detected,points,", 0), 0u);
+
+  // A config file under the options: the file sets the filter, --scans overrides N.
+  const fs::path config = dir / "config.json";
+  std::ofstream(config) << R"({"filter": "cv", "integration": {"scans": 10}, "radius_m": 0.6})";
+  ASSERT_EQ(
+      cli("run " + rec + " --config " + config.string() + " --scans 2 -o " + out.string(), log), 0)
+      << text(log);
+  const auto again = nlohmann::json::parse(text(out / "summary.json"));
+  EXPECT_EQ(again["config"]["filter"], "cv");
+  EXPECT_EQ(again["config"]["integration"]["scans"], 2);
+  EXPECT_EQ(again["config"]["radius_m"], 0.6);
+
+  // `uavtrack ape` on the run's own output gives the run's APE.
+  write_tum(dir / "gt.tum", Recording::open(rec).ground_truth());
+  ASSERT_EQ(
+      cli("ape " + (dir / "gt.tum").string() + " " + (out / "estimate.tum").string() + " --json",
+          log),
+      0);
+  const auto ape_json = nlohmann::json::parse(text(log));
+  EXPECT_DOUBLE_EQ(ape_json["mean"].get<double>(), again["ape"]["mean"].get<double>());
+  for (const char* key : {"rmse", "mean", "median", "std", "min", "max", "sse", "matched"})
+    EXPECT_TRUE(ape_json.contains(key)) << key;
+
+  // Bad input: one line, exit 2, nothing written.
+  const fs::path none = dir / "none";
+  auto rejected = [&](const std::string& args, const std::string& says) {
+    EXPECT_EQ(cli(args + " -o " + none.string(), log), 2) << args << "\n" << text(log);
+    const std::string message = text(log);
+    EXPECT_NE(message.find(says), std::string::npos) << message;
+    EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
+    EXPECT_FALSE(fs::exists(none / "summary.json"));
+  };
+  rejected("run " + rec + " --filter ukf", "unknown filter 'ukf'");
+  rejected("run " + rec + " --scans 0", "at least 1");
+  std::ofstream(config) << R"({"filter": "kf", "sigma": 1})";
+  rejected("run " + rec + " --config " + config.string(), "sigma");
+  write_recording(dir / "no-gt", false);
+  rejected("run " + (dir / "no-gt").string(), "ground truth");
+}
+
+}  // namespace
+}  // namespace uavtrack

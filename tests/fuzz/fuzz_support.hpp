@@ -1,0 +1,60 @@
+#pragma once
+// Shared by the libFuzzer targets: the one exception a parser may throw on bad input is
+// InputError (UsageError for options); anything else escaping is a bug and aborts the run.
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "uavtrack/io/error.hpp"
+
+namespace uavtrack::fuzz {
+
+template <class F>
+int guarded(F&& f) {
+  try {
+    f();
+  } catch (const InputError&) {
+  } catch (const UsageError&) {
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "unexpected exception: %s\n", e.what());
+    std::abort();
+  }
+  return 0;
+}
+
+inline std::string_view as_text(const std::uint8_t* data, std::size_t size) {
+  return {reinterpret_cast<const char*>(data), size};
+}
+
+/// A private directory for this process, for parsers that read files.
+inline const std::filesystem::path& scratch_dir() {
+  static const std::filesystem::path dir = [] {
+    auto d =
+        std::filesystem::temp_directory_path() / ("uavtrack-fuzz-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+inline void write_file(const std::filesystem::path& path, std::string_view bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+/// Splits the input at the first NUL: (before, after). No NUL: (all, empty).
+inline std::pair<std::string_view, std::string_view> split_at_nul(std::string_view s) {
+  const std::size_t nul = s.find('\0');
+  if (nul == std::string_view::npos) return {s, {}};
+  return {s.substr(0, nul), s.substr(nul + 1)};
+}
+
+}  // namespace uavtrack::fuzz

@@ -1,0 +1,11 @@
+// TUM trajectory text (parse_tum).
+#include "fuzz_support.hpp"
+#include "uavtrack/io/trajectory.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return uavtrack::fuzz::guarded([&] {
+    const uavtrack::Trajectory t =
+        uavtrack::parse_tum(uavtrack::fuzz::as_text(data, size), "fuzz.tum");
+    (void)uavtrack::format_tum(t);  // whatever parses must format
+  });
+}

@@ -1,6 +1,8 @@
 // The whole run on a recording written to disk: tracking in the sensor frame, evaluation in the
 // world frame through the extrinsic, and (when the CLI is built) `uavtrack run` / `uavtrack ape`
 // with their outputs and bad-input exits.
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -20,7 +22,11 @@ namespace fs = std::filesystem;
 
 struct RecordingFixture : testing::Test {
   test::SyntheticTarget target;
-  fs::path dir = fs::path(testing::TempDir()) / "uavtrack-eval-pipeline";
+  // One folder per test and process: ctest runs the tests of this fixture in parallel.
+  fs::path dir = fs::path(testing::TempDir()) /
+                 ("uavtrack-eval-pipeline-" +
+                  std::string(testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+                  std::to_string(::getpid()));
   Eigen::Affine3d sensor_to_world =
       Eigen::Translation3d(5, -3, 1.5) * Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ());
 

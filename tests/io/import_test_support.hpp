@@ -1,5 +1,7 @@
 #pragma once
 // Frames with known content for the importer tests, and bit-exact scan comparison.
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -72,7 +74,9 @@ inline void write_bytes(const std::filesystem::path& path, const std::vector<std
 /// Runs the CLI; returns the exit code and fills `output` with stdout + stderr.
 inline int run_cli(const std::string& args, std::string* output) {
   const std::string log =
-      (std::filesystem::path(::testing::TempDir()) / "uavtrack_cli_log.txt").string();
+      (std::filesystem::path(::testing::TempDir()) /
+       ("uavtrack_cli_log-" + std::to_string(::getpid()) + ".txt"))
+          .string();  // per process: ctest runs tests in parallel
   const int status =
       std::system((std::string(UAVTRACK_CLI_PATH) + " " + args + " > " + log + " 2>&1").c_str());
   std::ifstream in(log);

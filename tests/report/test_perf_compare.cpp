@@ -86,7 +86,8 @@ TEST(PerfCompare, SlowdownWithoutSignificanceNotFlagged) {
       time_stat({500, 700, 900, 1000, 1000, 1100, 1300, 1500, 1700});
   new_run.times["Search/brute/tumbling/N:10/Q:1"] =
       time_stat({600, 800, 1000, 1150, 1200, 1250, 1400, 1600, 1800});
-  const TimeDelta& t = *delta(compare(old_run, new_run), "Search/brute/tumbling/N:10/Q:1").time;
+  const Comparison c = compare(old_run, new_run);  // owns what `t` refers to
+  const TimeDelta& t = *delta(c, "Search/brute/tumbling/N:10/Q:1").time;
   EXPECT_GT(t.normalised_ratio, 1.1);
   ASSERT_TRUE(t.p_value);
   EXPECT_GT(*t.p_value, 0.05);
@@ -105,7 +106,8 @@ TEST(PerfCompare, OneRepetitionGetsNoUTestAndNoFlag) {
   Record old_run = run(1000, 500, 1'000'000), new_run = run(2000, 500, 1'000'000);
   old_run.times["Search/brute/tumbling/N:10/Q:1"] = time_stat({1000});
   new_run.times["Search/brute/tumbling/N:10/Q:1"] = time_stat({2000});
-  const TimeDelta& t = *delta(compare(old_run, new_run), "Search/brute/tumbling/N:10/Q:1").time;
+  const Comparison c = compare(old_run, new_run);
+  const TimeDelta& t = *delta(c, "Search/brute/tumbling/N:10/Q:1").time;
   EXPECT_FALSE(t.p_value);
   EXPECT_FALSE(t.regression);
 }

@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -24,7 +26,8 @@ void write(const fs::path& p, const std::string& text) {
 
 // A scratch repository: <tmp>/repo/datasets/{presets,scenes,uavs,trajectories}.
 struct ScratchRepo {
-  fs::path root = fs::path(testing::TempDir()) / "uavtrack-sim-presets" / "repo";
+  fs::path root = fs::path(testing::TempDir()) /
+                 ("uavtrack-sim-presets-" + std::to_string(::getpid())) / "repo";
   ScratchRepo() {
     fs::remove_all(root.parent_path());
     fs::create_directories(root / "datasets" / "presets");

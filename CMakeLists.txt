@@ -17,7 +17,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-# No -march=native / -mavx here: Debian's PCL is built for baseline x86-64 and Eigen objects
+# No native-architecture or AVX flags here: Debian's PCL is built for baseline x86-64 and Eigen objects
 # crossing into it must keep its alignment. Hot kernels use function multiversioning instead.
 # -ffp-contract=off keeps float results identical across those versions (no FMA contraction).
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)

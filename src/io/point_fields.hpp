@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "uavtrack/io/scan.hpp"
@@ -19,66 +20,44 @@ enum class Scalar : std::uint8_t { i8, u8, i16, u16, i32, u32, i64, u64, f32, f6
 std::size_t scalar_size(Scalar type);
 bool is_integer(Scalar type);
 
+/// Calls `f(T{})` with the C++ type of `type`: the one place that maps Scalar to a type.
+template <class F>
+decltype(auto) visit_scalar(Scalar type, F&& f) {
+  switch (type) {
+    case Scalar::i8: return f(std::int8_t{});
+    case Scalar::u8: return f(std::uint8_t{});
+    case Scalar::i16: return f(std::int16_t{});
+    case Scalar::u16: return f(std::uint16_t{});
+    case Scalar::i32: return f(std::int32_t{});
+    case Scalar::u32: return f(std::uint32_t{});
+    case Scalar::i64: return f(std::int64_t{});
+    case Scalar::u64: return f(std::uint64_t{});
+    case Scalar::f32: return f(float{});
+    case Scalar::f64: break;
+  }
+  return f(double{});
+}
+
 inline double read_scalar(Scalar type, const std::uint8_t* p) {
-  auto load = [p]<class T>(T) {
+  return visit_scalar(type, [p]<class T>(T) {
     T v;
     std::memcpy(&v, p, sizeof v);
     return static_cast<double>(v);
-  };
-  switch (type) {
-    case Scalar::i8:
-      return load(std::int8_t{});
-    case Scalar::u8:
-      return load(std::uint8_t{});
-    case Scalar::i16:
-      return load(std::int16_t{});
-    case Scalar::u16:
-      return load(std::uint16_t{});
-    case Scalar::i32:
-      return load(std::int32_t{});
-    case Scalar::u32:
-      return load(std::uint32_t{});
-    case Scalar::i64:
-      return load(std::int64_t{});
-    case Scalar::u64:
-      return load(std::uint64_t{});
-    case Scalar::f32:
-      return load(float{});
-    case Scalar::f64:
-      return load(double{});
-  }
-  return 0.0;
+  });
 }
 
-/// Integer fields read exactly (a double would round 64-bit nanosecond times).
+/// Integer fields read exactly (a double would round 64-bit nanosecond times); 0 for floats.
+/// u64 wraps above 2^63: rejected later as a span.
 inline std::int64_t read_integer(Scalar type, const std::uint8_t* p) {
-  auto load = [p]<class T>(T) {
-    T v;
-    std::memcpy(&v, p, sizeof v);
-    return static_cast<std::int64_t>(v);
-  };
-  switch (type) {
-    case Scalar::i8:
-      return load(std::int8_t{});
-    case Scalar::u8:
-      return load(std::uint8_t{});
-    case Scalar::i16:
-      return load(std::int16_t{});
-    case Scalar::u16:
-      return load(std::uint16_t{});
-    case Scalar::i32:
-      return load(std::int32_t{});
-    case Scalar::u32:
-      return load(std::uint32_t{});
-    case Scalar::i64:
-      return load(std::int64_t{});
-    case Scalar::u64:
-      return load(std::uint64_t{});  // wraps above 2^63: rejected later as a span
-    case Scalar::f32:
-    case Scalar::f64:
-      break;
-  }
-  return 0;
+  return visit_scalar(type, [p]<class T>(T) -> std::int64_t {
+    if constexpr (std::is_floating_point_v<T>) {
+      return 0;
+    } else {
+      T v;
+      std::memcpy(&v, p, sizeof v);
+      return static_cast<std::int64_t>(v);
+    }
+  });
 }
 
 struct FieldSlot {

@@ -24,16 +24,26 @@ bool is_integer(Scalar type);
 template <class F>
 decltype(auto) visit_scalar(Scalar type, F&& f) {
   switch (type) {
-    case Scalar::i8: return f(std::int8_t{});
-    case Scalar::u8: return f(std::uint8_t{});
-    case Scalar::i16: return f(std::int16_t{});
-    case Scalar::u16: return f(std::uint16_t{});
-    case Scalar::i32: return f(std::int32_t{});
-    case Scalar::u32: return f(std::uint32_t{});
-    case Scalar::i64: return f(std::int64_t{});
-    case Scalar::u64: return f(std::uint64_t{});
-    case Scalar::f32: return f(float{});
-    case Scalar::f64: break;
+    case Scalar::i8:
+      return f(std::int8_t{});
+    case Scalar::u8:
+      return f(std::uint8_t{});
+    case Scalar::i16:
+      return f(std::int16_t{});
+    case Scalar::u16:
+      return f(std::uint16_t{});
+    case Scalar::i32:
+      return f(std::int32_t{});
+    case Scalar::u32:
+      return f(std::uint32_t{});
+    case Scalar::i64:
+      return f(std::int64_t{});
+    case Scalar::u64:
+      return f(std::uint64_t{});
+    case Scalar::f32:
+      return f(float{});
+    case Scalar::f64:
+      break;
   }
   return f(double{});
 }

@@ -13,8 +13,9 @@
 // --benchmark_min_time=0.1: the whole set then takes about four minutes of CPU.)
 //
 // Windows come from the default simulator recording datasets/generated/open-field-paper when
-// it exists, else from synthetic Horizon-density scans: 2,400 points per 10 ms in a thin
-// 60 x 10 deg band at 2-30 m, with a 0.5 m target at ~10 m taking ~20 of them.
+// it exists (its returns: no-return shots dropped, as the tracker integrates them), else from
+// synthetic Horizon-density scans: 2,400 points per 10 ms in a thin 60 x 10 deg band at 2-30 m,
+// with a 0.5 m target at ~10 m taking ~20 of them.
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 
@@ -44,6 +45,7 @@ struct Stream {
   std::string source;
   std::vector<ScanBuffer> owned;  // synthetic scans
   std::optional<Recording> recording;
+  std::optional<ReturnScans> returns;
   std::vector<ScanView> scans;
   std::vector<Eigen::Vector3f> target;  // per scan, sensor frame
 };
@@ -88,7 +90,9 @@ const Stream& stream() {
     if (std::filesystem::exists(dir / "recording.json")) {
       try {
         s.recording = Recording::open(dir, Verify::lazy);
-        s.scans = s.recording->scans();
+        // Without no-return shots, as the tracker integrates them (see ReturnScans).
+        s.returns.emplace(s.recording->scans());
+        s.scans.assign(s.returns->scans().begin(), s.returns->scans().end());
         const RecordingMeta& meta = s.recording->meta();
         const Eigen::Matrix4d world_to_sensor = meta.sensor_to_world.inverse();
         const Trajectory& gt = s.recording->ground_truth();

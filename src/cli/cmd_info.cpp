@@ -74,7 +74,7 @@ Extents extents(const Recording& rec) {
   for (const ScanView& scan : rec.scans()) {
     const std::span<const float> axes[3] = {scan.x, scan.y, scan.z};
     for (std::size_t i = 0; i < scan.size(); ++i) {
-      if (scan.x[i] == 0 && scan.y[i] == 0 && scan.z[i] == 0) {
+      if (is_no_return(scan.x[i], scan.y[i], scan.z[i])) {
         ++e.no_return;
         continue;
       }

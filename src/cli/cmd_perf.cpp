@@ -75,8 +75,10 @@ int run_replay(const ReplayOptions& o) {
   // One thread: instruction counts must not depend on how TBB splits (or spins on) the work.
   tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
   const Recording recording = Recording::open(o.recording);
-  std::vector<ScanView> scans = recording.scans();
-  if (o.max_scans > 0 && scans.size() > o.max_scans) scans.resize(o.max_scans);
+  std::vector<ScanView> raw = recording.scans();
+  if (o.max_scans > 0 && raw.size() > o.max_scans) raw.resize(o.max_scans);
+  const ReturnScans returns(raw);  // before the measured replay, as in the sweep
+  const std::span<const ScanView> scans = returns.scans();
 
   const RecordingMeta& meta = recording.meta();
   const Eigen::Vector4d world(meta.initial_position_world.x(), meta.initial_position_world.y(),

@@ -104,7 +104,8 @@ int run(const RunOptions& o) {
   const Eigen::Affine3d world_to_sensor = Eigen::Affine3d(meta.sensor_to_world).inverse();
   const TrackStart start{meta.initial_time_s, world_to_sensor * meta.initial_position_world};
 
-  const std::vector<ScanView> scans = rec.scans();
+  const ReturnScans returns(rec.scans());
+  const std::span<const ScanView> scans = returns.scans();
   const std::vector<FrameResult> frames = track(scans, start, config);
   if (frames.empty())
     throw InputError(o.recording, "scans",

@@ -28,13 +28,15 @@ double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// A recording opened once and shared read-only by every task: the scans are views into its
-// memory map.
+// A recording opened once and shared read-only by every task: the scans are its returns, views
+// into its memory map or, when it keeps no-return shots, into one cleaned copy.
 struct Loaded {
   Recording recording;
   RecordingInfo info;
-  std::vector<ScanView> scans;
+  ReturnScans returns;
   TrackStart start;
+
+  std::span<const ScanView> scans() const { return returns.scans(); }
 };
 
 bool stop_requested(const SweepOptions& o) {
@@ -78,18 +80,18 @@ void run_group(const Context& ctx, std::size_t g) {
   const Loaded& rec = ctx.recordings[group.recording];
   std::vector<TrackerConfig> configs;
   for (std::size_t c : ctx.todo[g]) configs.push_back(ctx.plan.combinations[c].config);
-  const auto results = track_group(rec.scans, rec.start, configs);
+  const auto results = track_group(rec.scans(), rec.start, configs);
   for (std::size_t k = 0; k < ctx.todo[g].size(); ++k)
     store_run(ctx.plan.combinations[ctx.todo[g][k]], rec, results[k], ctx.evaluate(rec, results[k]),
               ctx.store, ctx.options, ctx.progress, ctx.ran);
 }
 
 // The scans covering the first `frames` frames of a window stream.
-std::span<const ScanView> prefix(const std::vector<ScanView>& scans, const Group& g,
+std::span<const ScanView> prefix(std::span<const ScanView> scans, const Group& g,
                                  std::size_t frames) {
   const std::size_t n = static_cast<std::size_t>(g.scans);
   const std::size_t count = g.sliding ? frames + n - 1 : frames * n;
-  return std::span<const ScanView>(scans).first(std::min(count, scans.size()));
+  return scans.first(std::min(count, scans.size()));
 }
 
 bool same_frame(const FrameResult& a, const FrameResult& b) {
@@ -108,7 +110,7 @@ void run_shared(const Context& ctx, std::optional<std::size_t> brute_group,
     configs.push_back(ctx.plan.combinations[m].config);
     configs.back().backend = "brute";
   }
-  const auto reference = track_group(rec.scans, rec.start, configs);
+  const auto reference = track_group(rec.scans(), rec.start, configs);
   std::vector<RunEvaluation> evaluations;
   for (const auto& frames : reference) evaluations.push_back(ctx.evaluate(rec, frames));
 
@@ -129,7 +131,7 @@ void run_shared(const Context& ctx, std::optional<std::size_t> brute_group,
     std::vector<TrackerConfig> own = configs;
     for (TrackerConfig& c : own) c.backend = group.backend;
     const auto check =
-        track_group(prefix(rec.scans, group, ctx.options.verify_frames), rec.start, own);
+        track_group(prefix(rec.scans(), group, ctx.options.verify_frames), rec.start, own);
     std::optional<std::size_t> differs;
     for (std::size_t k = 0; k < check.size() && !differs; ++k)
       for (std::size_t i = 0; i < check[k].size(); ++i)
@@ -209,14 +211,14 @@ void time_group(const Plan& plan, const Group& group, const Loaded& rec, const R
                 const SweepOptions& options) {
   const TrackerConfig& config = plan.combinations[group.members.front()].config;
   // A short probe (which doubles as warm-up) sizes the measured prefix to the time budget.
-  auto frames = track(prefix(rec.scans, group, options.timing_min_frames), rec.start, config);
+  auto frames = track(prefix(rec.scans(), group, options.timing_min_frames), rec.start, config);
   double per_frame = 0;
   for (const FrameResult& f : frames) per_frame += f.integrate_s + f.search_s + f.filter_s;
   per_frame /= std::max<std::size_t>(frames.size(), 1);
   const auto wanted = static_cast<std::size_t>(options.timing_budget_s / std::max(per_frame, 1e-7));
   const std::size_t count =
       std::clamp(wanted, options.timing_min_frames, options.timing_max_frames);
-  if (count > frames.size()) frames = track(prefix(rec.scans, group, count), rec.start, config);
+  if (count > frames.size()) frames = track(prefix(rec.scans(), group, count), rec.start, config);
   ResultStore::write_json(
       store.timing_path(group.hash),
       timing_record(group, rec.info, config, frames.size(), latency_stats(frames)));
@@ -237,9 +239,9 @@ SweepOutcome run_sweep(const SweepSpec& spec, const SweepOptions& options) {
     if (recording.ground_truth().empty())
       throw InputError(path, "groundtruth.tum", "a sweep needs the recording's ground truth");
     RecordingInfo info = describe(recording);
-    std::vector<ScanView> scans = recording.scans();
+    ReturnScans returns(recording.scans());
     const TrackStart start = track_start(recording.meta());
-    recordings.push_back({std::move(recording), info, std::move(scans), start});
+    recordings.push_back({std::move(recording), info, std::move(returns), start});
     infos.push_back(std::move(info));
   }
   for (std::size_t i = 0; i < infos.size(); ++i)

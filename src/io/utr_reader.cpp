@@ -172,7 +172,8 @@ ScanView view_of(std::span<const std::byte> file, const ScanBlock& block) {
           column<std::uint32_t>(p, layout.offset_ns, n),
           column<std::uint8_t>(p, layout.reflectivity, n),
           column<std::uint8_t>(p, layout.tag, n),
-          column<std::uint8_t>(p, layout.line, n)};
+          column<std::uint8_t>(p, layout.line, n),
+          std::nullopt};
 }
 
 }  // namespace uavtrack::utr

@@ -12,6 +12,12 @@ namespace {
 // 64 points per block: long enough for the vector loop to amortise, short enough that a block
 // holding a hit costs little to re-test.
 constexpr std::size_t kBlock = 64;
+// A tumbling frame's points are cold (new scans): the three columns are separate streams, each
+// restarting every few kB (one scan), which the hardware prefetcher follows late. Fetching four
+// blocks ahead made a cold 50-scan pass 23 % faster here and a hot one (repeated queries) 8 %
+// slower; the tracker's first query per frame is the cold one.
+constexpr std::size_t kAhead = 4 * kBlock;
+constexpr std::size_t kFloatsPerLine = 64 / sizeof(float);
 
 // Branch-free, so GCC vectorises it (compare -> mask -> add).
 inline unsigned block_hits(const float* x, const float* y, const float* z, std::size_t n,
@@ -31,6 +37,12 @@ inline void for_each_hit(std::span<const float> xs, std::span<const float> ys,
   const std::size_t n = xs.size();
   for (std::size_t begin = 0; begin < n; begin += kBlock) {
     const std::size_t len = n - begin < kBlock ? n - begin : kBlock;
+    if (begin + kAhead + kBlock <= n)
+      for (std::size_t line = 0; line < kBlock; line += kFloatsPerLine) {
+        __builtin_prefetch(x + begin + kAhead + line);
+        __builtin_prefetch(y + begin + kAhead + line);
+        __builtin_prefetch(z + begin + kAhead + line);
+      }
     // A constant trip count for full blocks lets the compiler unroll the vector loop.
     const unsigned found = len == kBlock ? block_hits(x + begin, y + begin, z + begin, kBlock, b)
                                          : block_hits(x + begin, y + begin, z + begin, len, b);

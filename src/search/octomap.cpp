@@ -21,8 +21,15 @@
 namespace uavtrack {
 namespace {
 
-/// One scan as (leaf key, points in it), so a scan leaves exactly as it entered.
-using KeyCounts = std::vector<std::pair<std::uint64_t, std::uint32_t>>;
+/// One scan as (leaf key, points in it, the leaf), so a scan leaves exactly as it entered. The
+/// leaf pointer stays valid while the scan is in the window: a leaf is deleted only when its
+/// count reaches zero, and OcTree never moves nodes.
+struct LeafCount {
+  std::uint64_t key;
+  std::uint32_t points;
+  octomap::OcTreeNode* leaf = nullptr;
+};
+using KeyCounts = std::vector<LeafCount>;
 
 std::uint64_t pack(const octomap::OcTreeKey& k) {
   return std::uint64_t(k[0]) << 32 | std::uint64_t(k[1]) << 16 | k[2];
@@ -42,6 +49,7 @@ class OctomapSearch final : public NeighborSearch {
 
   void clear() override {
     window_.clear();
+    for (KeyCounts& s : scans_) spare_.push_back(std::move(s));
     scans_.clear();
     tree_.clear();
     leaves_ = 0;
@@ -50,30 +58,30 @@ class OctomapSearch final : public NeighborSearch {
   void add_scan(const ScanView& scan) override {
     window_.add(scan);
     scans_.push_back(key_counts(scan));
-    for (const auto& [packed, n] : scans_.back()) {
-      const octomap::OcTreeKey key = unpack(packed);
+    for (LeafCount& entry : scans_.back()) {
+      const octomap::OcTreeKey key = unpack(entry.key);
       octomap::OcTreeNode* leaf = tree_.search(key);
       if (!leaf) {
         leaf = tree_.updateNode(key, 0.0f, /*lazy_eval=*/true);  // creates it, value 0
         ++leaves_;
       }
-      leaf->setLogOdds(leaf->getLogOdds() + static_cast<float>(n));
+      leaf->setLogOdds(leaf->getLogOdds() + static_cast<float>(entry.points));
+      entry.leaf = leaf;
     }
   }
 
   void evict_oldest() override {
     window_.evict_oldest();
-    for (const auto& [packed, n] : scans_.front()) {
-      const octomap::OcTreeKey key = unpack(packed);
-      octomap::OcTreeNode* leaf = tree_.search(key);
-      const float left = leaf->getLogOdds() - static_cast<float>(n);
+    for (const LeafCount& entry : scans_.front()) {
+      const float left = entry.leaf->getLogOdds() - static_cast<float>(entry.points);
       if (left > 0.5f) {
-        leaf->setLogOdds(left);
+        entry.leaf->setLogOdds(left);
       } else {
-        remove_leaf(key);
+        remove_leaf(unpack(entry.key));
         --leaves_;
       }
     }
+    spare_.push_back(std::move(scans_.front()));
     scans_.pop_front();
     // An emptied root would stay as a childless node that OcTree later "expands" into eight
     // spurious leaves: drop it (clear() frees child arrays properly).
@@ -105,8 +113,9 @@ class OctomapSearch final : public NeighborSearch {
 
   std::size_t memory_bytes() const override {
     std::size_t bytes = sizeof(*this) + window_.memory_bytes() + tree_.memoryUsage();
-    for (const KeyCounts& s : scans_) bytes += s.capacity() * sizeof(KeyCounts::value_type);
-    return bytes;
+    for (const KeyCounts& s : scans_) bytes += s.capacity() * sizeof(LeafCount);
+    for (const KeyCounts& s : spare_) bytes += s.capacity() * sizeof(LeafCount);
+    return bytes + keys_.capacity() * sizeof(std::uint64_t);
   }
 
  private:
@@ -136,25 +145,33 @@ class OctomapSearch final : public NeighborSearch {
     }
   }
 
-  KeyCounts key_counts(const ScanView& scan) const {
-    std::vector<std::uint64_t> keys;
-    keys.reserve(scan.size());
+  // The buffers are reused (keys_, and the lists of evicted scans): a large allocation per scan
+  // makes glibc consolidate the many small chunks OcTree frees, which cost more than the tree.
+  KeyCounts key_counts(const ScanView& scan) {
+    keys_.clear();
     octomap::OcTreeKey k;
     for (std::size_t i = 0; i < scan.size(); ++i)
-      if (tree_.coordToKeyChecked(scan.x[i], scan.y[i], scan.z[i], k)) keys.push_back(pack(k));
-    std::sort(keys.begin(), keys.end());
+      if (tree_.coordToKeyChecked(scan.x[i], scan.y[i], scan.z[i], k)) keys_.push_back(pack(k));
+    std::sort(keys_.begin(), keys_.end());
     KeyCounts counts;
-    for (const std::uint64_t k : keys) {
-      if (counts.empty() || counts.back().first != k)
-        counts.emplace_back(k, 1);
+    if (!spare_.empty()) {
+      counts = std::move(spare_.back());
+      spare_.pop_back();
+      counts.clear();
+    }
+    for (const std::uint64_t k : keys_) {
+      if (counts.empty() || counts.back().key != k)
+        counts.push_back({k, 1});
       else
-        ++counts.back().second;
+        ++counts.back().points;
     }
     return counts;
   }
 
   ScanWindow window_;
   std::deque<KeyCounts> scans_;  // scans_[k] belongs to window_[k]
+  std::vector<KeyCounts> spare_;
+  std::vector<std::uint64_t> keys_;
   octomap::OcTree tree_;
   std::size_t leaves_ = 0;  // occupied leaves
 };

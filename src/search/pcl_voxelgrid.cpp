@@ -10,11 +10,11 @@
 // Error: a centroid lies in its leaf, so within d = sqrt(3) * leaf of each of its points; all
 // points within R - d are found, none beyond R + d, and a target whose points all lie within
 // R - d (with nothing else within R + d) gives its exact mean.
-#include <cmath>
 #include <pcl/common/common.h>
 #include <pcl/filters/voxel_grid.h>
 
-#include <array>
+#include <boost/sort/spreadsort/integer_sort.hpp>
+#include <cmath>
 
 #include "backends.hpp"
 #include "kernel.hpp"
@@ -93,15 +93,18 @@ class PclVoxelGridSearch final : public NeighborSearch {
     return static_cast<float>(leaf_ * std::cbrt(cells / kMaxCells) * 1.01);
   }
 
-  /// Points per occupied leaf, in VoxelGrid's output order.
+  /// Points per occupied leaf, in VoxelGrid's output order: the leaf indices computed as
+  /// VoxelGrid computes them (grid coordinates minus the box's minimum, dotted with the
+  /// division multipliers), radix-sorted as VoxelGrid sorts them, counted per run.
   std::vector<std::uint32_t> leaf_counts(const pcl::VoxelGrid<pcl::PointXYZ>& grid) const {
-    std::vector<std::array<int, 3>> leaves;  // (k, j, i): VoxelGrid's order
+    const Eigen::Vector3i lo = grid.getMinBoxCoordinates();
+    const Eigen::Vector3i mul = grid.getDivisionMultiplier();
+    std::vector<std::uint32_t> leaves;
     leaves.reserve(cloud_.cloud()->size());
-    for (const auto& p : cloud_.cloud()->points) {
-      const Eigen::Vector3i g = grid.getGridCoordinates(p.x, p.y, p.z);
-      leaves.push_back({g.z(), g.y(), g.x()});
-    }
-    std::sort(leaves.begin(), leaves.end());
+    for (const auto& p : cloud_.cloud()->points)
+      leaves.push_back(
+          static_cast<std::uint32_t>((grid.getGridCoordinates(p.x, p.y, p.z) - lo).dot(mul)));
+    boost::sort::spreadsort::integer_sort(leaves.begin(), leaves.end());
     std::vector<std::uint32_t> counts;
     for (std::size_t i = 0; i < leaves.size(); ++i) {
       if (i == 0 || leaves[i] != leaves[i - 1])

@@ -213,5 +213,47 @@ TEST(WindowStream, StampsIncreaseStrictlyEvenOverEmptyScans) {
   EXPECT_EQ(sliding.stamp_ns(4), 5004);
 }
 
+// A no-return shot, (0, 0, 0), before every third point of every scan and one as each scan's
+// last shot.
+std::vector<ScanBuffer> with_no_returns(const std::vector<ScanBuffer>& scans) {
+  std::vector<ScanBuffer> out;
+  for (const ScanBuffer& scan : scans) {
+    ScanBuffer& b = out.emplace_back();
+    b.start_ns = scan.start_ns;
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+      if (i % 3 == 1) b.push_back({0, 0, 0, 0, 0, static_cast<std::uint8_t>(i % 6), 1});
+      b.push_back(scan.view().point(i));
+    }
+    b.push_back({0, 0, 0, 0, 0, 0, 9'999'999});
+  }
+  return out;
+}
+
+// Cleaning changes nothing but the work: the track over the returns equals the track over the
+// full scans (whose no-returns every backend would index, and never find) in every stamp,
+// estimate and point count.
+TEST(Tracker, NoReturnShotsDoNotChangeTheTrack) {
+  const Scenario s;
+  const std::vector<ScanBuffer> flagged = with_no_returns(s.buffers);
+  const std::vector<ScanView> raw = test::views(flagged);
+  const ReturnScans returns(raw);
+  ASSERT_GT(returns.dropped(), 0u);
+  for (const bool sliding : {false, true}) {
+    TrackerConfig config;
+    config.integration = {5, sliding};
+    const auto full = track(raw, s.start, config);
+    const auto cleaned = track(returns.scans(), s.start, config);
+    const auto plain = track(s.scans, s.start, config);  // the scans without those shots at all
+    ASSERT_EQ(full.size(), cleaned.size());
+    for (std::size_t k = 0; k < full.size(); ++k) {
+      EXPECT_EQ(cleaned[k].stamp_s, full[k].stamp_s);
+      EXPECT_GT(cleaned[k].stamp_s, plain[k].stamp_s);  // the last shots were no-returns
+      EXPECT_EQ(cleaned[k].estimate, full[k].estimate) << "frame " << k;
+      EXPECT_EQ(cleaned[k].points, full[k].points);
+      EXPECT_GT(cleaned[k].points, 0u);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace uavtrack

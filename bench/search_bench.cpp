@@ -4,8 +4,8 @@
 // newest scan, evict the oldest), build(), then Q radius queries (R = 0.5 m) around the target.
 // Counters: build_us, query_us, total_us (per frame, this thread's CPU time), mem_bytes (the
 // backend's own estimate), heap_bytes (live heap growth measured with mallinfo2, PCL's and
-// OctoMap's internals included), window_points, and Gpts_per_s (window points x queries / query
-// time; brute's throughput).
+// OctoMap's internals included), window_points (mean per frame), and Gpts_per_s (window points
+// x queries / query time, over every frame; brute's throughput).
 //   Track/<backend>/<tumbling|sliding>/N:<n>
 // the whole tracker (KF) over a 1 s stream: frame_us per frame (CPU time); integrate_us and
 // search_us as the tracker reports them (wall time).
@@ -136,7 +136,7 @@ void bench_search(benchmark::State& state, const std::string& backend, bool slid
     search->build();
   }
   double build_s = 0, query_s = 0;
-  std::uint64_t found = 0, window_points = 0;
+  std::uint64_t found = 0, window_points = 0;  // summed over the frames
   for (auto _ : state) {
     const double t0 = cpu_seconds();
     if (sliding) {
@@ -160,7 +160,6 @@ void bench_search(benchmark::State& state, const std::string& backend, bool slid
     const double t2 = cpu_seconds();
     build_s += t1 - t0;
     query_s += t2 - t1;
-    window_points = 0;
     for (std::size_t k = next - static_cast<std::size_t>(n); k < next; ++k)
       window_points += s.scans[k % pool].size();
   }
@@ -169,9 +168,11 @@ void bench_search(benchmark::State& state, const std::string& backend, bool slid
   state.counters["query_us"] = 1e6 * query_s / frames;
   state.counters["total_us"] = 1e6 * (build_s + query_s) / frames;
   state.counters["found"] = static_cast<double>(found) / frames / queries;
-  state.counters["window_points"] = static_cast<double>(window_points);
+  // Windows vary (a scan of sky has no returns): the mean window, and the points actually
+  // scanned per second.
+  state.counters["window_points"] = static_cast<double>(window_points) / frames;
   state.counters["Gpts_per_s"] =
-      query_s > 0 ? 1e-9 * static_cast<double>(window_points) * queries * frames / query_s : 0;
+      query_s > 0 ? 1e-9 * static_cast<double>(window_points) * queries / query_s : 0;
   state.counters["mem_bytes"] = static_cast<double>(search->memory_bytes());
   state.counters["heap_bytes"] = static_cast<double>(heap_in_use() - heap_before);
   state.SetLabel(s.source);

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include "uavtrack/io/atomic_file.hpp"
 #include "uavtrack/io/error.hpp"
@@ -108,8 +109,42 @@ void append_history(const std::filesystem::path& path, const Record& record) {
   write_text_atomically(path, text);
 }
 
+namespace {
+
+/// Google Benchmark writes a counter that is not a number as a bare NaN or Infinity (e.g. the
+/// coefficient of variation of a counter whose mean is 0), which is not JSON: those tokens,
+/// outside strings, become null. Byte offsets of later errors shift by at most a few bytes.
+std::string with_null_for_non_finite(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      out += c;
+      if (c == '\\' && i + 1 < text.size()) out += text[++i];
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    const std::size_t at = c == '-' ? i + 1 : i;
+    bool replaced = false;
+    for (const std::string_view token : {"NaN", "Infinity"})
+      if (text.compare(at, token.size(), token) == 0) {
+        out += "null";
+        i = at + token.size() - 1;
+        replaced = true;
+        break;
+      }
+    if (!replaced) out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
 void read_benchmark_json(const std::filesystem::path& path, Record& record) {
-  const json j = parse_json(read_whole(path), path, 0);
+  const json j = parse_json(with_null_for_non_finite(read_whole(path)), path, 0);
   if (!j.contains("benchmarks") || !j["benchmarks"].is_array())
     throw InputError(path, "top level", "no \"benchmarks\" array (not a Google Benchmark report)");
   if (record.clock != "cpu" && record.clock != "real")

@@ -151,6 +151,24 @@ TEST_F(PerfHistory, ReadsGoogleBenchmarkIterationsOnly) {
   EXPECT_THROW(read_benchmark_json(write("bad.json", "{\"bench"), r), InputError);
 }
 
+// Google Benchmark writes non-finite counters as bare NaN / Infinity, which is not JSON.
+TEST_F(PerfHistory, ReadsGoogleBenchmarkReportsWithNonFiniteCounters) {
+  const fs::path json = write("nan.json", R"({"benchmarks": [
+      {"name": "Search/x", "run_name": "Search/x", "run_type": "iteration",
+       "real_time": 7.5, "cpu_time": 7.0, "time_unit": "us", "rate": -Infinity,
+       "label": "NaN and Infinity in a \"string\" stay"},
+      {"name": "Search/x_cv", "run_name": "Search/x", "run_type": "aggregate",
+       "aggregate_name": "cv", "real_time": 0.1, "cpu_time": 0.1, "time_unit": "us",
+       "rate": NaN, "points": Infinity}
+    ]})");
+  Record r;
+  read_benchmark_json(json, r);
+  ASSERT_EQ(r.times.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.times.at("Search/x").median_ns, 7000);
+  EXPECT_THROW(read_benchmark_json(write("nan-bad.json", R"({"benchmarks": [NaX]})"), r),
+               InputError);
+}
+
 TEST_F(PerfHistory, ReadsCallgrindTotals) {
   const fs::path out = write("callgrind.out",
                              "# callgrind format\nversion: 1\ncreator: callgrind-3.19.0\n"

@@ -22,7 +22,7 @@ ReturnScans::ReturnScans(std::span<const ScanView> scans) {
     views_.assign(scans.begin(), scans.end());
     return;
   }
-  points_.reserve(total - dropped_);  // no reallocation: the views below stay valid
+  points_.reserve(total - dropped_);  // one allocation per column
   std::vector<std::size_t> begin;
   begin.reserve(scans.size());
   for (const ScanView& s : scans) {

@@ -86,8 +86,10 @@ DecodedFrame FrameAssembler::finish(const std::filesystem::path& source, const s
   const std::int64_t earliest = std::min<std::int64_t>(
       0, times_.empty() ? 0 : *std::min_element(times_.begin(), times_.end()));
   const std::int64_t latest = times_.empty() ? 0 : *std::max_element(times_.begin(), times_.end());
-  // Both bounds are clamped to +-2^62 by the readers, so the difference cannot overflow.
-  if (latest - earliest > std::numeric_limits<std::uint32_t>::max())
+  // Both bounds are clamped to +-2^62 by the readers; their span (up to 2^63) fits in uint64.
+  const std::uint64_t span =
+      static_cast<std::uint64_t>(latest) - static_cast<std::uint64_t>(earliest);
+  if (span > std::numeric_limits<std::uint32_t>::max())
     throw InputError(source, where, "point times span more than 4.29 s within one frame");
   if (earliest < 0 && stamp_ns_ < std::numeric_limits<std::int64_t>::min() / 2)
     throw InputError(source, where, "frame stamp out of range");

@@ -17,6 +17,14 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# ccache when installed (scripts/install-deps installs it): a rebuild after a branch switch, or a
+# second build tree (ASan, fuzz) of unchanged sources, costs a cache lookup instead of a compile.
+find_program(UAVTRACK_CCACHE ccache)
+if(UAVTRACK_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${UAVTRACK_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${UAVTRACK_CCACHE})
+endif()
+
 # No native-architecture or AVX flags here: Debian's PCL is built for baseline x86-64 and Eigen objects
 # crossing into it must keep its alignment. Hot kernels use function multiversioning instead.
 # -ffp-contract=off keeps float results identical across those versions (no FMA contraction).

@@ -13,6 +13,8 @@
 #include "uavtrack/io/atomic_file.hpp"
 #include "uavtrack/io/error.hpp"
 #include "uavtrack/io/recording.hpp"
+#include "uavtrack/sim/preset.hpp"
+#include "uavtrack/track/profile.hpp"
 #include "uavtrack/track/tracker.hpp"
 
 namespace uavtrack::cli {
@@ -21,35 +23,20 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RunOptions {
-  std::string recording, output, config_file, filter, backend, miss;
+  std::string recording, output, tracker = "paper", config_file, filter, backend, miss;
   int scans = 0;
   bool sliding = false;
+  bool no_initial_position = false;
   double radius = 0;
   double t_max_diff = ApeOptions{}.t_max_diff;
   CLI::Option *scans_opt = nullptr, *radius_opt = nullptr;
 };
 
-TrackerConfig read_config_file(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "open", "cannot read the config file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path, at_byte(e.byte), "not valid JSON");
-  }
-  try {
-    return config_from_json(j);
-  } catch (const UsageError& e) {
-    std::string what = e.what();
-    if (what.rfind("config: ", 0) == 0) what.erase(0, 8);
-    throw InputError(path, "config", what);
-  }
-}
-
-// The config file (if any) first, then every option given on the command line over it.
+// The profile, then the config file's keys over it, then every option given on the command
+// line over both.
 TrackerConfig make_config(const RunOptions& o) {
-  TrackerConfig c = o.config_file.empty() ? TrackerConfig{} : read_config_file(o.config_file);
+  TrackerConfig c = tracker_profile(o.tracker, sim::default_datasets_dir());
+  if (!o.config_file.empty()) c = read_tracker_config(o.config_file, c);
   if (!o.filter.empty()) c.filter = parse_filter(o.filter);
   if (o.scans_opt->count() > 0) c.integration.scans = o.scans;
   if (o.sliding) c.integration.sliding = true;
@@ -67,28 +54,32 @@ void append(std::string& out, double v) {
 }
 
 // One row per frame, world frame; the ground truth interpolated at the frame's stamp (empty
-// outside the ground truth's span).
+// outside the ground truth's span). A frame whose track was lost has no estimate (empty
+// estimate and error, state `lost`).
 std::string frames_csv(const std::vector<FrameResult>& frames, const RunEvaluation& e,
                        const Trajectory& gt) {
   std::string out =
       "time_s,est_x,est_y,est_z,gt_x,gt_y,gt_z,error_m,detected,points,integrate_s,search_s,"
-      "filter_s\n";
-  for (std::size_t k = 0; k < frames.size(); ++k) {
-    const FrameResult& f = frames[k];
-    const Eigen::Vector3d& p = e.estimate_world.positions[k];
+      "filter_s,state\n";
+  std::size_t estimate = 0;  // frames without an estimate are not in estimate_world
+  for (const FrameResult& f : frames) {
     append(out, f.stamp_s);
-    for (int i = 0; i < 3; ++i) (out += ','), append(out, p[i]);
+    const Eigen::Vector3d* p = f.tracked ? &e.estimate_world.positions[estimate++] : nullptr;
+    for (int i = 0; i < 3; ++i) {
+      out += ',';
+      if (p) append(out, (*p)[i]);
+    }
     if (const auto truth = position_at(gt, f.stamp_s)) {
       for (int i = 0; i < 3; ++i) (out += ','), append(out, (*truth)[i]);
       out += ',';
-      append(out, (p - *truth).norm());
+      if (p) append(out, (*p - *truth).norm());
     } else {
       out += ",,,,";
     }
     out += f.detected ? ",1," : ",0,";
     out += std::to_string(f.points);
     for (const double t : {f.integrate_s, f.search_s, f.filter_s}) (out += ','), append(out, t);
-    out += '\n';
+    out += f.tracked ? ",tracked\n" : ",lost\n";
   }
   return out;
 }
@@ -102,7 +93,9 @@ int run(const RunOptions& o) {
                      "the recording has none (groundtruth.tum), so the run cannot be evaluated");
   const RecordingMeta& meta = rec.meta();
   const Eigen::Affine3d world_to_sensor = Eigen::Affine3d(meta.sensor_to_world).inverse();
-  const TrackStart start{meta.initial_time_s, world_to_sensor * meta.initial_position_world};
+  TrackStart start{meta.initial_time_s, world_to_sensor * meta.initial_position_world};
+  start.target_radius_m = meta.target.bounding_radius_m;
+  start.position_known = !o.no_initial_position;
 
   const ReturnScans returns(rec.scans());
   const std::span<const ScanView> scans = returns.scans();
@@ -122,6 +115,7 @@ int run(const RunOptions& o) {
 
   nlohmann::json summary = to_json(e);
   summary["recording"] = fs::path(o.recording).filename().string();
+  summary["tracker"] = o.tracker;
   summary["config"] = to_json(config);
 
   const fs::path dir = o.output;
@@ -131,7 +125,8 @@ int run(const RunOptions& o) {
   write_text_atomically(dir / "summary.json", summary.dump(2) + "\n");
   std::cout << o.output << ": " << frames.size() << " frames, APE mean " << e.ape.mean
             << " m (rmse " << e.ape.rmse << ", " << e.ape.matched << " matched), coverage "
-            << e.quality.coverage << ", detection rate " << e.quality.detection_rate << "\n";
+            << e.quality.coverage << " (in view " << e.quality.observable.coverage
+            << "), detection rate " << e.quality.detection_rate << "\n";
   return 0;
 }
 
@@ -142,6 +137,13 @@ CommandRegistration reg{
       auto o = std::make_shared<RunOptions>();
       sub->add_option("REC", o->recording, "Recording directory")->required();
       sub->add_option("-o,--output", o->output, "Output directory")->required();
+      sub->add_option("--tracker", o->tracker,
+                      "Tracker profile (datasets/trackers: paper, robust) or a config file; the "
+                      "options below override it")
+          ->capture_default_str();
+      sub->add_flag("--no-initial-position", o->no_initial_position,
+                    "Ignore the recording's start position: the tracker acquires the target "
+                    "itself (needs a profile with loss handling, e.g. robust)");
       sub->add_option("--filter", o->filter, "kf | ekf | cv (default kf)");
       o->scans_opt =
           sub->add_option("--scans", o->scans, "N scans integrated per frame (default 2)");
@@ -151,7 +153,8 @@ CommandRegistration reg{
           sub->add_option("--radius", o->radius, "Search radius in metres (default 0.5)");
       sub->add_option("--backend", o->backend, "Neighbour-search backend (default brute)");
       sub->add_option("--miss", o->miss, "predict | hold: what a frame without points does");
-      sub->add_option("--config", o->config_file, "JSON tracker config (CLI options override it)");
+      sub->add_option("--config", o->config_file,
+                      "JSON tracker config over the profile (CLI options override it)");
       sub->add_option("--t-max-diff", o->t_max_diff, "APE association tolerance in seconds")
           ->capture_default_str();
       on_run(sub, [o] { return run(*o); });

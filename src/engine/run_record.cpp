@@ -19,7 +19,9 @@ nlohmann::json percentiles(const Percentiles& p) {
 
 TrackStart track_start(const RecordingMeta& meta) {
   const Eigen::Affine3d sensor_to_world(meta.sensor_to_world);
-  return {meta.initial_time_s, sensor_to_world.inverse() * meta.initial_position_world};
+  TrackStart start{meta.initial_time_s, sensor_to_world.inverse() * meta.initial_position_world};
+  start.target_radius_m = meta.target.bounding_radius_m;
+  return start;
 }
 
 nlohmann::json run_record(const Combination& c, const RecordingInfo& recording,
@@ -42,6 +44,7 @@ nlohmann::json run_record(const Combination& c, const RecordingInfo& recording,
       e.push_back(nullptr);
   }
   for (const FrameResult& f : frames) {
+    if (!f.tracked) continue;  // per estimate, as t, x, y, z
     detected.push_back(f.detected ? 1 : 0);
     points.push_back(f.points);
   }

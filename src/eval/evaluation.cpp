@@ -13,7 +13,8 @@ Trajectory estimate_in_world(const std::vector<FrameResult>& frames, const Recor
   out.stamps.reserve(frames.size());
   out.positions.reserve(frames.size());
   out.orientations.reserve(frames.size());
-  for (const FrameResult& f : frames) out.push_back(f.stamp_s, sensor_to_world * f.estimate);
+  for (const FrameResult& f : frames)
+    if (f.tracked) out.push_back(f.stamp_s, sensor_to_world * f.estimate);
   return out;
 }
 
@@ -26,6 +27,7 @@ RunEvaluation evaluate_run(const std::vector<FrameResult>& frames, const Recordi
   e.estimate_world = estimate_in_world(frames, meta);
   e.ape = ape(ground_truth, e.estimate_world, ape_options);
   e.quality = track_quality(frames, e.estimate_world, ground_truth, quality_options);
+  e.quality.observable = observable_coverage(e.estimate_world, ground_truth, meta, quality_options);
   e.latency = latency_stats(frames);
   return e;
 }
@@ -43,8 +45,17 @@ nlohmann::json to_json(const ApeStats& s) {
           {"min", s.min},   {"max", s.max},   {"sse", s.sse},       {"matched", s.matched}};
 }
 
+nlohmann::json to_json(const ObservableCoverage& o) {
+  return {{"coverage", o.coverage},
+          {"observable_s", o.observable_s},
+          {"reacquisitions", o.reacquisitions},
+          {"max_reacquire_s", o.max_reacquire_s},
+          {"lost_output_s", o.lost_output_s}};
+}
+
 nlohmann::json to_json(const TrackQuality& q) {
   return {{"coverage", q.coverage},
+          {"observable", to_json(q.observable)},
           {"loss_events", q.loss_events},
           {"time_to_first_loss_s", q.time_to_first_loss_s},
           {"detection_rate", q.detection_rate},

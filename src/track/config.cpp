@@ -109,6 +109,34 @@ void read_search(ObjectReader& r, SearchParams& s) {
   r.integer("kdtree_leaf_size", s.kdtree_leaf_size);
 }
 
+void read_background(ObjectReader& r, BackgroundConfig& b) {
+  r.boolean("enabled", b.enabled);
+  r.number("voxel_m", b.voxel_m);
+  r.number("persist_s", b.persist_s);
+  r.number("guard_m", b.guard_m);
+  r.boolean("support_plane", b.support_plane);
+}
+
+void read_gate(ObjectReader& r, GateConfig& g) {
+  r.boolean("adaptive", g.adaptive);
+  r.number("k_sigma", g.k_sigma);
+  r.number("max_radius_m", g.max_radius_m);
+}
+
+void read_measurement(ObjectReader& r, MeasurementConfig& m) {
+  r.boolean("mode_seeking", m.mode_seeking);
+  r.boolean("point_time", m.point_time);
+}
+
+void read_loss(ObjectReader& r, LossConfig& l) {
+  r.boolean("enabled", l.enabled);
+  r.number("max_unseen_s", l.max_unseen_s);
+  r.number("max_sigma_m", l.max_sigma_m);
+  r.number("search_speed_mps", l.search_speed_mps);
+  r.number("search_all_after_s", l.search_all_after_s);
+  r.integer("min_points", l.min_points);
+}
+
 void require_positive(double value, const char* name) {
   if (!(value > 0) || !std::isfinite(value))
     throw UsageError(std::string("config: ") + name + " must be positive and finite, got " +
@@ -164,6 +192,18 @@ void validate(const TrackerConfig& c) {
   require_positive(c.ekf.initial_yaw_sigma, "ekf.initial_yaw_sigma");
   require_positive(c.ekf.initial_yaw_rate_sigma, "ekf.initial_yaw_rate_sigma");
   require_positive(c.ekf.initial_vz_sigma, "ekf.initial_vz_sigma");
+  require_positive(c.background.voxel_m, "background.voxel_m");
+  require_positive(c.background.persist_s, "background.persist_s");
+  require_positive(c.background.guard_m, "background.guard_m");
+  require_positive(c.gate.k_sigma, "gate.k_sigma");
+  require_positive(c.gate.max_radius_m, "gate.max_radius_m");
+  require_positive(c.loss.max_unseen_s, "loss.max_unseen_s");
+  require_positive(c.loss.max_sigma_m, "loss.max_sigma_m");
+  require_positive(c.loss.search_speed_mps, "loss.search_speed_mps");
+  require_positive(c.loss.search_all_after_s, "loss.search_all_after_s");
+  if (c.loss.min_points < 1)
+    throw UsageError("config: loss.min_points must be at least 1, got " +
+                     std::to_string(c.loss.min_points));
 }
 
 TrackerConfig config_from_json(const nlohmann::json& j, TrackerConfig base) {
@@ -180,6 +220,10 @@ TrackerConfig config_from_json(const nlohmann::json& j, TrackerConfig base) {
   r.text("miss", [&](const std::string& s) { base.miss = parse_miss_policy(s); });
   r.text("backend", [&](const std::string& s) { base.backend = s; });
   r.section("search", [&](ObjectReader& s) { read_search(s, base.search); });
+  r.section("background", [&](ObjectReader& s) { read_background(s, base.background); });
+  r.section("gate", [&](ObjectReader& s) { read_gate(s, base.gate); });
+  r.section("measurement", [&](ObjectReader& s) { read_measurement(s, base.measurement); });
+  r.section("loss", [&](ObjectReader& s) { read_loss(s, base.loss); });
   r.collect_unknown();
   if (!unknown.empty()) {
     std::string names;
@@ -218,6 +262,25 @@ nlohmann::json to_json(const TrackerConfig& c) {
         {"voxel_cell_m", c.search.voxel_cell_m},
         {"voxelgrid_leaf_m", c.search.voxelgrid_leaf_m},
         {"kdtree_leaf_size", c.search.kdtree_leaf_size}}},
+      {"background",
+       {{"enabled", c.background.enabled},
+        {"voxel_m", c.background.voxel_m},
+        {"persist_s", c.background.persist_s},
+        {"guard_m", c.background.guard_m},
+        {"support_plane", c.background.support_plane}}},
+      {"gate",
+       {{"adaptive", c.gate.adaptive},
+        {"k_sigma", c.gate.k_sigma},
+        {"max_radius_m", c.gate.max_radius_m}}},
+      {"measurement",
+       {{"mode_seeking", c.measurement.mode_seeking}, {"point_time", c.measurement.point_time}}},
+      {"loss",
+       {{"enabled", c.loss.enabled},
+        {"max_unseen_s", c.loss.max_unseen_s},
+        {"max_sigma_m", c.loss.max_sigma_m},
+        {"search_speed_mps", c.loss.search_speed_mps},
+        {"search_all_after_s", c.loss.search_all_after_s},
+        {"min_points", c.loss.min_points}}},
   };
 }
 

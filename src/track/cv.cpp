@@ -30,6 +30,17 @@ void ConstantVelocityTracker::update(const Eigen::Vector3d& z) {
   measured_s_ = anchor_s_ = stamp_s_;
 }
 
+Eigen::Vector3d ConstantVelocityTracker::extrapolate(double stamp_s) const {
+  return anchor_ + velocity_ * (stamp_s - anchor_s_);
+}
+
+Eigen::Matrix3d ConstantVelocityTracker::position_covariance(double stamp_s) const {
+  constexpr double kDetectionSigmaM = 0.1;   // a centroid of a few surface points
+  constexpr double kSpeedUncertainty = 2.0;  // m/s: a quadrotor's change of velocity per second
+  const double sigma = kDetectionSigmaM + kSpeedUncertainty * (stamp_s - measured_s_);
+  return Eigen::Matrix3d::Identity() * sigma * sigma;
+}
+
 void ConstantVelocityTracker::miss(MissPolicy policy) {
   if (policy == MissPolicy::predict) return;  // the extrapolation is the estimate
   // hold: the centre stays where it was and the next extrapolation starts from there.

@@ -134,6 +134,16 @@ void ExtendedKalmanFilter::update(const Eigen::Vector3d& z) {
   P_ = I_KH * P_ * I_KH.transpose() + r * K * K.transpose();
 }
 
+Eigen::Vector3d ExtendedKalmanFilter::extrapolate(double stamp_s) const {
+  return motion(x_, stamp_s - stamp_s_).head<3>();
+}
+
+Eigen::Matrix3d ExtendedKalmanFilter::position_covariance(double stamp_s) const {
+  const double dt = stamp_s - stamp_s_;
+  const Matrix F = jacobian(x_, dt);
+  return (F * P_ * F.transpose() + process_noise(params_, x_, dt)).topLeftCorner<3, 3>();
+}
+
 void ExtendedKalmanFilter::miss(MissPolicy policy) {
   if (policy == MissPolicy::hold) x_ = x_before_predict_;
 }

@@ -55,6 +55,16 @@ void KalmanFilter::update(const Eigen::Vector3d& z) {
   P_ = I_KH * P_ * I_KH.transpose() + r * K * K.transpose();
 }
 
+Eigen::Vector3d KalmanFilter::extrapolate(double stamp_s) const {
+  return x_.head<3>() + x_.tail<3>() * (stamp_s - stamp_s_);
+}
+
+Eigen::Matrix3d KalmanFilter::position_covariance(double stamp_s) const {
+  const double dt = stamp_s - stamp_s_;
+  const Matrix F = transition(dt);
+  return (F * P_ * F.transpose() + process_noise(params_.sigma_a, dt)).topLeftCorner<3, 3>();
+}
+
 void KalmanFilter::miss(MissPolicy policy) {
   if (policy == MissPolicy::hold) x_ = x_before_predict_;  // the grown covariance stays
 }

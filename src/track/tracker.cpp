@@ -8,8 +8,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "lane.hpp"
 #include "uavtrack/io/error.hpp"
-#include "uavtrack/track/filter.hpp"
 #include "uavtrack/track/integration.hpp"
 
 namespace uavtrack {
@@ -40,36 +40,6 @@ void check_group(std::span<const TrackerConfig> configs) {
   }
 }
 
-// One configuration's state in the lockstep loop.
-struct Lane {
-  std::unique_ptr<Filter> filter;
-  float radius;
-  MissPolicy miss;
-  std::vector<FrameResult>* out;
-
-  void step(const NeighborSearch& search, double stamp_s, double integrate_s) const {
-    FrameResult& r = out->emplace_back();  // reserved: no allocation
-    r.stamp_s = stamp_s;
-    r.integrate_s = integrate_s;
-    const auto t0 = Clock::now();
-    r.search_centre = filter->predict(stamp_s);
-    const auto t1 = Clock::now();
-    const PointSum sum = search.radius_sum(r.search_centre.cast<float>(), radius);
-    const auto t2 = Clock::now();
-    if (sum.empty()) {
-      filter->miss(miss);
-    } else {
-      filter->update(sum.mean());
-    }
-    r.estimate = filter->position();
-    const auto t3 = Clock::now();
-    r.detected = !sum.empty();
-    r.points = sum.count;
-    r.search_s = seconds(t1, t2);
-    r.filter_s = seconds(t0, t1) + seconds(t2, t3);
-  }
-};
-
 }  // namespace
 
 std::vector<std::vector<FrameResult>> track_group(std::span<const ScanView> scans,
@@ -79,6 +49,11 @@ std::vector<std::vector<FrameResult>> track_group(std::span<const ScanView> scan
   check_group(configs);
   if (scans.empty()) throw std::invalid_argument("track: no scans");
 
+  for (const TrackerConfig& c : configs)
+    if (!start.position_known && !c.loss.enabled)
+      throw UsageError(
+          "without a start position the tracker must acquire the target itself: enable loss "
+          "handling (loss.enabled, as the robust profile does)");
   const TrackerConfig& shared = configs.front();
   const std::unique_ptr<NeighborSearch> search = make_search(shared.backend, shared.search);
   const WindowStream stream(scans, shared.integration);
@@ -87,21 +62,32 @@ std::vector<std::vector<FrameResult>> track_group(std::span<const ScanView> scan
   // would make the first prediction go back in time: the filters then start at that frame.
   const double start_s =
       stream.frame_count() == 0 ? start.stamp_s : std::min(start.stamp_s, stream.stamp_s(0));
+  TrackStart lane_start = start;
+  lane_start.stamp_s = start_s;
   std::vector<std::vector<FrameResult>> results(configs.size());
-  std::vector<Lane> lanes;
+  std::vector<std::unique_ptr<detail::Lane>> lanes;
   lanes.reserve(configs.size());
   for (std::size_t i = 0; i < configs.size(); ++i) {
     results[i].reserve(stream.frame_count());
-    lanes.push_back({make_filter(configs[i], start_s, start.position_sensor),
-                     static_cast<float>(configs[i].radius_m), configs[i].miss, &results[i]});
+    lanes.push_back(configs[i].robust()
+                        ? detail::make_robust_lane(configs[i], lane_start, *search, results[i])
+                        : detail::make_paper_lane(configs[i], lane_start, results[i]));
   }
 
+  const auto n = static_cast<std::size_t>(shared.integration.scans);
+  std::size_t arrived_until = 0;  // scans before this one were in an earlier frame
   for (std::size_t k = 0; k < stream.frame_count(); ++k) {
     const auto t0 = Clock::now();
     stream.load(k, *search);
-    const double integrate_s = seconds(t0, Clock::now());
-    const double stamp_s = stream.stamp_s(k);
-    for (const Lane& lane : lanes) lane.step(*search, stamp_s, integrate_s);
+    detail::FrameInput frame;
+    frame.integrate_s = seconds(t0, Clock::now());
+    frame.stamp_s = stream.stamp_s(k);
+    const std::size_t first = stream.first_scan(k);
+    frame.window = scans.subspan(first, n);
+    frame.arrived =
+        scans.subspan(std::max(first, arrived_until), first + n - std::max(first, arrived_until));
+    arrived_until = first + n;
+    for (const auto& lane : lanes) lane->step(*search, frame);
   }
   return results;
 }

@@ -15,6 +15,21 @@ namespace uavtrack {
 struct QualityOptions {
   double distance_m = 0.5;  // D: the estimate "has" the target within this distance
   double loss_min_s = 0.5;  // a loss event: error above D for longer than this
+  double max_age_s = 0.6;   // coverage while observable: an estimate older than this is none
+};
+
+/// Coverage while observable: over the ground-truth time from the first estimate on during
+/// which the target is inside the sensor's field of view (from the ground truth and the
+/// extrinsic), the share during which the latest estimate, at most max_age_s old, is within D.
+/// A tracker that outputs nothing while it has lost the target is charged for that time; one
+/// that coasts on is charged too unless its coasting happens to stay within D.
+struct ObservableCoverage {
+  double coverage = 0;
+  double observable_s = 0;         // ground-truth time in the field of view
+  std::size_t reacquisitions = 0;  // a run of uncovered observable time that ended covered
+  double max_reacquire_s = 0;      // the longest such run (time to re-acquire), seconds
+  double lost_output_s = 0;        // time (observable or not) with no estimate younger than
+                                   // max_age_s: what a lost track did not output
 };
 
 /// Track quality is measured at the ground-truth stamps from the first frame's stamp on (before
@@ -30,6 +45,7 @@ struct TrackQuality {
                                      // first loss event's start; -1: never lost
   double detection_rate = 0;         // share of frames with at least one point
   double points_per_detection = 0;   // mean points found over the detecting frames
+  ObservableCoverage observable;
 };
 
 struct Percentiles {
@@ -49,6 +65,13 @@ Trajectory estimate_in_world(const std::vector<FrameResult>& frames, const Recor
 TrackQuality track_quality(const std::vector<FrameResult>& frames, const Trajectory& estimate_world,
                            const Trajectory& ground_truth, const QualityOptions& options = {});
 
+/// Inside the field of view of the recording's sensor (a point in the world frame).
+bool in_field_of_view(const RecordingMeta& meta, const Eigen::Vector3d& world_point);
+
+ObservableCoverage observable_coverage(const Trajectory& estimate_world,
+                                       const Trajectory& ground_truth, const RecordingMeta& meta,
+                                       const QualityOptions& options = {});
+
 /// The trajectory's position at t, linearly interpolated; nullopt outside its time span.
 std::optional<Eigen::Vector3d> position_at(const Trajectory& trajectory, double t);
 
@@ -66,6 +89,7 @@ RunEvaluation evaluate_run(const std::vector<FrameResult>& frames, const Recordi
                            const QualityOptions& quality_options = {});
 
 nlohmann::json to_json(const ApeStats& ape);  // rmse mean median std min max sse matched
+nlohmann::json to_json(const ObservableCoverage& observable);
 nlohmann::json to_json(const TrackQuality& quality);
 nlohmann::json to_json(const LatencyStats& latency);
 nlohmann::json to_json(const RunEvaluation& evaluation);  // summary.json: no per-pose arrays

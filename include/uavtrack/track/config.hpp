@@ -52,6 +52,44 @@ enum class MissPolicy {
 MissPolicy parse_miss_policy(const std::string& name);  // "predict" | "hold", else UsageError
 std::string to_string(MissPolicy policy);
 
+// The robust tracker's parts (docs/tracking.md): each off in the `paper` profile, on in `robust`.
+
+/// A model of the static scene (background.hpp): returns in scene voxels never count as the
+/// target, so a UAV that takes off from a floor or passes a wall is not measured as the floor.
+struct BackgroundConfig {
+  bool enabled = false;
+  double voxel_m = 0.1;       // cell of the scene map
+  double persist_s = 0.3;     // a voxel is scene once it returned points this far apart in time
+  double guard_m = 0.8;       // returns this close to the track are never learned (a hovering UAV)
+  bool support_plane = true;  // the surface the target starts on continues under it
+};
+
+/// The search region from the filter's uncertainty instead of a fixed radius.
+struct GateConfig {
+  bool adaptive = false;  // radius = target radius + k sigma + the window's smear, capped
+  double k_sigma = 3.0;
+  double max_radius_m = 1.5;
+};
+
+struct MeasurementConfig {
+  /// The target-sized densest cluster of the points found (mean shift from the prediction with
+  /// the target's bounding radius), not the mean of all of them.
+  bool mode_seeking = false;
+  /// The filter updates at the found points' mean time and the output is extrapolated to the
+  /// window's end: N scans integrated no longer lag the estimate by half the window.
+  bool point_time = false;
+};
+
+/// Declaring the track lost, outputting nothing while it is, and re-acquiring it.
+struct LossConfig {
+  bool enabled = false;
+  double max_unseen_s = 0.6;        // no detection for this long: lost
+  double max_sigma_m = 1.5;         // position uncertainty beyond this: lost
+  double search_speed_mps = 6.0;    // the re-acquisition region grows at this speed
+  double search_all_after_s = 2.0;  // then the whole field of view is searched
+  int min_points = 2;               // a candidate cluster has at least this many points
+};
+
 struct TrackerConfig {
   FilterKind filter = FilterKind::kf;
   IntegrationConfig integration;
@@ -61,6 +99,16 @@ struct TrackerConfig {
   MissPolicy miss = MissPolicy::predict;
   std::string backend = "brute";
   SearchParams search;
+  BackgroundConfig background;
+  GateConfig gate;
+  MeasurementConfig measurement;
+  LossConfig loss;
+
+  /// Any part of the robust tracker on: the loop works on the points found, not their sum.
+  bool robust() const {
+    return background.enabled || gate.adaptive || measurement.mode_seeking ||
+           measurement.point_time || loss.enabled;
+  }
 };
 
 /// Throws UsageError naming the first bad field (N < 1, radius <= 0, a sigma <= 0, NaN ...).

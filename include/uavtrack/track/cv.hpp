@@ -15,6 +15,11 @@ class ConstantVelocityTracker final : public Filter {
   void update(const Eigen::Vector3d& measurement) override;
   void miss(MissPolicy policy) override;
   Eigen::Vector3d position() const override { return estimate_; }
+  double stamp() const override { return stamp_s_; }
+  Eigen::Vector3d extrapolate(double stamp_s) const override;
+  /// No filter, so no covariance: an uncertainty that grows from the detection's noise at the
+  /// target's speed limit over the time since the last measurement (the radius widens with it).
+  Eigen::Matrix3d position_covariance(double stamp_s) const override;
 
   /// Between the last two measurements (the start counts as one); zero until the first.
   const Eigen::Vector3d& velocity() const { return velocity_; }

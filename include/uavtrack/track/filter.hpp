@@ -20,6 +20,15 @@ class Filter {
   /// extrapolation does (CV); hold: the position of the previous stamp is kept.
   virtual void miss(MissPolicy policy) = 0;
   virtual Eigen::Vector3d position() const = 0;
+
+  // For the robust tracker (the paper's loop uses only the four above).
+  /// The stamp the state is at.
+  virtual double stamp() const = 0;
+  /// The position the motion model gives at `stamp_s` (>= stamp()), the state left unchanged:
+  /// the output at a window's end after an update at the points' mean time.
+  virtual Eigen::Vector3d extrapolate(double stamp_s) const = 0;
+  /// The position's covariance the motion model gives at `stamp_s` (>= stamp()): the gate.
+  virtual Eigen::Matrix3d position_covariance(double stamp_s) const = 0;
 };
 
 /// The filter `config.filter` with its parameters, at rest at `position` at `stamp_s`.

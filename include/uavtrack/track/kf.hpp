@@ -18,6 +18,9 @@ class KalmanFilter final : public Filter {
   void update(const Eigen::Vector3d& measurement) override;
   void miss(MissPolicy policy) override;
   Eigen::Vector3d position() const override { return x_.head<3>(); }
+  double stamp() const override { return stamp_s_; }
+  Eigen::Vector3d extrapolate(double stamp_s) const override;
+  Eigen::Matrix3d position_covariance(double stamp_s) const override;
 
   const State& state() const { return x_; }
   const Matrix& covariance() const { return P_; }

@@ -16,6 +16,7 @@ struct FrameResult {
   Eigen::Vector3d estimate = Eigen::Vector3d::Zero();       // sensor frame
   Eigen::Vector3d search_centre = Eigen::Vector3d::Zero();  // the prediction searched around
   bool detected = false;                                    // at least one point found
+  bool tracked = true;       // false: the track is lost and the frame outputs no estimate
   std::uint64_t points = 0;  // points found (weight, for approximate backends)
   // Wall time of each part of the frame (steady clock). integrate = window update + build(); in
   // track_group() the window is shared, so every configuration reports the same integrate_s.
@@ -25,6 +26,8 @@ struct FrameResult {
 struct TrackStart {
   double stamp_s = 0;
   Eigen::Vector3d position_sensor = Eigen::Vector3d::Zero();
+  bool position_known = true;     // false: the robust tracker acquires the target itself
+  double target_radius_m = 0.35;  // bounding sphere of the target (the recording's metadata)
 };
 
 /// Runs the tracker over `scans` (time order). Throws UsageError on a bad config

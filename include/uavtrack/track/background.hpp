@@ -1,0 +1,90 @@
+#pragma once
+// The static scene, as a set of voxels: returns that fall in a scene voxel are never the target.
+// The paper's radius search takes every return near the prediction, so a UAV sitting on a floor
+// (or passing a wall) is measured as the centroid of UAV and floor, and the floor wins as soon
+// as the UAV leaves: the track stays down and is lost. The model learns what is static:
+//   - a voxel is scene once it has returned points at two times at least `persist_s` apart
+//     (a moving target never stays in one voxel that long; a hovering one is protected by the
+//     caller, which never shows the model returns near the track);
+//   - the surface the target starts on continues under it (a plane fitted to the scene returns
+//     around the start), since the target hides that part of it at the start.
+// Lookups are against the voxel and its 26 neighbours, so a surface's returns that fall in a
+// voxel next to one already learned are scene at once (walls are hit unevenly by the
+// non-repetitive pattern).
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace uavtrack {
+
+/// An open-addressing hash map from voxel keys to the time the voxel was first seen, with a
+/// "scene" flag: one cache line touched per lookup in the common case.
+class VoxelTimes {
+ public:
+  struct Entry {
+    std::uint64_t key = kEmpty;
+    float first_s = 0;
+    bool scene = false;
+  };
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+
+  /// Inserts the key (first seen at t) or returns the existing entry.
+  Entry& touch(std::uint64_t key, float t);
+  const Entry* find(std::uint64_t key) const;
+  std::size_t size() const { return size_; }
+  void clear();
+
+ private:
+  void grow();
+  std::vector<Entry> slots_ = std::vector<Entry>(1024);
+  std::size_t size_ = 0;
+};
+
+struct Plane {
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  double offset = 0;  // normal . p = offset
+  double distance(const Eigen::Vector3d& p) const { return normal.dot(p) - offset; }
+};
+
+/// Least-squares plane through the points (smallest eigenvector of their covariance); nullopt
+/// with fewer than `min_points` or an RMS residual above `max_rms_m` (not a surface).
+std::optional<Plane> fit_plane(const std::vector<Eigen::Vector3d>& points, std::size_t min_points,
+                               double max_rms_m);
+
+class BackgroundModel {
+ public:
+  BackgroundModel(double voxel_m, double persist_s);
+
+  /// A return at time t observed as (possibly) scene.
+  void observe(float x, float y, float z, float t);
+  /// True when the point is in (or next to) a scene voxel, or on the support surface.
+  bool is_scene(float x, float y, float z) const;
+  /// Strict: the voxel itself only (the detector's coarse pass).
+  bool is_scene_voxel(float x, float y, float z) const;
+
+  /// The target starts at `centre` within `target_radius`: returns around it (out to
+  /// `region_radius`) that fit a plane define the surface it sits on, which then counts as scene
+  /// within that region, under the target too. False (and no support) when they do not.
+  bool set_support(const std::vector<Eigen::Vector3d>& around_start, const Eigen::Vector3d& centre,
+                   double target_radius, double region_radius);
+  const std::optional<Plane>& support() const { return support_; }
+
+  std::size_t scene_voxels() const { return scene_voxels_; }
+
+ private:
+  std::uint64_t key(float x, float y, float z) const;
+  std::uint64_t key(std::int64_t i, std::int64_t j, std::int64_t k) const;
+
+  double voxel_m_;
+  float inv_voxel_;
+  float persist_s_;
+  VoxelTimes voxels_;
+  std::size_t scene_voxels_ = 0;
+  std::optional<Plane> support_;
+  Eigen::Vector3d support_centre_ = Eigen::Vector3d::Zero();
+  double support_radius_ = 0;
+  double support_thickness_ = 0;
+};
+
+}  // namespace uavtrack

@@ -1,0 +1,69 @@
+// Coverage while observable (see evaluation.hpp): counted over ground-truth poses, as the
+// independent check (shared/tools/inview-coverage) counts them, so the two can be compared.
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "uavtrack/eval/evaluation.hpp"
+
+namespace uavtrack {
+namespace {
+
+double radians(double deg) {
+  return deg * std::numbers::pi / 180;
+}
+
+// A pose stands for the time to the next one, capped: the ground truth has gaps where the
+// motion capture lost the UAV, and those carry no claim either way.
+constexpr double kMaxPoseWeightS = 0.1;
+
+}  // namespace
+
+bool in_field_of_view(const RecordingMeta& meta, const Eigen::Vector3d& world_point) {
+  const Eigen::Vector3d p = Eigen::Affine3d(meta.sensor_to_world).inverse() * world_point;
+  if (p.x() <= 0) return false;
+  const double azimuth = std::atan2(p.y(), p.x());
+  const double elevation = std::atan2(p.z(), std::hypot(p.x(), p.y()));
+  return std::abs(azimuth) <= radians(meta.sensor.fov_horizontal_deg) / 2 &&
+         std::abs(elevation) <= radians(meta.sensor.fov_vertical_deg) / 2;
+}
+
+ObservableCoverage observable_coverage(const Trajectory& est, const Trajectory& gt,
+                                       const RecordingMeta& meta, const QualityOptions& o) {
+  ObservableCoverage out;
+  if (est.empty() || gt.empty()) return out;
+  const auto& t = gt.stamps;
+  std::size_t seen = 0, covered = 0;
+  bool uncovered = false;      // in a run of observable poses the estimate misses
+  double uncovered_run_s = 0;  // observable time of that run
+  for (std::size_t i = static_cast<std::size_t>(
+           std::lower_bound(t.begin(), t.end(), est.stamps.front()) - t.begin());
+       i < t.size(); ++i) {
+    const double weight = std::min(i + 1 < t.size() ? t[i + 1] - t[i] : 0.0, kMaxPoseWeightS);
+    const auto after = std::upper_bound(est.stamps.begin(), est.stamps.end(), t[i]);
+    const auto j = static_cast<std::size_t>(after - est.stamps.begin()) - 1;
+    const bool fresh = t[i] - est.stamps[j] <= o.max_age_s;
+    if (!fresh) out.lost_output_s += weight;
+    if (!in_field_of_view(meta, gt.positions[i])) continue;
+    ++seen;
+    out.observable_s += weight;
+    const bool ok = fresh && (est.positions[j] - gt.positions[i]).norm() <= o.distance_m;
+    if (ok) {
+      ++covered;
+      if (uncovered) {
+        if (uncovered_run_s >= o.loss_min_s) ++out.reacquisitions;
+        out.max_reacquire_s = std::max(out.max_reacquire_s, uncovered_run_s);
+      }
+      uncovered = false;
+      uncovered_run_s = 0;
+    } else {
+      uncovered = true;
+      uncovered_run_s += weight;
+    }
+  }
+  out.coverage = seen > 0 ? static_cast<double>(covered) / static_cast<double>(seen) : 0.0;
+  return out;
+}
+
+}  // namespace uavtrack

@@ -1,0 +1,141 @@
+// The static-scene model (see background.hpp).
+#include "uavtrack/track/background.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+namespace uavtrack {
+namespace {
+
+// 21 bits per axis: +-2^20 voxels, beyond the +-1e4 m every recording's coordinates are held to.
+constexpr std::int64_t kAxisBias = std::int64_t{1} << 20;
+constexpr std::uint64_t kAxisMask = (std::uint64_t{1} << 21) - 1;
+
+std::size_t slot_of(std::uint64_t key, std::size_t mask) {
+  return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask;
+}
+
+}  // namespace
+
+VoxelTimes::Entry& VoxelTimes::touch(std::uint64_t key, float t) {
+  if ((size_ + 1) * 2 > slots_.size()) grow();
+  const std::size_t mask = slots_.size() - 1;
+  for (std::size_t i = slot_of(key, mask);; i = (i + 1) & mask) {
+    Entry& e = slots_[i];
+    if (e.key == key) return e;
+    if (e.key == kEmpty) {
+      e = {key, t, false};
+      ++size_;
+      return e;
+    }
+  }
+}
+
+const VoxelTimes::Entry* VoxelTimes::find(std::uint64_t key) const {
+  const std::size_t mask = slots_.size() - 1;
+  for (std::size_t i = slot_of(key, mask);; i = (i + 1) & mask) {
+    const Entry& e = slots_[i];
+    if (e.key == key) return &e;
+    if (e.key == kEmpty) return nullptr;
+  }
+}
+
+void VoxelTimes::clear() {
+  slots_.assign(1024, Entry{});
+  size_ = 0;
+}
+
+void VoxelTimes::grow() {
+  std::vector<Entry> old(slots_.size() * 2);
+  old.swap(slots_);
+  const std::size_t mask = slots_.size() - 1;
+  for (const Entry& e : old) {
+    if (e.key == kEmpty) continue;
+    std::size_t i = slot_of(e.key, mask);
+    while (slots_[i].key != kEmpty) i = (i + 1) & mask;
+    slots_[i] = e;
+  }
+}
+
+std::optional<Plane> fit_plane(const std::vector<Eigen::Vector3d>& points, std::size_t min_points,
+                               double max_rms_m) {
+  if (points.size() < std::max<std::size_t>(min_points, 3)) return std::nullopt;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) cov += (p - mean) * (p - mean).transpose();
+  cov /= static_cast<double>(points.size());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+  // The smallest eigenvalue is the mean squared distance to the best plane.
+  if (std::sqrt(std::max(0.0, solver.eigenvalues()[0])) > max_rms_m) return std::nullopt;
+  Plane plane;
+  plane.normal = solver.eigenvectors().col(0).normalized();
+  plane.offset = plane.normal.dot(mean);
+  return plane;
+}
+
+BackgroundModel::BackgroundModel(double voxel_m, double persist_s)
+    : voxel_m_(voxel_m),
+      inv_voxel_(static_cast<float>(1.0 / voxel_m)),
+      persist_s_(static_cast<float>(persist_s)) {}
+
+std::uint64_t BackgroundModel::key(std::int64_t i, std::int64_t j, std::int64_t k) const {
+  auto axis = [](std::int64_t v) { return static_cast<std::uint64_t>(v + kAxisBias) & kAxisMask; };
+  return axis(i) | (axis(j) << 21) | (axis(k) << 42);
+}
+
+std::uint64_t BackgroundModel::key(float x, float y, float z) const {
+  auto cell = [&](float v) { return static_cast<std::int64_t>(std::floor(v * inv_voxel_)); };
+  return key(cell(x), cell(y), cell(z));
+}
+
+void BackgroundModel::observe(float x, float y, float z, float t) {
+  VoxelTimes::Entry& e = voxels_.touch(key(x, y, z), t);
+  if (!e.scene && t - e.first_s >= persist_s_) {
+    e.scene = true;
+    ++scene_voxels_;
+  }
+}
+
+bool BackgroundModel::is_scene_voxel(float x, float y, float z) const {
+  const VoxelTimes::Entry* e = voxels_.find(key(x, y, z));
+  return e != nullptr && e->scene;
+}
+
+bool BackgroundModel::is_scene(float x, float y, float z) const {
+  if (support_) {
+    const Eigen::Vector3d p(x, y, z);
+    if ((p - support_centre_).norm() <= support_radius_ &&
+        std::abs(support_->distance(p)) <= support_thickness_)
+      return true;
+  }
+  auto cell = [&](float v) { return static_cast<std::int64_t>(std::floor(v * inv_voxel_)); };
+  const std::int64_t ci = cell(x), cj = cell(y), ck = cell(z);
+  for (std::int64_t i = ci - 1; i <= ci + 1; ++i)
+    for (std::int64_t j = cj - 1; j <= cj + 1; ++j)
+      for (std::int64_t k = ck - 1; k <= ck + 1; ++k) {
+        const VoxelTimes::Entry* e = voxels_.find(key(i, j, k));
+        if (e != nullptr && e->scene) return true;
+      }
+  return false;
+}
+
+bool BackgroundModel::set_support(const std::vector<Eigen::Vector3d>& around_start,
+                                  const Eigen::Vector3d& centre, double target_radius,
+                                  double region_radius) {
+  std::vector<Eigen::Vector3d> ring;
+  for (const auto& p : around_start) {
+    const double d = (p - centre).norm();
+    // A margin beyond the target's sphere: its returns are noisy too.
+    if (d > target_radius + 0.1 && d <= region_radius) ring.push_back(p);
+  }
+  // A surface, not clutter: the residual of a floor seen at a grazing angle is a few cm.
+  support_ = fit_plane(ring, 20, 0.04);
+  support_centre_ = centre;
+  support_radius_ = region_radius;
+  support_thickness_ = 0.06;
+  return support_.has_value();
+}
+
+}  // namespace uavtrack

@@ -1,0 +1,36 @@
+#pragma once
+// One configuration's state in the tracking loop (tracker.cpp runs every configuration of a
+// group in lockstep over one window). Two kinds:
+//   paper_lane.cpp   the paper's Algorithm 1: predict, sum the points in the ball, update;
+//   robust_lane.cpp  the same loop on the points themselves, with the background model,
+//                    the adaptive gate, mode seeking, measurement time and loss handling.
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "uavtrack/search/neighbor_search.hpp"
+#include "uavtrack/track/tracker.hpp"
+
+namespace uavtrack::detail {
+
+struct FrameInput {
+  double stamp_s = 0;                 // the window's end
+  double integrate_s = 0;             // the window's update + build, shared by the group
+  std::span<const ScanView> window;   // the frame's scans, oldest first
+  std::span<const ScanView> arrived;  // the scans new since the previous frame
+};
+
+class Lane {
+ public:
+  virtual ~Lane() = default;
+  virtual void step(const NeighborSearch& search, const FrameInput& frame) = 0;
+};
+
+/// Results go to `out` (reserved by the caller: one FrameResult per frame).
+std::unique_ptr<Lane> make_paper_lane(const TrackerConfig& config, const TrackStart& start,
+                                      std::vector<FrameResult>& out);
+/// Throws UsageError when the backend is not exact (the robust lane needs the points).
+std::unique_ptr<Lane> make_robust_lane(const TrackerConfig& config, const TrackStart& start,
+                                       const NeighborSearch& search, std::vector<FrameResult>& out);
+
+}  // namespace uavtrack::detail

@@ -1,0 +1,61 @@
+// The paper's Algorithm 1, one frame at a time: predict to the window's end, take the mean of
+// the points within the radius as the measurement, update (or miss).
+#include <chrono>
+
+#include "lane.hpp"
+#include "uavtrack/track/filter.hpp"
+
+namespace uavtrack::detail {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double>(to - from).count();
+}
+
+class PaperLane final : public Lane {
+ public:
+  PaperLane(const TrackerConfig& config, const TrackStart& start, std::vector<FrameResult>& out)
+      : filter_(make_filter(config, start.stamp_s, start.position_sensor)),
+        radius_(static_cast<float>(config.radius_m)),
+        miss_(config.miss),
+        out_(out) {}
+
+  void step(const NeighborSearch& search, const FrameInput& frame) override {
+    FrameResult& r = out_.emplace_back();  // reserved: no allocation
+    r.stamp_s = frame.stamp_s;
+    r.integrate_s = frame.integrate_s;
+    const auto t0 = Clock::now();
+    r.search_centre = filter_->predict(frame.stamp_s);
+    const auto t1 = Clock::now();
+    const PointSum sum = search.radius_sum(r.search_centre.cast<float>(), radius_);
+    const auto t2 = Clock::now();
+    if (sum.empty()) {
+      filter_->miss(miss_);
+    } else {
+      filter_->update(sum.mean());
+    }
+    r.estimate = filter_->position();
+    const auto t3 = Clock::now();
+    r.detected = !sum.empty();
+    r.points = sum.count;
+    r.search_s = seconds(t1, t2);
+    r.filter_s = seconds(t0, t1) + seconds(t2, t3);
+  }
+
+ private:
+  std::unique_ptr<Filter> filter_;
+  float radius_;
+  MissPolicy miss_;
+  std::vector<FrameResult>& out_;
+};
+
+}  // namespace
+
+std::unique_ptr<Lane> make_paper_lane(const TrackerConfig& config, const TrackStart& start,
+                                      std::vector<FrameResult>& out) {
+  return std::make_unique<PaperLane>(config, start, out);
+}
+
+}  // namespace uavtrack::detail

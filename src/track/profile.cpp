@@ -1,0 +1,53 @@
+// Tracker profiles and config files (see profile.hpp).
+#include "uavtrack/track/profile.hpp"
+
+#include <algorithm>
+#include <fstream>
+
+#include "uavtrack/io/error.hpp"
+
+namespace uavtrack {
+
+namespace fs = std::filesystem;
+
+TrackerConfig read_tracker_config(const fs::path& path, TrackerConfig base) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "open", "cannot read the tracker config");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(path, at_byte(e.byte), "not valid JSON");
+  }
+  try {
+    return config_from_json(j, std::move(base));
+  } catch (const UsageError& e) {
+    std::string what = e.what();
+    if (what.rfind("config: ", 0) == 0) what.erase(0, 8);
+    throw InputError(path, "config", what);
+  }
+}
+
+std::vector<std::string> list_tracker_profiles(const fs::path& datasets_dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(datasets_dir / "trackers", ec))
+    if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TrackerConfig tracker_profile(const std::string& name, const fs::path& datasets_dir) {
+  if (name.find('/') != std::string::npos || name.ends_with(".json"))
+    return read_tracker_config(name);
+  const fs::path path = datasets_dir / "trackers" / (name + ".json");
+  if (!fs::exists(path)) {
+    std::string known;
+    for (const std::string& n : list_tracker_profiles(datasets_dir))
+      known += (known.empty() ? "" : ", ") + n;
+    throw UsageError("unknown tracker profile '" + name + "' (known: " + known + ")");
+  }
+  return read_tracker_config(path);
+}
+
+}  // namespace uavtrack

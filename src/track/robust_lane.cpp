@@ -1,0 +1,294 @@
+// The robust tracker: Algorithm 1 on the points found rather than their sum, so that each of
+// its parts can look at them (docs/tracking.md says what each buys):
+//   background   returns in the static scene are dropped; the scene is learned from every
+//                return away from the track (background.hpp);
+//   gate         the search radius follows the filter's uncertainty and the window's smear;
+//   mode seeking the measurement is the target-sized densest cluster, not the mean of all;
+//   point time   the update is at the points' mean time, the output extrapolated to the end;
+//   loss         no detection for too long, or too uncertain: the track is lost, the frame
+//                outputs nothing, and the detector looks for target-sized foreground clusters
+//                in a region growing from the last position until one re-acquires the track.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+#include "lane.hpp"
+#include "uavtrack/io/error.hpp"
+#include "uavtrack/track/background.hpp"
+#include "uavtrack/track/detector.hpp"
+#include "uavtrack/track/filter.hpp"
+
+namespace uavtrack::detail {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double>(to - from).count();
+}
+
+double point_time(const ScanView& scan, std::size_t i) {
+  return scan.start_s() + static_cast<double>(scan.offset_ns[i]) * 1e-9;
+}
+
+struct Found {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  double time_s = 0;
+  std::size_t points = 0;
+};
+
+struct TimedPoint {
+  Eigen::Vector3d p;
+  double t;
+};
+
+// The support surface is measured from the first scans, while the target still sits on it:
+// until it is known, the target is measured together with it.
+constexpr double kSupportLearnS = 1.0;
+// Without a start position, the scene is learned for this long before anything is acquired.
+constexpr double kAcquireAfterS = 1.0;
+
+class RobustLane final : public Lane {
+ public:
+  RobustLane(const TrackerConfig& config, const TrackStart& start, std::vector<FrameResult>& out)
+      : c_(config), start_(start), out_(out), target_radius_(start.target_radius_m) {
+    if (c_.background.enabled) background_.emplace(c_.background.voxel_m, c_.background.persist_s);
+    if (start.position_known) {
+      filter_ = make_filter(c_, start.stamp_s, start.position_sensor);
+      last_detection_s_ = start.stamp_s;
+      last_position_ = start.position_sensor;
+      acquired_ = true;
+    }
+  }
+
+  void step(const NeighborSearch& search, const FrameInput& frame) override {
+    FrameResult& r = out_.emplace_back();
+    r.stamp_s = frame.stamp_s;
+    r.integrate_s = frame.integrate_s;
+    const auto t0 = Clock::now();
+    learn(frame.arrived);
+    if (filter_) {
+      follow(search, frame, r);
+    } else {
+      acquire(frame, r);
+    }
+    r.filter_s = seconds(t0, Clock::now()) - r.search_s;
+  }
+
+ private:
+  // --- background -----------------------------------------------------------------------
+  void learn(std::span<const ScanView> arrived) {
+    if (!background_) return;
+    for (const ScanView& scan : arrived) {
+      const double t = scan.start_s();
+      collect_support(scan, t);
+      std::optional<Eigen::Vector3d> guard;
+      if (filter_) {
+        guard = filter_->extrapolate(std::max(t, filter_->stamp()));
+      } else if (acquired_) {
+        continue;  // lost: the target may be anywhere, and must not become scene
+      }
+      const double guard2 = c_.background.guard_m * c_.background.guard_m;
+      for (std::size_t i = 0; i < scan.size(); ++i) {
+        if (guard &&
+            (Eigen::Vector3d(scan.x[i], scan.y[i], scan.z[i]) - *guard).squaredNorm() < guard2)
+          continue;
+        background_->observe(scan.x[i], scan.y[i], scan.z[i], static_cast<float>(t));
+      }
+    }
+  }
+
+  double support_radius() const {
+    return std::max(2.5 * target_radius_, c_.background.guard_m + 0.2);
+  }
+
+  // Until a plane fits (or the time is up), every scan adds the returns around the start and
+  // the fit is tried again: a far target's surroundings take several scans to sample.
+  void collect_support(const ScanView& scan, double t) {
+    if (!c_.background.support_plane || !start_.position_known || support_done_) return;
+    const double r2 = support_radius() * support_radius();
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+      const Eigen::Vector3d p(scan.x[i], scan.y[i], scan.z[i]);
+      if ((p - start_.position_sensor).squaredNorm() <= r2) support_points_.push_back(p);
+    }
+    const bool found = background_->set_support(support_points_, start_.position_sensor,
+                                                target_radius_, support_radius());
+    if (found || t > start_.stamp_s + kSupportLearnS) {
+      support_done_ = true;
+      support_points_ = {};
+    }
+  }
+
+  bool is_scene(float x, float y, float z) const {
+    return background_ && background_->is_scene(x, y, z);
+  }
+
+  // --- tracking ---------------------------------------------------------------------------
+  float gate_radius(double t) const {
+    if (!c_.gate.adaptive) return static_cast<float>(c_.radius_m);
+    const Eigen::Matrix3d P = filter_->position_covariance(t);
+    const double sigma = std::sqrt(std::max({P(0, 0), P(1, 1), P(2, 2)}));
+    const double speed = (filter_->extrapolate(t + 1.0) - filter_->extrapolate(t)).norm();
+    const double smear = speed * c_.integration.scans * 0.01 / 2;
+    const double r = target_radius_ + c_.gate.k_sigma * sigma + smear;
+    return static_cast<float>(std::clamp(r, c_.radius_m, c_.gate.max_radius_m));
+  }
+
+  std::vector<TimedPoint> foreground(const NeighborSearch& search, const FrameInput& frame,
+                                     const Eigen::Vector3d& centre, float radius) const {
+    std::vector<TimedPoint> points;
+    for (const PointRef& ref : search.radius_points(centre.cast<float>(), radius)) {
+      const ScanView& scan = frame.window[ref.scan];
+      const float x = scan.x[ref.index], y = scan.y[ref.index], z = scan.z[ref.index];
+      if (is_scene(x, y, z)) continue;
+      points.push_back({Eigen::Vector3d(x, y, z), point_time(scan, ref.index)});
+    }
+    return points;
+  }
+
+  // Mean shift with a flat kernel of the target's size, from the prediction.
+  std::vector<TimedPoint> densest_target(std::vector<TimedPoint> points,
+                                         const Eigen::Vector3d& from) const {
+    if (points.empty()) return points;
+    const double r2 = std::pow(target_radius_ + 0.1, 2);
+    auto within = [&](const Eigen::Vector3d& c) {
+      std::vector<TimedPoint> in;
+      for (const TimedPoint& q : points)
+        if ((q.p - c).squaredNorm() <= r2) in.push_back(q);
+      return in;
+    };
+    Eigen::Vector3d c = from;
+    std::vector<TimedPoint> in = within(c);
+    if (in.empty()) {
+      c = std::min_element(points.begin(), points.end(), [&](const auto& a, const auto& b) {
+            return (a.p - from).squaredNorm() < (b.p - from).squaredNorm();
+          })->p;
+      in = within(c);
+    }
+    for (int iteration = 0; iteration < 5; ++iteration) {
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (const TimedPoint& q : in) mean += q.p;
+      mean /= static_cast<double>(in.size());
+      const bool settled = (mean - c).norm() < 1e-3;
+      c = mean;
+      in = within(c);
+      if (settled || in.empty()) break;
+    }
+    return in;
+  }
+
+  static Found summarise(const std::vector<TimedPoint>& points) {
+    Found f;
+    for (const TimedPoint& q : points) {
+      f.position += q.p;
+      f.time_s += q.t;
+    }
+    f.points = points.size();
+    if (f.points > 0) {
+      f.position /= static_cast<double>(f.points);
+      f.time_s /= static_cast<double>(f.points);
+    }
+    return f;
+  }
+
+  void follow(const NeighborSearch& search, const FrameInput& frame, FrameResult& r) {
+    const double end = frame.stamp_s;
+    const double window_start = frame.window.front().start_s();
+    const double query_t =
+        std::max(c_.measurement.point_time ? (window_start + end) / 2 : end, filter_->stamp());
+    const Eigen::Vector3d centre = filter_->extrapolate(query_t);
+    const float radius = gate_radius(query_t);
+    const auto t0 = Clock::now();
+    std::vector<TimedPoint> points = foreground(search, frame, centre, radius);
+    r.search_s = seconds(t0, Clock::now());
+    if (c_.measurement.mode_seeking) points = densest_target(std::move(points), centre);
+    const Found found = summarise(points);
+    r.search_centre = centre;
+    if (found.points > 0) {
+      const double t = std::max(c_.measurement.point_time ? found.time_s : end, filter_->stamp());
+      filter_->predict(t);
+      filter_->update(found.position);
+      last_detection_s_ = t;
+      last_position_ = filter_->position();
+      r.detected = true;
+      r.points = found.points;
+    }
+    const bool hold = !r.detected && c_.miss == MissPolicy::hold;
+    r.estimate = hold ? filter_->position() : filter_->extrapolate(std::max(end, filter_->stamp()));
+    if (c_.loss.enabled && lost(end)) {
+      filter_.reset();
+      r.tracked = false;
+    }
+  }
+
+  bool lost(double t) const {
+    if (t - last_detection_s_ > c_.loss.max_unseen_s) return true;
+    const Eigen::Matrix3d P = filter_->position_covariance(std::max(t, filter_->stamp()));
+    return std::sqrt(P.trace() / 3) > c_.loss.max_sigma_m;
+  }
+
+  // --- acquisition ------------------------------------------------------------------------
+  void acquire(const FrameInput& frame, FrameResult& r) {
+    r.tracked = false;
+    r.estimate = last_position_;
+    r.search_centre = last_position_;
+    if (!c_.loss.enabled && acquired_) return;  // cannot happen: loss is what ends a track
+    if (!acquired_ && background_ && frame.stamp_s < start_.stamp_s + kAcquireAfterS) return;
+    DetectorOptions o;
+    o.target_radius_m = target_radius_;
+    o.min_points = static_cast<std::size_t>(std::max(1, c_.loss.min_points));
+    o.centre = last_position_;
+    const double since = frame.stamp_s - last_detection_s_;
+    if (acquired_ && since < c_.loss.search_all_after_s)
+      o.region_m = target_radius_ + c_.gate.max_radius_m + c_.loss.search_speed_mps * since;
+    const auto t0 = Clock::now();
+    std::vector<Candidate> candidates =
+        detect_targets(frame.window, background_ ? &*background_ : nullptr, o);
+    r.search_s = seconds(t0, Clock::now());
+    if (candidates.empty()) return;
+    // Re-acquisition takes the candidate nearest the last position; a first acquisition, with
+    // nothing to be near, the one with the most returns.
+    const Candidate& best =
+        acquired_ ? candidates.front()
+                  : *std::max_element(
+                        candidates.begin(), candidates.end(),
+                        [](const Candidate& a, const Candidate& b) { return a.points < b.points; });
+    const double t = c_.measurement.point_time ? best.mean_time_s : frame.stamp_s;
+    filter_ = make_filter(c_, std::min(t, frame.stamp_s), best.centroid);
+    acquired_ = true;
+    last_detection_s_ = filter_->stamp();
+    last_position_ = best.centroid;
+    r.tracked = true;
+    r.detected = true;
+    r.points = best.points;
+    r.estimate = filter_->extrapolate(frame.stamp_s);
+  }
+
+  TrackerConfig c_;
+  TrackStart start_;
+  std::vector<FrameResult>& out_;
+  double target_radius_;
+  std::unique_ptr<Filter> filter_;  // null while there is no track
+  std::optional<BackgroundModel> background_;
+  bool acquired_ = false;  // a track has existed (the start position counts)
+  double last_detection_s_ = 0;
+  Eigen::Vector3d last_position_ = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> support_points_;
+  bool support_done_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Lane> make_robust_lane(const TrackerConfig& config, const TrackStart& start,
+                                       const NeighborSearch& search,
+                                       std::vector<FrameResult>& out) {
+  if (!search.exact())
+    throw UsageError("the robust tracker's parts work on the points found, which backend '" +
+                     std::string(search.name()) +
+                     "' does not return exactly: use an exact backend (brute, pcl-kdtree, "
+                     "nanoflann, pcl-octree, voxel-hash)");
+  return std::make_unique<RobustLane>(config, start, out);
+}
+
+}  // namespace uavtrack::detail

@@ -1,0 +1,188 @@
+// The robust tracker's parts, each on a scene made to defeat the paper's loop.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "track/floor_scene.hpp"
+#include "track/synthetic.hpp"
+#include "uavtrack/io/error.hpp"
+#include "uavtrack/track/profile.hpp"
+#include "uavtrack/track/tracker.hpp"
+
+namespace uavtrack {
+namespace {
+
+using test::FloorScene;
+
+std::filesystem::path datasets() {
+  return std::filesystem::path(UAVTRACK_SOURCE_DIR) / "datasets";
+}
+
+TrackerConfig profile(const std::string& name, int scans = 2) {
+  TrackerConfig c = tracker_profile(name, datasets());
+  c.integration.scans = scans;
+  return c;
+}
+
+struct FloorRun {
+  FloorScene scene;
+  std::vector<ScanBuffer> buffers;
+  std::vector<ScanView> scans;
+  explicit FloorRun(FloorScene s)
+      : scene(std::move(s)), buffers(scene.make()), scans(test::views(buffers)) {}
+
+  TrackStart start(bool known = true) const {
+    TrackStart st{scene.start_s(), scene.centre_at(scene.start_s())};
+    st.target_radius_m = scene.target_radius_m;
+    st.position_known = known;
+    return st;
+  }
+  double error(const FrameResult& f) const {
+    return (f.estimate - scene.centre_at(f.stamp_s)).norm();
+  }
+  double max_error_after(const std::vector<FrameResult>& frames, double from_s) const {
+    double worst = 0;
+    for (const FrameResult& f : frames)
+      if (f.tracked && f.stamp_s - scene.start_s() >= from_s) worst = std::max(worst, error(f));
+    return worst;
+  }
+};
+
+TEST(RobustTracker, PaperLoopStaysOnTheFloorAtTakeOff) {
+  // The scene is hard for the paper's loop: it is what the robust tracker is for.
+  const FloorRun run{FloorScene{}};
+  const auto frames = track(run.scans, run.start(), profile("paper"));
+  EXPECT_GT(run.error(frames.back()), 1.0);
+}
+
+class RobustKeepsTheTargetAtTakeOff : public testing::TestWithParam<int> {};
+
+TEST_P(RobustKeepsTheTargetAtTakeOff, EveryFrameNearTheTarget) {
+  const FloorRun run{FloorScene{}};
+  const auto frames = track(run.scans, run.start(), profile("robust", GetParam()));
+  for (const FrameResult& f : frames) EXPECT_TRUE(f.tracked) << f.stamp_s;
+  // The centroid of the facing half sits r/2 in front of the centre.
+  EXPECT_LT(run.max_error_after(frames, 0), 0.3);
+}
+
+INSTANTIATE_TEST_SUITE_P(N, RobustKeepsTheTargetAtTakeOff, testing::Values(2, 5, 10));
+
+TEST(RobustTracker, BackgroundAloneExcludesTheFloor) {
+  const FloorRun run{FloorScene{}};
+  TrackerConfig c = profile("paper");
+  c.background.enabled = true;
+  const auto frames = track(run.scans, run.start(), c);
+  EXPECT_LT(run.max_error_after(frames, 0), 0.35);
+}
+
+TEST(RobustTracker, LostTrackOutputsNothingAndIsReacquired) {
+  FloorScene s;
+  s.hidden_from_s = 3.0;  // in flight: 1.5 s of climb behind it
+  s.hidden_to_s = 4.0;
+  // During the occlusion the target turns back, so a coasting prediction runs off.
+  s.path = [](const FloorScene& scene, double t) {
+    const double rest = scene.floor_z + 0.3;
+    if (t < 1.5) return Eigen::Vector3d(8.0, 0.0, rest);
+    const double u = std::min(t - 1.5, 2.0);
+    const double back = std::max(0.0, t - 3.5);
+    return Eigen::Vector3d(8.0, 0.8 * u - 1.6 * back, rest + std::min(t - 1.5, 1.0));
+  };
+  const FloorRun run{s};
+  const auto frames = track(run.scans, run.start(), profile("robust"));
+  bool lost = false;
+  double reacquired_s = -1;
+  for (const FrameResult& f : frames) {
+    const double t = f.stamp_s - s.start_s();
+    if (t < 3.0) {
+      EXPECT_TRUE(f.tracked) << t;
+    }
+    if (!f.tracked) lost = true;
+    if (t >= 4.0 && f.tracked && reacquired_s < 0 && run.error(f) < 0.3) reacquired_s = t;
+  }
+  EXPECT_TRUE(lost) << "a 1 s occlusion must be declared a loss (max_unseen_s 0.6)";
+  ASSERT_GE(reacquired_s, 0) << "never re-acquired";
+  EXPECT_LT(reacquired_s - 4.0, 1.0);
+  EXPECT_LT(run.max_error_after(frames, reacquired_s), 0.3);
+  // No estimate is output while lost: the lost frames are not in the tracked output at all.
+  for (const FrameResult& f : frames) {
+    if (!f.tracked) {
+      EXPECT_GT(f.stamp_s - s.start_s(), 3.0);
+    }
+  }
+}
+
+TEST(RobustTracker, AcquiresWithoutAStartPosition) {
+  FloorScene s;
+  s.path = [](const FloorScene& scene, double t) {  // flying from the start: never static
+    return Eigen::Vector3d(7.0 + 0.4 * t, -1.0 + 0.5 * t, scene.floor_z + 1.5);
+  };
+  const FloorRun run{s};
+  const auto frames = track(run.scans, run.start(false), profile("robust"));
+  double first_tracked = -1;
+  for (const FrameResult& f : frames) {
+    if (f.tracked) {
+      first_tracked = f.stamp_s - s.start_s();
+      break;
+    }
+  }
+  ASSERT_GE(first_tracked, 0);
+  EXPECT_LT(first_tracked, 1.5);  // after the second of scene learning
+  EXPECT_LT(run.max_error_after(frames, first_tracked), 0.3);
+}
+
+TEST(RobustTracker, NoStartPositionNeedsLossHandling) {
+  const FloorRun run{FloorScene{}};
+  EXPECT_THROW(track(run.scans, run.start(false), profile("paper")), UsageError);
+}
+
+TEST(RobustTracker, NeedsAnExactBackend) {
+  const FloorRun run{FloorScene{}};
+  TrackerConfig c = profile("robust");
+  c.backend = "pcl-voxelgrid";
+  EXPECT_THROW(track(run.scans, run.start(), c), UsageError);
+}
+
+TEST(RobustTracker, EachOptionOffIsThePaperLoop) {
+  // The robust lane with every option off computes what the paper's lane computes.
+  const test::SyntheticTarget target;
+  const auto buffers = target.make();
+  const auto scans = test::views(buffers);
+  const TrackStart start{target.start_s(), target.centre(target.start_s())};
+  TrackerConfig paper;
+  TrackerConfig robust_off = paper;
+  robust_off.gate.adaptive = true;  // a robust lane ...
+  robust_off.gate.k_sigma = 1e-9;   // ... whose gate never leaves radius_m
+  robust_off.gate.max_radius_m = paper.radius_m;
+  const auto a = track(scans, start, paper);
+  const auto b = track(scans, start, robust_off);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].detected, b[k].detected);
+    EXPECT_EQ(a[k].points, b[k].points);
+    EXPECT_LT((a[k].estimate - b[k].estimate).norm(), 1e-6) << k;
+  }
+}
+
+TEST(RobustTracker, Deterministic) {
+  const FloorRun run{FloorScene{}};
+  const auto a = track(run.scans, run.start(), profile("robust", 5));
+  const auto b = track(run.scans, run.start(), profile("robust", 5));
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].estimate, b[k].estimate);
+    EXPECT_EQ(a[k].tracked, b[k].tracked);
+  }
+}
+
+TEST(TrackerProfiles, ShippedProfilesReadAndUnknownNamesAreRejected) {
+  const auto names = list_tracker_profiles(datasets());
+  EXPECT_NE(std::find(names.begin(), names.end(), "paper"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "robust"), names.end());
+  for (const std::string& n : names) EXPECT_NO_THROW(tracker_profile(n, datasets())) << n;
+  EXPECT_FALSE(profile("paper").robust());
+  EXPECT_TRUE(profile("robust").robust());
+  EXPECT_THROW(tracker_profile("no-such-profile", datasets()), UsageError);
+}
+
+}  // namespace
+}  // namespace uavtrack

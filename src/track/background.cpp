@@ -98,6 +98,14 @@ void BackgroundModel::observe(float x, float y, float z, float t) {
   }
 }
 
+void BackgroundModel::mark_scene(float x, float y, float z, float t) {
+  VoxelTimes::Entry& e = voxels_.touch(key(x, y, z), t);
+  if (!e.scene) {
+    e.scene = true;
+    ++scene_voxels_;
+  }
+}
+
 bool BackgroundModel::is_scene_voxel(float x, float y, float z) const {
   const VoxelTimes::Entry* e = voxels_.find(key(x, y, z));
   return e != nullptr && e->scene;

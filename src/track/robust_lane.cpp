@@ -89,12 +89,21 @@ class RobustLane final : public Lane {
       } else if (acquired_) {
         continue;  // lost: the target may be anywhere, and must not become scene
       }
-      const double guard2 = c_.background.guard_m * c_.background.guard_m;
+      // Right after a known start the target is where the track is and at rest: everything
+      // beyond its own sphere is scene (the floor right behind a small UAV too). Later the
+      // guard is wider: the track may lag a manoeuvre, and a hovering UAV must not persist.
+      const bool initial = start_.position_known && t < start_.stamp_s + c_.background.initial_s;
+      const double guard_m = initial ? target_radius_ + 0.1 : c_.background.guard_m;
+      const double guard2 = guard_m * guard_m;
       for (std::size_t i = 0; i < scan.size(); ++i) {
         if (guard &&
             (Eigen::Vector3d(scan.x[i], scan.y[i], scan.z[i]) - *guard).squaredNorm() < guard2)
           continue;
-        background_->observe(scan.x[i], scan.y[i], scan.z[i], static_cast<float>(t));
+        if (initial) {
+          background_->mark_scene(scan.x[i], scan.y[i], scan.z[i], static_cast<float>(t));
+        } else {
+          background_->observe(scan.x[i], scan.y[i], scan.z[i], static_cast<float>(t));
+        }
       }
     }
   }

@@ -3,7 +3,9 @@
 // The paper's radius search takes every return near the prediction, so a UAV sitting on a floor
 // (or passing a wall) is measured as the centroid of UAV and floor, and the floor wins as soon
 // as the UAV leaves: the track stays down and is lost. The model learns what is static:
-//   - a voxel is scene once it has returned points at two times at least `persist_s` apart
+//   - while the target is known to be where the track is (the first seconds after a known start
+//     position), every return away from it is scene at once (`mark_scene`);
+//   - afterwards a voxel is scene once it has returned points at two times `persist_s` apart
 //     (a moving target never stays in one voxel that long; a hovering one is protected by the
 //     caller, which never shows the model returns near the track);
 //   - the surface the target starts on continues under it (a plane fitted to the scene returns
@@ -58,6 +60,8 @@ class BackgroundModel {
 
   /// A return at time t observed as (possibly) scene.
   void observe(float x, float y, float z, float t);
+  /// A return known to be scene.
+  void mark_scene(float x, float y, float z, float t);
   /// True when the point is in (or next to) a scene voxel, or on the support surface.
   bool is_scene(float x, float y, float z) const;
   /// Strict: the voxel itself only (the detector's coarse pass).

@@ -32,6 +32,40 @@ RunEvaluation evaluate_run(const std::vector<FrameResult>& frames, const Recordi
   return e;
 }
 
+TrajectoryEvaluation evaluate_trajectory(const Trajectory& estimate_world,
+                                         const RecordingMeta& meta,
+                                         const Trajectory& ground_truth,
+                                         const ApeOptions& ape_options,
+                                         const QualityOptions& quality_options) {
+  if (ground_truth.empty()) throw std::invalid_argument("evaluation: the ground truth is empty");
+  if (estimate_world.empty()) throw std::invalid_argument("evaluation: the estimate is empty");
+  TrajectoryEvaluation e;
+  ApeOptions unaligned = ape_options, aligned = ape_options;
+  unaligned.align = false;
+  aligned.align = true;
+  e.ape = ape(ground_truth, estimate_world, unaligned);
+  try {
+    e.ape_aligned = ape(ground_truth, estimate_world, aligned);
+  } catch (const std::invalid_argument& why) {  // degenerate: the unaligned figures stand
+    e.alignment_failure = why.what();
+  }
+  e.quality = track_quality({}, estimate_world, ground_truth, quality_options);
+  e.quality.observable = observable_coverage(estimate_world, ground_truth, meta, quality_options);
+  return e;
+}
+
+nlohmann::json to_json(const TrajectoryEvaluation& e) {
+  const TrackQuality& q = e.quality;
+  return {{"poses", e.ape.matched},
+          {"ape", to_json(e.ape)},
+          {"ape_aligned", e.ape_aligned ? to_json(*e.ape_aligned) : nlohmann::json(nullptr)},
+          {"quality",
+           {{"coverage", q.coverage},
+            {"loss_events", q.loss_events},
+            {"time_to_first_loss_s", q.time_to_first_loss_s},
+            {"observable", to_json(q.observable)}}}};
+}
+
 namespace {
 
 nlohmann::json to_json(const Percentiles& p) {

@@ -129,5 +129,62 @@ TEST(CliImportMocap, BadCsvExitsTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir / "out.tum"));
 }
 
+// A recording whose ground truth crosses the field of view 10 m ahead (y from -20 to 20 m).
+fs::path crossing_recording(const fs::path& dir) {
+  const fs::path rec = dir / "crossing";
+  RecordingWriter writer(rec, RecordingMeta{});
+  ScanBuffer scan;
+  scan.start_ns = 0;
+  scan.push_back({10, 0, 0, 7, 0, 0, 0});
+  writer.write_scan(scan.view());
+  Trajectory gt;
+  for (int i = 0; i <= 1000; ++i) gt.push_back(0.01 * i, {10, -20 + 0.04 * i, 0});
+  writer.set_ground_truth(gt);
+  writer.finish();
+  return rec;
+}
+
+void write_estimate(const fs::path& path, double off_from_s, double off_to_s) {
+  std::ofstream out(path);
+  for (int i = 0; i <= 1000; i += 10) {
+    const double t = 0.01 * i;
+    const double dz = t >= off_from_s && t < off_to_s ? 2.0 : 0.0;
+    out << t << " 10 " << -20 + 0.04 * i << " " << dz << " 0 0 0 1\n";
+  }
+}
+
+TEST(CliEval, ScoresAnOutsideEstimate) {
+  const fs::path dir = scratch("eval");
+  const fs::path rec = crossing_recording(dir);
+  write_estimate(dir / "perfect.tum", -1, -1);
+  write_estimate(dir / "perturbed.tum", 4, 5);  // 2 m off for 1 s in view
+  const CliRun perfect = run_cli("eval --json '" + rec.string() + "' '" +
+                                     (dir / "perfect.tum").string() + "'", dir);
+  ASSERT_EQ(perfect.code, 0) << perfect.err;
+  const auto p = nlohmann::json::parse(perfect.out);
+  EXPECT_LT(p["ape"]["mean"].get<double>(), 1e-9);
+  EXPECT_EQ(p["quality"]["observable"]["coverage"].get<double>(), 1.0);
+  EXPECT_TRUE(p["ape_aligned"].is_null());  // a straight line: no SE(3) alignment exists
+  const CliRun perturbed = run_cli("eval --json '" + rec.string() + "' '" +
+                                       (dir / "perturbed.tum").string() + "'", dir);
+  ASSERT_EQ(perturbed.code, 0) << perturbed.err;
+  const auto q = nlohmann::json::parse(perturbed.out);
+  EXPECT_NEAR(q["ape"]["mean"].get<double>(), 2.0 * 10 / 101, 1e-6);
+  EXPECT_NEAR(q["quality"]["observable"]["coverage"].get<double>(), 1 - 1.0 / 4.32, 0.01);
+  EXPECT_EQ(q["quality"]["observable"]["reacquisitions"].get<int>(), 1);
+  EXPECT_EQ(q["quality"]["loss_events"].get<int>(), 1);
+}
+
+TEST(CliEval, BadEstimateExitsTwoWithOneLine) {
+  const fs::path dir = scratch("eval-bad");
+  const fs::path rec = crossing_recording(dir);
+  std::ofstream(dir / "bad.tum") << "0 1 2\n";
+  const CliRun r = run_cli("eval '" + rec.string() + "' '" + (dir / "bad.tum").string() + "'", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, StartsWith("uavtrack: "));
+  EXPECT_THAT(r.err, HasSubstr("bad.tum"));
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+}
+
 }  // namespace
 }  // namespace uavtrack

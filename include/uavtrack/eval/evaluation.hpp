@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "uavtrack/eval/ape.hpp"
@@ -87,6 +88,23 @@ struct RunEvaluation {
 RunEvaluation evaluate_run(const std::vector<FrameResult>& frames, const RecordingMeta& meta,
                            const Trajectory& ground_truth, const ApeOptions& ape_options = {},
                            const QualityOptions& quality_options = {});
+
+/// An estimate made by any tracker (e.g. a TUM file a ROS tracker wrote while replaying the
+/// recording), judged as a run is: APE unaligned and SE(3)-aligned over its poses, coverage and
+/// loss events, coverage while observable. No detection or latency figures (nothing to see).
+struct TrajectoryEvaluation {
+  ApeStats ape;
+  std::optional<ApeStats> ape_aligned;  // none when no alignment exists (e.g. a straight line)
+  std::string alignment_failure;        // why not
+  TrackQuality quality;  // detection_rate and points_per_detection stay 0
+};
+/// Throws std::invalid_argument as evaluate_run does (empty, nothing associated).
+TrajectoryEvaluation evaluate_trajectory(const Trajectory& estimate_world,
+                                         const RecordingMeta& meta,
+                                         const Trajectory& ground_truth,
+                                         const ApeOptions& ape_options = {},
+                                         const QualityOptions& quality_options = {});
+nlohmann::json to_json(const TrajectoryEvaluation& evaluation);
 
 nlohmann::json to_json(const ApeStats& ape);  // rmse mean median std min max sse matched
 nlohmann::json to_json(const ObservableCoverage& observable);

@@ -1,0 +1,83 @@
+// Coverage while observable, on hand-made cases: the sensor at the world origin looking along x
+// (identity extrinsic), the target flying along y across the field of view.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "uavtrack/eval/evaluation.hpp"
+
+namespace uavtrack {
+namespace {
+
+// 100 Hz for 10 s: 10 m ahead, crossing from y = -20 to y = +20 at 4 m/s. The Horizon sees
+// |azimuth| <= 40.85 deg: |y| <= 10 * tan(40.85 deg) = 8.64 m, i.e. t in [2.84, 7.16] s.
+Trajectory crossing() {
+  Trajectory gt;
+  for (int i = 0; i <= 1000; ++i) gt.push_back(0.01 * i, {10, -20 + 0.04 * i, 0});
+  return gt;
+}
+
+// An estimate at 10 Hz: the truth, or 2 m off where `off(t)` says so; none where `gap(t)`.
+Trajectory estimate(const Trajectory& gt, const std::function<bool(double)>& off,
+                    const std::function<bool(double)>& gap = [](double) { return false; }) {
+  Trajectory est;
+  for (std::size_t i = 0; i < gt.size(); i += 10) {
+    const double t = gt.stamps[i];
+    if (gap(t)) continue;
+    est.push_back(t, gt.positions[i] + Eigen::Vector3d(0, 0, off(t) ? 2.0 : 0.0));
+  }
+  return est;
+}
+
+TEST(InFieldOfView, FollowsTheHorizonsAngles) {
+  const RecordingMeta meta;
+  EXPECT_TRUE(in_field_of_view(meta, {10, 0, 0}));
+  EXPECT_TRUE(in_field_of_view(meta, {10, 8.6, 2.2}));
+  EXPECT_FALSE(in_field_of_view(meta, {10, 8.7, 0}));   // 41.0 deg
+  EXPECT_FALSE(in_field_of_view(meta, {10, 0, 2.3}));   // 12.97 deg
+  EXPECT_FALSE(in_field_of_view(meta, {-10, 0, 0}));    // behind
+  RecordingMeta turned;  // the sensor yawed 90 deg: looks along +y
+  turned.sensor_to_world.topLeftCorner<3, 3>() =
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  EXPECT_TRUE(in_field_of_view(turned, {0, 10, 0}));
+  EXPECT_FALSE(in_field_of_view(turned, {10, 0, 0}));
+}
+
+TEST(ObservableCoverage, CountsOnlyTheTimeInView) {
+  const Trajectory gt = crossing();
+  const RecordingMeta meta;
+  // Wrong whenever the target is out of view: does not matter.
+  const auto est = estimate(gt, [&](double t) { return t < 2.8 || t > 7.2; });
+  const ObservableCoverage o = observable_coverage(est, gt, meta);
+  EXPECT_DOUBLE_EQ(o.coverage, 1.0);
+  EXPECT_NEAR(o.observable_s, 7.16 - 2.84, 0.02);
+  EXPECT_EQ(o.reacquisitions, 0u);
+}
+
+TEST(ObservableCoverage, ALossInViewAndItsReacquisition) {
+  const Trajectory gt = crossing();
+  const RecordingMeta meta;
+  // 2 m off during [4, 5) s in view: 1 s of the 4.32 s observable is not covered.
+  const auto est = estimate(gt, [](double t) { return t >= 4 && t < 5; });
+  const ObservableCoverage o = observable_coverage(est, gt, meta);
+  EXPECT_NEAR(o.coverage, 1 - 1.0 / 4.32, 0.01);
+  EXPECT_EQ(o.reacquisitions, 1u);
+  EXPECT_NEAR(o.max_reacquire_s, 1.0, 0.02);
+  EXPECT_DOUBLE_EQ(o.lost_output_s, 0.0);
+}
+
+TEST(ObservableCoverage, NoOutputWhileLostIsChargedAsUncovered) {
+  const Trajectory gt = crossing();
+  const RecordingMeta meta;
+  // No estimate during [4, 5) s: the last one before the gap ages past max_age (0.6 s).
+  const auto est = estimate(gt, [](double) { return false; },
+                            [](double t) { return t >= 4 && t < 5; });
+  const ObservableCoverage o = observable_coverage(est, gt, meta);
+  // The estimate at 3.9 s is within D (0.5 m at 4 m/s) only until ~4.02 s, and fresh until 4.5.
+  EXPECT_LT(o.coverage, 1 - 0.9 / 4.32);
+  EXPECT_NEAR(o.lost_output_s, 1.1 - 0.6, 0.02);
+  EXPECT_EQ(o.reacquisitions, 1u);
+}
+
+}  // namespace
+}  // namespace uavtrack

@@ -112,7 +112,6 @@ void read_search(ObjectReader& r, SearchParams& s) {
 void read_background(ObjectReader& r, BackgroundConfig& b) {
   r.boolean("enabled", b.enabled);
   r.number("voxel_m", b.voxel_m);
-  r.number("initial_s", b.initial_s);
   r.number("persist_s", b.persist_s);
   r.number("guard_m", b.guard_m);
   r.boolean("support_plane", b.support_plane);
@@ -195,8 +194,6 @@ void validate(const TrackerConfig& c) {
   require_positive(c.ekf.initial_vz_sigma, "ekf.initial_vz_sigma");
   require_positive(c.background.voxel_m, "background.voxel_m");
   require_positive(c.background.persist_s, "background.persist_s");
-  if (!(c.background.initial_s >= 0) || !std::isfinite(c.background.initial_s))
-    throw UsageError("config: background.initial_s must be >= 0 and finite");
   require_positive(c.background.guard_m, "background.guard_m");
   require_positive(c.gate.k_sigma, "gate.k_sigma");
   require_positive(c.gate.max_radius_m, "gate.max_radius_m");
@@ -268,7 +265,6 @@ nlohmann::json to_json(const TrackerConfig& c) {
       {"background",
        {{"enabled", c.background.enabled},
         {"voxel_m", c.background.voxel_m},
-        {"initial_s", c.background.initial_s},
         {"persist_s", c.background.persist_s},
         {"guard_m", c.background.guard_m},
         {"support_plane", c.background.support_plane}}},

@@ -89,16 +89,17 @@ class RobustLane final : public Lane {
       } else if (acquired_) {
         continue;  // lost: the target may be anywhere, and must not become scene
       }
-      // Right after a known start the target is where the track is and at rest: everything
-      // beyond its own sphere is scene (the floor right behind a small UAV too). Later the
-      // guard is wider: the track may lag a manoeuvre, and a hovering UAV must not persist.
-      const bool initial = start_.position_known && t < start_.stamp_s + c_.background.initial_s;
-      const double guard_m = initial ? target_radius_ + 0.1 : c_.background.guard_m;
+      // While the target is known to rest at its start (at_start), everything beyond its own
+      // sphere, around the start and around the track, is scene (the floor right behind a small
+      // UAV too). Later the guard is wider: the track may lag a manoeuvre, and a hovering UAV
+      // must not persist into the scene.
+      const bool initial = at_start();
+      const double guard_m = initial ? target_radius_ + 0.2 : c_.background.guard_m;
       const double guard2 = guard_m * guard_m;
       for (std::size_t i = 0; i < scan.size(); ++i) {
-        if (guard &&
-            (Eigen::Vector3d(scan.x[i], scan.y[i], scan.z[i]) - *guard).squaredNorm() < guard2)
-          continue;
+        const Eigen::Vector3d p(scan.x[i], scan.y[i], scan.z[i]);
+        if (guard && (p - *guard).squaredNorm() < guard2) continue;
+        if (initial && (p - start_.position_sensor).squaredNorm() < guard2) continue;
         if (initial) {
           background_->mark_scene(scan.x[i], scan.y[i], scan.z[i], static_cast<float>(t));
         } else {
@@ -106,6 +107,14 @@ class RobustLane final : public Lane {
         }
       }
     }
+  }
+
+  // The target is known to be at rest at its start until the track leaves it (a UAV waiting on
+  // the floor, or hovering there before it sets off).
+  bool at_start() const {
+    if (!start_.position_known || !filter_) return false;
+    return !left_start_ &&
+           (filter_->position() - start_.position_sensor).norm() < target_radius_ / 2;
   }
 
   double support_radius() const {
@@ -220,6 +229,8 @@ class RobustLane final : public Lane {
       filter_->update(found.position);
       last_detection_s_ = t;
       last_position_ = filter_->position();
+      left_start_ =
+          left_start_ || (last_position_ - start_.position_sensor).norm() >= target_radius_ / 2;
       r.detected = true;
       r.points = found.points;
     }
@@ -285,6 +296,7 @@ class RobustLane final : public Lane {
   Eigen::Vector3d last_position_ = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> support_points_;
   bool support_done_ = false;
+  bool left_start_ = false;  // the track has been away from the known start
 };
 
 }  // namespace

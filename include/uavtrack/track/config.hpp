@@ -59,8 +59,7 @@ std::string to_string(MissPolicy policy);
 struct BackgroundConfig {
   bool enabled = false;
   double voxel_m = 0.1;       // cell of the scene map
-  double initial_s = 0.5;     // after a known start: every return away from the track is scene
-  double persist_s = 0.3;     // later: a voxel is scene once it returned points this far apart
+  double persist_s = 0.3;     // a voxel is scene once it returned points this far apart in time
   double guard_m = 0.8;       // returns this close to the track are never learned (a hovering UAV)
   bool support_plane = true;  // the surface the target starts on continues under it
 };

@@ -25,8 +25,7 @@ struct EvalOptions {
 void print(const TrajectoryEvaluation& e) {
   const ObservableCoverage& o = e.quality.observable;
   std::cout << "poses matched         " << e.ape.matched << "\n"
-            << "APE mean / rmse (m)   " << e.ape.mean << " / " << e.ape.rmse << "\n"
-;
+            << "APE mean / rmse (m)   " << e.ape.mean << " / " << e.ape.rmse << "\n";
   if (e.ape_aligned) {
     std::cout << "  SE(3)-aligned       " << e.ape_aligned->mean << " / " << e.ape_aligned->rmse
               << "\n";

@@ -33,8 +33,7 @@ RunEvaluation evaluate_run(const std::vector<FrameResult>& frames, const Recordi
 }
 
 TrajectoryEvaluation evaluate_trajectory(const Trajectory& estimate_world,
-                                         const RecordingMeta& meta,
-                                         const Trajectory& ground_truth,
+                                         const RecordingMeta& meta, const Trajectory& ground_truth,
                                          const ApeOptions& ape_options,
                                          const QualityOptions& quality_options) {
   if (ground_truth.empty()) throw std::invalid_argument("evaluation: the ground truth is empty");

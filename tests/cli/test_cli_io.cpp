@@ -158,15 +158,15 @@ TEST(CliEval, ScoresAnOutsideEstimate) {
   const fs::path rec = crossing_recording(dir);
   write_estimate(dir / "perfect.tum", -1, -1);
   write_estimate(dir / "perturbed.tum", 4, 5);  // 2 m off for 1 s in view
-  const CliRun perfect = run_cli("eval --json '" + rec.string() + "' '" +
-                                     (dir / "perfect.tum").string() + "'", dir);
+  const CliRun perfect =
+      run_cli("eval --json '" + rec.string() + "' '" + (dir / "perfect.tum").string() + "'", dir);
   ASSERT_EQ(perfect.code, 0) << perfect.err;
   const auto p = nlohmann::json::parse(perfect.out);
   EXPECT_LT(p["ape"]["mean"].get<double>(), 1e-9);
   EXPECT_EQ(p["quality"]["observable"]["coverage"].get<double>(), 1.0);
   EXPECT_TRUE(p["ape_aligned"].is_null());  // a straight line: no SE(3) alignment exists
-  const CliRun perturbed = run_cli("eval --json '" + rec.string() + "' '" +
-                                       (dir / "perturbed.tum").string() + "'", dir);
+  const CliRun perturbed =
+      run_cli("eval --json '" + rec.string() + "' '" + (dir / "perturbed.tum").string() + "'", dir);
   ASSERT_EQ(perturbed.code, 0) << perturbed.err;
   const auto q = nlohmann::json::parse(perturbed.out);
   EXPECT_NEAR(q["ape"]["mean"].get<double>(), 2.0 * 10 / 101, 1e-6);

@@ -18,8 +18,9 @@ Trajectory crossing() {
 }
 
 // An estimate at 10 Hz: the truth, or 2 m off where `off(t)` says so; none where `gap(t)`.
-Trajectory estimate(const Trajectory& gt, const std::function<bool(double)>& off,
-                    const std::function<bool(double)>& gap = [](double) { return false; }) {
+Trajectory estimate(
+    const Trajectory& gt, const std::function<bool(double)>& off,
+    const std::function<bool(double)>& gap = [](double) { return false; }) {
   Trajectory est;
   for (std::size_t i = 0; i < gt.size(); i += 10) {
     const double t = gt.stamps[i];
@@ -33,10 +34,10 @@ TEST(InFieldOfView, FollowsTheHorizonsAngles) {
   const RecordingMeta meta;
   EXPECT_TRUE(in_field_of_view(meta, {10, 0, 0}));
   EXPECT_TRUE(in_field_of_view(meta, {10, 8.6, 2.2}));
-  EXPECT_FALSE(in_field_of_view(meta, {10, 8.7, 0}));   // 41.0 deg
-  EXPECT_FALSE(in_field_of_view(meta, {10, 0, 2.3}));   // 12.97 deg
-  EXPECT_FALSE(in_field_of_view(meta, {-10, 0, 0}));    // behind
-  RecordingMeta turned;  // the sensor yawed 90 deg: looks along +y
+  EXPECT_FALSE(in_field_of_view(meta, {10, 8.7, 0}));  // 41.0 deg
+  EXPECT_FALSE(in_field_of_view(meta, {10, 0, 2.3}));  // 12.97 deg
+  EXPECT_FALSE(in_field_of_view(meta, {-10, 0, 0}));   // behind
+  RecordingMeta turned;                                // the sensor yawed 90 deg: looks along +y
   turned.sensor_to_world.topLeftCorner<3, 3>() =
       Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   EXPECT_TRUE(in_field_of_view(turned, {0, 10, 0}));
@@ -70,8 +71,8 @@ TEST(ObservableCoverage, NoOutputWhileLostIsChargedAsUncovered) {
   const Trajectory gt = crossing();
   const RecordingMeta meta;
   // No estimate during [4, 5) s: the last one before the gap ages past max_age (0.6 s).
-  const auto est = estimate(gt, [](double) { return false; },
-                            [](double t) { return t >= 4 && t < 5; });
+  const auto est = estimate(
+      gt, [](double) { return false; }, [](double t) { return t >= 4 && t < 5; });
   const ObservableCoverage o = observable_coverage(est, gt, meta);
   // The estimate at 3.9 s is within D (0.5 m at 4 m/s) only until ~4.02 s, and fresh until 4.5.
   EXPECT_LT(o.coverage, 1 - 0.9 / 4.32);

@@ -1,9 +1,8 @@
 // The whole run on a recording written to disk: tracking in the sensor frame, evaluation in the
 // world frame through the extrinsic, and (when the CLI is built) `uavtrack run` / `uavtrack ape`
 // with their outputs and bad-input exits.
-#include <unistd.h>
-
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <Eigen/Geometry>
 #include <cstdlib>

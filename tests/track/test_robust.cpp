@@ -78,7 +78,7 @@ TEST(RobustTracker, BackgroundAloneExcludesTheFloor) {
 TEST(RobustTracker, LostTrackOutputsNothingAndIsReacquired) {
   FloorScene s;
   s.hidden_from_s = 3.0;  // in flight: 1.5 s of climb behind it
-  s.hidden_to_s = 4.0;
+  s.hidden_to_s = 4.5;
   // During the occlusion the target turns back, so a coasting prediction runs off.
   s.path = [](const FloorScene& scene, double t) {
     const double rest = scene.floor_z + 0.3;
@@ -97,11 +97,11 @@ TEST(RobustTracker, LostTrackOutputsNothingAndIsReacquired) {
       EXPECT_TRUE(f.tracked) << t;
     }
     if (!f.tracked) lost = true;
-    if (t >= 4.0 && f.tracked && reacquired_s < 0 && run.error(f) < 0.3) reacquired_s = t;
+    if (t >= 4.5 && f.tracked && reacquired_s < 0 && run.error(f) < 0.3) reacquired_s = t;
   }
-  EXPECT_TRUE(lost) << "a 1 s occlusion must be declared a loss (max_unseen_s 0.6)";
+  EXPECT_TRUE(lost) << "a 1.5 s occlusion must be declared a loss (max_unseen_s 1.0)";
   ASSERT_GE(reacquired_s, 0) << "never re-acquired";
-  EXPECT_LT(reacquired_s - 4.0, 1.0);
+  EXPECT_LT(reacquired_s - 4.5, 1.0);
   EXPECT_LT(run.max_error_after(frames, reacquired_s), 0.3);
   // No estimate is output while lost: the lost frames are not in the tracked output at all.
   for (const FrameResult& f : frames) {

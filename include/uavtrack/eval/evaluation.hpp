@@ -96,12 +96,11 @@ struct TrajectoryEvaluation {
   ApeStats ape;
   std::optional<ApeStats> ape_aligned;  // none when no alignment exists (e.g. a straight line)
   std::string alignment_failure;        // why not
-  TrackQuality quality;  // detection_rate and points_per_detection stay 0
+  TrackQuality quality;                 // detection_rate and points_per_detection stay 0
 };
 /// Throws std::invalid_argument as evaluate_run does (empty, nothing associated).
 TrajectoryEvaluation evaluate_trajectory(const Trajectory& estimate_world,
-                                         const RecordingMeta& meta,
-                                         const Trajectory& ground_truth,
+                                         const RecordingMeta& meta, const Trajectory& ground_truth,
                                          const ApeOptions& ape_options = {},
                                          const QualityOptions& quality_options = {});
 nlohmann::json to_json(const TrajectoryEvaluation& evaluation);

@@ -83,9 +83,9 @@ struct MeasurementConfig {
 /// Declaring the track lost, outputting nothing while it is, and re-acquiring it.
 struct LossConfig {
   bool enabled = false;
-  double max_unseen_s = 0.6;        // no detection for this long: lost
-  double max_sigma_m = 1.5;         // position uncertainty beyond this: lost
-  double search_speed_mps = 6.0;    // the re-acquisition region grows at this speed
+  double max_unseen_s = 1.0;        // no detection for this long: lost
+  double max_sigma_m = 2.5;         // position uncertainty beyond this: lost
+  double search_speed_mps = 3.0;    // the re-acquisition region grows at this speed
   double search_all_after_s = 2.0;  // then the whole field of view is searched
   int min_points = 2;               // a candidate cluster has at least this many points
 };

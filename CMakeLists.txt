@@ -81,8 +81,11 @@ target_include_directories(uavtrack_pcl_deps SYSTEM INTERFACE ${PCL_INCLUDE_DIRS
 target_link_libraries(uavtrack_pcl_deps INTERFACE ${PCL_LIBRARIES})
 
 # ---------------------------------------------------------------------------------------------
-# Layers: one static library each; a layer links (and includes) only layers to its left.
-#   io -> sim -> search -> track -> eval -> engine -> report -> cli
+# Layers: one static library each; a layer links (and includes) only the layers it names here.
+#   core -> io -> sim -> search -> track -> eval -> engine -> report -> cli
+#   core -> plot -> report;  io, plot -> perf -> cli
+# core (errors, order statistics) is below everything; plot and perf never reach engine, and the
+# bench binary links engine only, so OpenCV's imgcodecs stays out of it.
 set(UAVTRACK_SOURCE_DIR_DEFINE UAVTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 function(uavtrack_layer layer)
@@ -101,14 +104,17 @@ function(uavtrack_layer layer)
   target_link_libraries(uavtrack_${layer} PUBLIC ${ARG_DEPS})
 endfunction()
 
-uavtrack_layer(io DEPS Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::XXHASH Threads::Threads)
+uavtrack_layer(core)
+uavtrack_layer(io DEPS uavtrack_core Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::XXHASH Threads::Threads)
 uavtrack_layer(sim DEPS uavtrack_io TBB::tbb)
 uavtrack_layer(search DEPS uavtrack_io uavtrack_pcl_deps nanoflann::nanoflann ${OCTOMAP_LIBRARIES})
 target_include_directories(uavtrack_search SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 uavtrack_layer(track DEPS uavtrack_search)
 uavtrack_layer(eval DEPS uavtrack_track)
 uavtrack_layer(engine DEPS uavtrack_eval uavtrack_sim TBB::tbb)
-uavtrack_layer(report DEPS uavtrack_engine uavtrack_opencv_deps Freetype::Freetype)
+uavtrack_layer(plot DEPS uavtrack_core uavtrack_opencv_deps Freetype::Freetype)
+uavtrack_layer(perf DEPS uavtrack_io uavtrack_plot nlohmann_json::nlohmann_json)
+uavtrack_layer(report DEPS uavtrack_engine uavtrack_plot)
 
 # ROS bag importer: its own library so only the importer pays for the rosbag headers.
 file(GLOB rosbag_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/rosbag/*.cpp)
@@ -122,14 +128,15 @@ endif()
 # CLI: subcommands register themselves, so they are compiled straight into the executable.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(uavtrack ${cli_sources})
-target_link_libraries(uavtrack PRIVATE uavtrack_report CLI11::CLI11)
+target_link_libraries(uavtrack PRIVATE uavtrack_report uavtrack_perf CLI11::CLI11)
 if(TARGET uavtrack_io_rosbag)
   target_link_libraries(uavtrack PRIVATE uavtrack_io_rosbag)
 endif()
 target_compile_definitions(uavtrack PRIVATE ${UAVTRACK_SOURCE_DIR_DEFINE})
 
 # ---------------------------------------------------------------------------------------------
-# Benchmarks: one binary, every bench/*.cpp. No report layer (OpenCV's imgcodecs start-up).
+# Benchmarks: one binary, every bench/*.cpp. No plot, perf or report layer (OpenCV's imgcodecs
+# start-up).
 if(UAVTRACK_BENCH)
   find_package(benchmark REQUIRED)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
@@ -147,9 +154,7 @@ if(UAVTRACK_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  set(layer_libs io uavtrack_io sim uavtrack_sim search uavtrack_search track uavtrack_track
-      eval uavtrack_eval engine uavtrack_engine report uavtrack_report)
-  foreach(layer io sim search track eval engine report cli)
+  foreach(layer core io sim search track eval engine plot perf report cli)
     file(GLOB test_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${layer}/*.cpp)
     if(NOT test_sources)
       continue()

@@ -7,9 +7,9 @@
 #include <string>
 
 #include "command.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/eval/ape.hpp"
 #include "uavtrack/eval/evaluation.hpp"
-#include "uavtrack/io/error.hpp"
 
 namespace uavtrack::cli {
 namespace {

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "command.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/export.hpp"
 
 namespace uavtrack::cli {

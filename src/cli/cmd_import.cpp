@@ -4,7 +4,7 @@
 #include <optional>
 
 #include "command.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/importers.hpp"
 
 namespace uavtrack::cli {

@@ -13,11 +13,12 @@
 #include <thread>
 
 #include "command.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/engine/machine.hpp"
 #include "uavtrack/io/atomic_file.hpp"
-#include "uavtrack/io/error.hpp"
 #include "uavtrack/io/recording.hpp"
-#include "uavtrack/report/perf.hpp"
+#include "uavtrack/perf/markdown.hpp"
+#include "uavtrack/perf/trend.hpp"
 #include "uavtrack/search/neighbor_search.hpp"
 #include "uavtrack/sim/preset.hpp"
 #include "uavtrack/track/tracker.hpp"

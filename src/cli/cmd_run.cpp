@@ -9,9 +9,9 @@
 #include <string>
 
 #include "command.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/eval/evaluation.hpp"
 #include "uavtrack/io/atomic_file.hpp"
-#include "uavtrack/io/error.hpp"
 #include "uavtrack/io/recording.hpp"
 #include "uavtrack/track/tracker.hpp"
 

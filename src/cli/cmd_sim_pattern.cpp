@@ -8,10 +8,10 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/atomic_file.hpp"
-#include "uavtrack/io/error.hpp"
 #include "uavtrack/io/pcd.hpp"
-#include "uavtrack/report/plot.hpp"
+#include "uavtrack/plot/plot.hpp"
 #include "uavtrack/sim/pattern_stats.hpp"
 #include "uavtrack/sim/preset.hpp"
 #include "uavtrack/sim/simulator.hpp"
@@ -30,8 +30,8 @@ struct PatternOptions {
 
 void render_pattern(const std::vector<sim::Beam>& beams, const PatternOptions& o,
                     const fs::path& path) {
-  report::Figure figure(1500, 640);
-  report::Axes axes(figure, cv::Rect(0, 0, 1500, 640));
+  plot::Figure figure(1500, 640);
+  plot::Axes axes(figure, cv::Rect(0, 0, 1500, 640));
   char title[160];
   std::snprintf(title, sizeof title,
                 "Simulated Livox Horizon: %.0f ms from t = %.3f s (%zu points, colour = laser)",
@@ -46,9 +46,9 @@ void render_pattern(const std::vector<sim::Beam>& beams, const PatternOptions& o
   // The nominal field of view.
   const std::vector<double> fx = {-40.85, 40.85, 40.85, -40.85, -40.85};
   const std::vector<double> fy = {-12.55, -12.55, 12.55, 12.55, -12.55};
-  axes.line(fx, fy, {report::palette::kGrey, 1.0, report::Marker::none, 0, true});
+  axes.line(fx, fy, {plot::palette::kGrey, 1.0, plot::Marker::none, 0, true});
   const double radius = beams.size() > 60000 ? 0.6 : beams.size() > 10000 ? 0.9 : 1.3;
-  std::vector<report::Axes::LegendEntry> legend;
+  std::vector<plot::Axes::LegendEntry> legend;
   for (int laser = 0; laser < 6; ++laser) {
     std::vector<double> xs, ys;
     for (const sim::Beam& b : beams)
@@ -56,15 +56,15 @@ void render_pattern(const std::vector<sim::Beam>& beams, const PatternOptions& o
         xs.push_back(b.azimuth_deg);
         ys.push_back(b.elevation_deg);
       }
-    const report::LineStyle style{report::category_colour(static_cast<std::size_t>(laser)), 1.0,
-                                  report::Marker::circle, radius};
+    const plot::LineStyle style{plot::category_colour(static_cast<std::size_t>(laser)), 1.0,
+                                plot::Marker::circle, radius};
     axes.markers(xs, ys, style);
-    report::LineStyle swatch = style;
+    plot::LineStyle swatch = style;
     swatch.marker_px = 4;
     legend.push_back({"laser " + std::to_string(laser), swatch, false});
   }
-  legend.push_back({"nominal FoV", {report::palette::kGrey, 1.0, report::Marker::none, 0, true}});
-  axes.legend(legend, report::Axes::Corner::outside_right);
+  legend.push_back({"nominal FoV", {plot::palette::kGrey, 1.0, plot::Marker::none, 0, true}});
+  axes.legend(legend, plot::Axes::Corner::outside_right);
   const std::vector<unsigned char> png = figure.png();
   write_file_atomically(path, [&](std::ostream& out) {
     out.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));

@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "command.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/recording.hpp"
 #include "uavtrack/sim/preset.hpp"
 

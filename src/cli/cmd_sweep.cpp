@@ -8,9 +8,9 @@
 #include <thread>
 
 #include "command.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/engine/runner.hpp"
 #include "uavtrack/engine/store.hpp"
-#include "uavtrack/io/error.hpp"
 
 namespace uavtrack::cli {
 namespace {

@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 
 namespace uavtrack::cli {
 

@@ -2,9 +2,9 @@
 
 #include <set>
 
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/engine/store.hpp"
 #include "uavtrack/io/atomic_file.hpp"
-#include "uavtrack/io/error.hpp"
 
 namespace uavtrack::engine {
 namespace fs = std::filesystem;

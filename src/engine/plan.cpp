@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <set>
 
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/engine/sweep.hpp"
-#include "uavtrack/io/error.hpp"
 #include "uavtrack/search/neighbor_search.hpp"
 
 namespace uavtrack::engine {

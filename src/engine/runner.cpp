@@ -13,10 +13,10 @@
 #include <optional>
 #include <tuple>
 
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/engine/machine.hpp"
 #include "uavtrack/engine/run_record.hpp"
 #include "uavtrack/engine/store.hpp"
-#include "uavtrack/io/error.hpp"
 #include "uavtrack/track/tracker.hpp"
 
 namespace uavtrack::engine {

@@ -1,6 +1,6 @@
 // The sweep's config file: the same axes as the command line, plus the base tracker parameters.
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/engine/sweep.hpp"
-#include "uavtrack/io/error.hpp"
 
 namespace uavtrack::engine {
 namespace {

@@ -3,8 +3,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/atomic_file.hpp"
-#include "uavtrack/io/error.hpp"
 
 namespace uavtrack::engine {
 namespace fs = std::filesystem;

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "uavtrack/core/stats.hpp"
+
 namespace uavtrack {
 namespace {
 
@@ -25,15 +27,7 @@ void fill_statistics(ApeStats& s) {
   const auto [min, max] = std::minmax_element(e.begin(), e.end());
   s.min = *min;
   s.max = *max;
-  std::vector<double> sorted = e;
-  const std::size_t mid = sorted.size() / 2;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(mid), sorted.end());
-  s.median = sorted[mid];
-  if (sorted.size() % 2 == 0) {
-    const double below =
-        *std::max_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(mid));
-    s.median = (below + s.median) / 2;
-  }
+  s.median = median(e);
 }
 
 }  // namespace

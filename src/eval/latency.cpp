@@ -1,23 +1,17 @@
 // Per-part latency percentiles over the frames (numpy's default linear interpolation).
 #include <algorithm>
-#include <cmath>
 
+#include "uavtrack/core/stats.hpp"
 #include "uavtrack/eval/evaluation.hpp"
 
 namespace uavtrack {
 namespace {
 
-double percentile(const std::vector<double>& sorted, double p) {
-  const double rank = p / 100.0 * static_cast<double>(sorted.size() - 1);
-  const auto below = static_cast<std::size_t>(std::floor(rank));
-  const std::size_t above = std::min(below + 1, sorted.size() - 1);
-  return sorted[below] + (rank - static_cast<double>(below)) * (sorted[above] - sorted[below]);
-}
-
 Percentiles percentiles(std::vector<double> values) {
   if (values.empty()) return {};
   std::sort(values.begin(), values.end());
-  return {percentile(values, 50), percentile(values, 95), percentile(values, 99), values.back()};
+  return {quantile_sorted(values, 0.50), quantile_sorted(values, 0.95),
+          quantile_sorted(values, 0.99), values.back()};
 }
 
 template <typename Part>

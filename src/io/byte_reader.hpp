@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 
 namespace uavtrack::detail {
 

@@ -5,7 +5,7 @@
 #include "byte_reader.hpp"
 #include "point_fields.hpp"
 #include "ros_wire.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/ros_messages.hpp"
 
 namespace uavtrack {

@@ -4,8 +4,8 @@
 #include <ostream>
 #include <string>
 
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/atomic_file.hpp"
-#include "uavtrack/io/error.hpp"
 #include "uavtrack/io/export.hpp"
 
 namespace uavtrack {

@@ -8,7 +8,7 @@
 
 #include "point_fields.hpp"
 #include "text_file.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/importers.hpp"
 #include "uavtrack/io/pcd.hpp"
 

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "text_file.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/importers.hpp"
 #include "uavtrack/io/recut.hpp"
 

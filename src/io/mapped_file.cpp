@@ -9,7 +9,7 @@
 #include <cstring>
 #include <utility>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 
 namespace uavtrack {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "text_file.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/mocap.hpp"
 
 namespace uavtrack {

@@ -5,7 +5,7 @@
 #include <charconv>
 
 #include "text_file.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/ros_messages.hpp"
 
 namespace uavtrack {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 
 namespace uavtrack::detail {
 

@@ -6,7 +6,7 @@
 #include "mapped_file.hpp"
 #include "recording_files.hpp"
 #include "text_file.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "utr_reader.hpp"
 
 namespace uavtrack {

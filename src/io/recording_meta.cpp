@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/recording.hpp"
 
 namespace uavtrack {

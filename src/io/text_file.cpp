@@ -5,7 +5,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 
 namespace uavtrack {
 

@@ -6,8 +6,8 @@
 #include <system_error>
 
 #include "text_file.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/atomic_file.hpp"
-#include "uavtrack/io/error.hpp"
 #include "uavtrack/io/trajectory.hpp"
 
 namespace uavtrack {

@@ -3,7 +3,7 @@
 #include <cstring>
 #include <string>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "utr_format.hpp"
 
 namespace uavtrack::utr {

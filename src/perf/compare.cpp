@@ -4,10 +4,10 @@
 // divided by that run's reference median before the medians are compared and the U test runs,
 // so a machine (or a noisy neighbour) that makes everything 20 % slower moves the reference too
 // and flags nothing. Instruction counts need no normalisation: callgrind counts are exact.
+#include "uavtrack/perf/compare.hpp"
+
 #include <algorithm>
 #include <limits>
-
-#include "uavtrack/report/perf.hpp"
 
 namespace uavtrack::perf {
 namespace {

@@ -6,9 +6,9 @@
 #include <sstream>
 #include <string_view>
 
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/atomic_file.hpp"
-#include "uavtrack/io/error.hpp"
-#include "uavtrack/report/perf.hpp"
+#include "uavtrack/perf/history.hpp"
 
 namespace uavtrack::perf {
 namespace {

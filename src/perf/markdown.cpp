@@ -1,9 +1,9 @@
 // reports/perf/latest.md: what the newest run measured and how it compares.
+#include "uavtrack/perf/markdown.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
-
-#include "uavtrack/report/perf.hpp"
 
 namespace uavtrack::perf {
 namespace {

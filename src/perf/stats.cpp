@@ -1,23 +1,13 @@
 // Order statistics and the Mann-Whitney U test behind `uavtrack perf compare`.
+#include "uavtrack/perf/stats.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numeric>
 
-#include "uavtrack/report/perf.hpp"
+#include "uavtrack/core/stats.hpp"
 
 namespace uavtrack::perf {
-
-double median(std::vector<double> values) {
-  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const std::size_t mid = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
-  const double upper = values[mid];
-  if (values.size() % 2 == 1) return upper;
-  const double lower =
-      *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid));
-  return 0.5 * (lower + upper);
-}
 
 double median_absolute_deviation(const std::vector<double>& values) {
   const double centre = median(values);

@@ -1,4 +1,6 @@
 // reports/perf/latest.png: one small trend panel per benchmark and per replay, oldest run left.
+#include "uavtrack/perf/trend.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -6,16 +8,16 @@
 #include <sstream>
 
 #include "uavtrack/io/atomic_file.hpp"
-#include "uavtrack/report/perf.hpp"
-#include "uavtrack/report/plot.hpp"
+#include "uavtrack/perf/compare.hpp"
+#include "uavtrack/plot/plot.hpp"
 
 namespace uavtrack::perf {
 namespace {
 
-using report::Axes;
-using report::LineStyle;
-using report::Marker;
-namespace palette = report::palette;
+using plot::Axes;
+using plot::LineStyle;
+using plot::Marker;
+namespace palette = plot::palette;
 
 const LineStyle kMedian{palette::kBlue, 1.8, Marker::circle, 3};
 const LineStyle kSpread{palette::kSky, 1.0};
@@ -43,7 +45,7 @@ std::pair<double, std::string> time_unit(double ns) {
   return {1, "ns"};
 }
 
-void draw_panel(report::Figure& figure, const cv::Rect& cell, const Panel& panel,
+void draw_panel(plot::Figure& figure, const cv::Rect& cell, const Panel& panel,
                 const std::vector<std::string>& run_labels) {
   double lo = INFINITY, hi = -INFINITY;
   for (const Series& s : panel.series)
@@ -55,15 +57,15 @@ void draw_panel(report::Figure& figure, const cv::Rect& cell, const Panel& panel
       .y_label(panel.unit)
       .x_label("run (history record)")
       .x_categories(run_labels)
-      .y_range(report::padded(lo, hi, 0.08));
+      .y_range(plot::padded(lo, hi, 0.08));
   axes.draw_frame();
   for (const auto& bar : panel.spread) axes.line({bar[0], bar[0]}, {bar[1], bar[2]}, kSpread);
   for (const Series& s : panel.series) axes.line(s.x, s.y, s.style);
   axes.markers(panel.flagged.x, panel.flagged.y, panel.flagged.style);
 }
 
-void draw_legend(report::Figure& figure, int y) {
-  const report::TextStyle style{13, palette::kInk.bgr(), false};
+void draw_legend(plot::Figure& figure, int y) {
+  const plot::TextStyle style{13, palette::kInk.bgr(), false};
   cv::Mat& img = figure.image();
   int x = 20;
   const auto item = [&](const LineStyle& s, const std::string& text) {
@@ -74,8 +76,8 @@ void draw_legend(report::Figure& figure, int y) {
       for (int k = 0; k < 24; k += s.dashed ? 8 : 24)
         cv::line(img, {x + k, y}, {x + k + (s.dashed ? 5 : 24), y}, s.colour.bgr(), 2, cv::LINE_AA);
     }
-    report::draw_text(img, text, {x + 30, y}, style, report::Align::start, report::Align::centre);
-    x += 30 + report::text_size(text, style).width + 28;
+    plot::draw_text(img, text, {x + 30, y}, style, plot::Align::start, plot::Align::centre);
+    x += 30 + plot::text_size(text, style).width + 28;
   };
   item(kMedian, "median time (bars: ± MAD)");
   item(kNormalised, "median ÷ reference kernel × newest reference");
@@ -166,7 +168,7 @@ void write_trend_png(const std::filesystem::path& path, const std::vector<Record
   const int columns = std::max(1, options.columns);
   const int rows = std::max(1, (static_cast<int>(panels.size()) + columns - 1) / columns);
   const int header = 72;
-  report::Figure figure(columns * options.panel_width, header + rows * options.panel_height);
+  plot::Figure figure(columns * options.panel_width, header + rows * options.panel_height);
   std::ostringstream heading;
   heading << "uavtrack performance history: " << runs << " run(s)";
   if (!history.empty())

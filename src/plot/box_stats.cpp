@@ -1,19 +1,12 @@
-#include "uavtrack/report/stats.hpp"
+#include "uavtrack/plot/box_stats.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
-namespace uavtrack::report {
+#include "uavtrack/core/stats.hpp"
 
-double quantile_sorted(const std::vector<double>& sorted, double q) {
-  if (sorted.empty()) return 0.0;
-  const double pos = q * static_cast<double>(sorted.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  const double t = pos - static_cast<double>(lo);
-  return sorted[lo] + (sorted[hi] - sorted[lo]) * t;
-}
+namespace uavtrack::plot {
 
 BoxStats box_stats(std::vector<double> values) {
   std::erase_if(values, [](double v) { return !std::isfinite(v); });
@@ -34,4 +27,4 @@ BoxStats box_stats(std::vector<double> values) {
   return s;
 }
 
-}  // namespace uavtrack::report
+}  // namespace uavtrack::plot

@@ -1,10 +1,10 @@
-#include "uavtrack/report/palette.hpp"
+#include "uavtrack/plot/palette.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
-namespace uavtrack::report {
+namespace uavtrack::plot {
 
 Colour Colour::mixed(Colour o, double t) const {
   auto mix = [t](unsigned char a, unsigned char b) {
@@ -37,4 +37,4 @@ Colour viridis(double t) {
   return kStops[i].mixed(kStops[i + 1], t - static_cast<double>(i));
 }
 
-}  // namespace uavtrack::report
+}  // namespace uavtrack::plot

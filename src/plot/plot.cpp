@@ -1,4 +1,4 @@
-#include "uavtrack/report/plot.hpp"
+#include "uavtrack/plot/plot.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-namespace uavtrack::report {
+namespace uavtrack::plot {
 namespace {
 
 constexpr int kShift = 3;  // sub-pixel bits for OpenCV's anti-aliased drawing
@@ -449,4 +449,4 @@ std::vector<unsigned char> Figure::png() const {
   return bytes;
 }
 
-}  // namespace uavtrack::report
+}  // namespace uavtrack::plot

@@ -1,4 +1,4 @@
-#include "uavtrack/report/text.hpp"
+#include "uavtrack/plot/text.hpp"
 
 #include <ft2build.h>
 #include FT_FREETYPE_H
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace uavtrack::report {
+namespace uavtrack::plot {
 namespace {
 
 constexpr const char* kFontDirs[] = {"/usr/share/fonts/truetype/dejavu/"};
@@ -189,4 +189,4 @@ void draw_text(cv::Mat& image, std::string_view utf8, cv::Point anchor, const Te
   }
 }
 
-}  // namespace uavtrack::report
+}  // namespace uavtrack::plot

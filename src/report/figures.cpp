@@ -4,10 +4,23 @@
 #include <cmath>
 #include <limits>
 
-#include "uavtrack/report/plot.hpp"
+#include "uavtrack/plot/plot.hpp"
 
 namespace uavtrack::report {
 namespace {
+
+using plot::Axes;
+using plot::box_stats;
+using plot::BoxStats;
+using plot::category_colour;
+using plot::Colour;
+using plot::Figure;
+using plot::LineStyle;
+using plot::Marker;
+using plot::padded;
+using plot::Range;
+using plot::viridis;
+namespace palette = plot::palette;
 
 constexpr double kErrorColourMax = 2.0;  // m: the error colour scale saturates here
 

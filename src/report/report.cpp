@@ -10,9 +10,9 @@
 #include "document.hpp"
 #include "figures.hpp"
 #include "sweep_data.hpp"
+#include "uavtrack/core/stats.hpp"
 #include "uavtrack/engine/machine.hpp"
 #include "uavtrack/io/atomic_file.hpp"
-#include "uavtrack/report/stats.hpp"
 #include "uavtrack/search/neighbor_search.hpp"
 
 namespace uavtrack::report {

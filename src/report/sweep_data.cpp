@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/engine/store.hpp"
-#include "uavtrack/io/error.hpp"
 
 namespace uavtrack::report {
 namespace fs = std::filesystem;

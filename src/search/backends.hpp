@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/search/neighbor_search.hpp"
 
 namespace uavtrack {

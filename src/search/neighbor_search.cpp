@@ -1,7 +1,7 @@
 #include <array>
 
 #include "backends.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 
 namespace uavtrack {
 namespace {

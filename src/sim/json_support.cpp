@@ -5,7 +5,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 
 namespace uavtrack::sim::detail {
 

@@ -9,7 +9,7 @@
 #include <numbers>
 
 #include "json_support.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/mocap.hpp"
 #include "uavtrack/io/trajectory.hpp"
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 
 namespace uavtrack {
 namespace {

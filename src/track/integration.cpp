@@ -5,7 +5,7 @@
 #include <limits>
 #include <string>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 
 namespace uavtrack {
 namespace {

@@ -8,7 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/track/filter.hpp"
 #include "uavtrack/track/integration.hpp"
 

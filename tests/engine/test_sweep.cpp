@@ -10,10 +10,10 @@
 #include <sstream>
 
 #include "engine/synthetic_recording.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/engine/merge.hpp"
 #include "uavtrack/engine/runner.hpp"
 #include "uavtrack/engine/store.hpp"
-#include "uavtrack/io/error.hpp"
 #include "uavtrack/search/neighbor_search.hpp"
 
 namespace uavtrack::engine {

@@ -13,7 +13,7 @@
 #include <string>
 #include <string_view>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 
 namespace uavtrack::fuzz {
 

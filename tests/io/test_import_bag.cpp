@@ -7,7 +7,7 @@
 #include <cstring>
 
 #include "import_test_support.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/importers.hpp"
 #include "uavtrack/io/recording.hpp"
 

@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include "import_test_support.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/importers.hpp"
 #include "uavtrack/io/pcd.hpp"
 #include "uavtrack/io/recording.hpp"

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/mocap.hpp"
 
 namespace uavtrack {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/recording.hpp"
 #include "utr_format.hpp"
 

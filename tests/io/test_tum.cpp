@@ -7,7 +7,7 @@
 #include <fstream>
 #include <random>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/trajectory.hpp"
 
 namespace uavtrack {

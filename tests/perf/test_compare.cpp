@@ -4,7 +4,8 @@
 
 #include <vector>
 
-#include "uavtrack/report/perf.hpp"
+#include "uavtrack/perf/compare.hpp"
+#include "uavtrack/perf/markdown.hpp"
 
 namespace uavtrack::perf {
 namespace {

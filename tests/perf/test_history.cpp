@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "uavtrack/io/error.hpp"
-#include "uavtrack/report/perf.hpp"
+#include "uavtrack/core/error.hpp"
+#include "uavtrack/perf/history.hpp"
 
 namespace uavtrack::perf {
 namespace {

@@ -5,15 +5,12 @@
 #include <numeric>
 #include <vector>
 
-#include "uavtrack/report/perf.hpp"
+#include "uavtrack/perf/stats.hpp"
 
 namespace uavtrack::perf {
 namespace {
 
-TEST(PerfStats, MedianAndMad) {
-  EXPECT_DOUBLE_EQ(median({3, 1, 2}), 2);
-  EXPECT_DOUBLE_EQ(median({4, 1, 3, 2}), 2.5);
-  EXPECT_TRUE(std::isnan(median({})));
+TEST(PerfStats, MedianAbsoluteDeviation) {
   // |x - 3| = 2 1 0 1 7 -> median 1
   EXPECT_DOUBLE_EQ(median_absolute_deviation({1, 2, 3, 4, 10}), 1);
 }

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
-#include "uavtrack/report/perf.hpp"
+#include "uavtrack/perf/trend.hpp"
 
 namespace uavtrack::perf {
 namespace {

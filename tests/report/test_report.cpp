@@ -6,9 +6,9 @@
 #include <sstream>
 
 #include "engine/synthetic_recording.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/engine/runner.hpp"
 #include "uavtrack/engine/store.hpp"
-#include "uavtrack/io/error.hpp"
 #include "uavtrack/report/report.hpp"
 #include "uavtrack/search/neighbor_search.hpp"
 

@@ -9,7 +9,7 @@
 #include <deque>
 #include <random>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/search/neighbor_search.hpp"
 
 namespace uavtrack {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/sim/flight.hpp"
 #include "uavtrack/sim/uav_model.hpp"
 

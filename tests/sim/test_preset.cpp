@@ -1,11 +1,10 @@
-#include <unistd.h>
-
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/trajectory.hpp"
 #include "uavtrack/sim/preset.hpp"
 
@@ -27,7 +26,7 @@ void write(const fs::path& p, const std::string& text) {
 // A scratch repository: <tmp>/repo/datasets/{presets,scenes,uavs,trajectories}.
 struct ScratchRepo {
   fs::path root = fs::path(testing::TempDir()) /
-                 ("uavtrack-sim-presets-" + std::to_string(::getpid())) / "repo";
+                  ("uavtrack-sim-presets-" + std::to_string(::getpid())) / "repo";
   ScratchRepo() {
     fs::remove_all(root.parent_path());
     fs::create_directories(root / "datasets" / "presets");

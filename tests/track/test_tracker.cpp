@@ -3,7 +3,7 @@
 #include <numeric>
 
 #include "track/synthetic.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/track/integration.hpp"
 #include "uavtrack/track/tracker.hpp"
 

@@ -1,6 +1,6 @@
 #pragma once
-// One error type for every reader, so the CLI reports all bad input the same way:
-// "<file>: <where>: <what>" on one line, exit code 2.
+// The errors of every layer (header-only, below io), so the CLI reports all bad input the same
+// way: "<file>: <where>: <what>" on one line, exit code 2.
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>

@@ -1,12 +1,9 @@
 #pragma once
-// Summary statistics for plots and tables (no OpenCV).
+// The boxplot's summary of a sample (no OpenCV).
 #include <cstddef>
 #include <vector>
 
-namespace uavtrack::report {
-
-/// Linear-interpolation quantile (numpy's default) of sorted values; q in [0, 1].
-double quantile_sorted(const std::vector<double>& sorted, double q);
+namespace uavtrack::plot {
 
 /// Tukey's boxplot: quartiles, median, whiskers at the most extreme data within 1.5 IQR of the
 /// box, everything beyond as outliers.
@@ -18,4 +15,4 @@ struct BoxStats {
 };
 BoxStats box_stats(std::vector<double> values);
 
-}  // namespace uavtrack::report
+}  // namespace uavtrack::plot

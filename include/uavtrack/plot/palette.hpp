@@ -2,7 +2,7 @@
 // Colours: Okabe & Ito's colour-blind-safe set for categories, viridis for values.
 #include <opencv2/core.hpp>
 
-namespace uavtrack::report {
+namespace uavtrack::plot {
 
 struct Colour {
   unsigned char r = 0, g = 0, b = 0;
@@ -29,4 +29,4 @@ Colour category_colour(std::size_t k);
 /// Viridis at t in [0, 1] (clamped).
 Colour viridis(double t);
 
-}  // namespace uavtrack::report
+}  // namespace uavtrack::plot

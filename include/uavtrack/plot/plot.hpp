@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "uavtrack/report/palette.hpp"
-#include "uavtrack/report/stats.hpp"
-#include "uavtrack/report/text.hpp"
+#include "uavtrack/plot/box_stats.hpp"
+#include "uavtrack/plot/palette.hpp"
+#include "uavtrack/plot/text.hpp"
 
-namespace uavtrack::report {
+namespace uavtrack::plot {
 
 enum class Marker { none, circle, square, triangle, diamond, cross };
 
@@ -107,4 +107,4 @@ class Figure {
   cv::Mat image_;
 };
 
-}  // namespace uavtrack::report
+}  // namespace uavtrack::plot

@@ -4,7 +4,7 @@
 #include <opencv2/core.hpp>
 #include <string_view>
 
-namespace uavtrack::report {
+namespace uavtrack::plot {
 
 struct TextStyle {
   int px = 14;                                 // pixel height of the em square
@@ -26,4 +26,4 @@ void draw_text(cv::Mat& image, std::string_view utf8, cv::Point anchor, const Te
 /// False when the TrueType font could not be loaded and Hershey is in use.
 bool truetype_available();
 
-}  // namespace uavtrack::report
+}  // namespace uavtrack::plot

@@ -10,7 +10,7 @@
 #include <map>
 #include <set>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/importers.hpp"
 #include "uavtrack/io/ros_messages.hpp"
 

@@ -30,9 +30,10 @@ CommandRegistration reg{
         sub->add_flag("--world", o->world, "Points in the world frame (default sensor frame)");
         on_run(sub, [o] {
           const Recording rec = Recording::open(o->recording);
-          const std::size_t files = export_pcd(
-              rec, o->output,
-              {o->window, o->ascii ? PcdEncoding::ascii : PcdEncoding::binary, o->world});
+          const PcdExportOptions options{
+              o->window, o->ascii ? PcdEncoding::ascii : PcdEncoding::binary, o->world};
+          const std::size_t files = naming_flags(
+              {{"window", "--window"}}, [&] { return export_pcd(rec, o->output, options); });
           std::cout << o->output << ": " << files << " PCD files\n";
           return 0;
         });

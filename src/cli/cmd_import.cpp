@@ -44,7 +44,10 @@ std::optional<std::filesystem::path> optional_path(const std::string& s) {
   return s;
 }
 
-int report(const CommonOptions& o, const ImportSummary& summary) {
+/// Runs an importer and prints its summary.
+template <typename Import>
+int run_import(const CommonOptions& o, Import&& import) {
+  const ImportSummary summary = naming_flags({{"scan_period_s", "--scan-period"}}, import);
   std::cout << o.output << ": " << summary.summary() << "\n";
   return 0;
 }
@@ -64,7 +67,7 @@ CommandRegistration reg{
         sub->add_option("--gt-topic", topics->second, "Ground-truth pose topic (default: by type)");
         on_run(sub, [o, topics] {
           BagImportOptions options{topics->first, topics->second, settings_of(*o)};
-          return report(*o, import_bag(o->input, o->output, options));
+          return run_import(*o, [&] { return import_bag(o->input, o->output, options); });
         });
       }
       {
@@ -76,7 +79,7 @@ CommandRegistration reg{
         sub->add_option("--device", *device, "Keep one device's points (index in the file)");
         on_run(sub, [o, device] {
           LvxImportOptions options{settings_of(*o), optional_path(o->ground_truth), *device};
-          return report(*o, import_lvx(o->input, o->output, options));
+          return run_import(*o, [&] { return import_lvx(o->input, o->output, options); });
         });
       }
       {
@@ -90,7 +93,7 @@ CommandRegistration reg{
         on_run(sub, [o, stamps] {
           PcdImportOptions options{settings_of(*o), optional_path(o->ground_truth),
                                    optional_path(*stamps)};
-          return report(*o, import_pcd(o->input, o->output, options));
+          return run_import(*o, [&] { return import_pcd(o->input, o->output, options); });
         });
       }
     }};

@@ -56,7 +56,9 @@ int run_simulate(const SimulateOptions& o) {
   overrides.seed = o.seed;
   overrides.duration_s = o.duration;
   const fs::path preset = sim::find_preset(o.preset);
-  sim::PreparedSimulation prepared = sim::prepare_simulation(preset, overrides);
+  sim::PreparedSimulation prepared =
+      naming_flags({{"trajectory", "--trajectory"}, {"uav", "--uav"}},
+                   [&] { return sim::prepare_simulation(preset, overrides); });
 
   if (o.reuse && existing_input_hash(o.output) == prepared.input_hash) {
     std::cout << o.output << ": up to date (inputs unchanged, hash " << prepared.input_hash

@@ -58,6 +58,18 @@ engine::SweepSpec build_spec(const SweepCliOptions& o, const CLI::App& sub) {
   return spec;
 }
 
+// The spec's fields are the config file's keys and, with "--", the flags: an error names the flag
+// when it was given, else the config file's key.
+void validate(const engine::SweepSpec& spec, const SweepCliOptions& o, const CLI::App& sub) {
+  try {
+    engine::validate(spec);
+  } catch (const SettingError& e) {
+    const std::string flag = "--" + e.field();
+    if (!o.config.empty() && sub.count(flag) == 0) throw InputError(o.config, e.field(), e.problem());
+    throw UsageError(flag + ": " + e.problem());
+  }
+}
+
 engine::ProgressMode progress_mode(const SweepCliOptions& o) {
   if (o.quiet) return engine::ProgressMode::quiet;
   if (o.progress == "bar") return engine::ProgressMode::bar;
@@ -67,10 +79,11 @@ engine::ProgressMode progress_mode(const SweepCliOptions& o) {
 
 int run(const SweepCliOptions& o, const CLI::App& sub) {
   const engine::SweepSpec spec = build_spec(o, sub);
+  validate(spec, o, sub);
   engine::SweepOptions options;
   options.out_dir = o.output;
   options.threads = o.threads;
-  options.shard = engine::parse_shard(o.shard);
+  options.shard = naming_flags({{"shard", "--shard"}}, [&] { return engine::parse_shard(o.shard); });
   options.progress = progress_mode(o);
   options.stop = &g_stop;
   options.timing = !o.no_timing;

@@ -12,8 +12,11 @@
 // Nested commands share a parent through group(app, "import", "...").
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
+
+#include "uavtrack/core/error.hpp"
 
 namespace uavtrack::cli {
 
@@ -39,5 +42,20 @@ void on_run(CLI::App* sub, Action action);
 
 /// The subcommand `name` of `app`, created (requiring one subcommand of its own) if missing.
 CLI::App* group(CLI::App& app, const std::string& name, const std::string& description);
+
+/// A command's flags by the library setting (SettingError::field) each one sets.
+using FlagOfField = std::map<std::string, std::string>;
+
+/// Runs `call`; a SettingError about a field one of `flags` sets comes out naming that flag.
+template <typename Call>
+auto naming_flags(const FlagOfField& flags, Call&& call) -> decltype(call()) {
+  try {
+    return call();
+  } catch (const SettingError& e) {
+    const auto flag = flags.find(e.field());
+    if (flag == flags.end()) throw;
+    throw UsageError(flag->second + ": " + e.problem());
+  }
+}
 
 }  // namespace uavtrack::cli

@@ -91,7 +91,7 @@ Shard parse_shard(const std::string& text) {
   char extra = 0;
   if (std::sscanf(text.c_str(), "%d%c%d%c", &shard.index, &slash, &shard.count, &extra) != 3 ||
       slash != '/' || shard.count < 1 || shard.index < 1 || shard.index > shard.count)
-    throw UsageError("--shard: expected K/N with 1 <= K <= N, got '" + text + "'");
+    throw SettingError("shard", "expected K/N with 1 <= K <= N, got '" + text + "'");
   return shard;
 }
 
@@ -116,9 +116,9 @@ std::vector<std::string> expand_backends(const std::vector<std::string>& names) 
 namespace {
 template <typename T>
 void require_unique(const std::vector<T>& values, const std::string& axis) {
-  if (values.empty()) throw UsageError("sweep: no " + axis + " given");
+  if (values.empty()) throw SettingError(axis, "no value given");
   std::set<T> seen(values.begin(), values.end());
-  if (seen.size() != values.size()) throw UsageError("sweep: duplicate value in " + axis);
+  if (seen.size() != values.size()) throw SettingError(axis, "duplicate value");
 }
 }  // namespace
 
@@ -126,16 +126,16 @@ void validate(const SweepSpec& spec) {
   if (spec.recordings.empty()) throw UsageError("sweep: no recording given");
   std::vector<int> filters;
   for (FilterKind f : spec.filters) filters.push_back(static_cast<int>(f));
-  require_unique(filters, "--filters");
-  require_unique(spec.scans, "--scans");
+  require_unique(filters, "filters");
+  require_unique(spec.scans, "scans");
   std::vector<int> modes(spec.sliding.begin(), spec.sliding.end());
-  require_unique(modes, "--modes");
-  require_unique(spec.backends, "--backends");
-  require_unique(spec.radii, "--radii");
+  require_unique(modes, "modes");
+  require_unique(spec.backends, "backends");
+  require_unique(spec.radii, "radii");
   for (int n : spec.scans)
-    if (n < 1) throw UsageError("sweep: --scans: N must be >= 1, got " + std::to_string(n));
+    if (n < 1) throw SettingError("scans", "N must be >= 1, got " + std::to_string(n));
   for (double r : spec.radii)
-    if (!(r > 0)) throw UsageError("sweep: --radii: a radius must be > 0");
+    if (!(r > 0)) throw SettingError("radii", "a radius must be > 0");
   const auto known = search_backend_names();
   for (const std::string& b : spec.backends) make_search(b);  // UsageError listing known names
   TrackerConfig probe = spec.base;

@@ -71,7 +71,7 @@ void write_pcd(std::ostream& out, const ScanView& scan, PcdEncoding encoding) {
 
 std::size_t export_pcd(const Recording& recording, const fs::path& dir,
                        const PcdExportOptions& options) {
-  if (options.window < 1) throw UsageError("--window must be at least 1");
+  if (options.window < 1) throw SettingError("window", "must be at least 1");
   const fs::path staged = temporary_sibling(dir);
   std::size_t files = 0;
   try {
@@ -90,8 +90,8 @@ std::size_t export_pcd(const Recording& recording, const fs::path& dir,
           PointRecord p = scan.point(i);
           const std::int64_t t = shift + p.offset_ns;
           if (t > static_cast<std::int64_t>(UINT32_MAX))
-            throw UsageError("a window of " + std::to_string(window) +
-                             " scans spans more than 4.29 s: choose a smaller --window");
+            throw SettingError("window", std::to_string(window) +
+                                             " scans span more than 4.29 s: choose a smaller one");
           p.offset_ns = static_cast<std::uint32_t>(t);
           if (options.world_frame) {
             const Eigen::Vector4f w = T * Eigen::Vector4f(p.x, p.y, p.z, 1.0f);

@@ -310,7 +310,7 @@ ImportSummary import_pcd(const fs::path& dir, const fs::path& output,
     for (const fs::path& f : files) {
       const auto ns = stamp_from_name(f.stem().string());
       if (!ns)
-        throw InputError(f, "file name", "no stamp in the name (give a stamps file with --stamps)");
+        throw InputError(f, "file name", "no stamp in the name and no stamps file");
       stamps.push_back(*ns);
     }
   }

@@ -110,7 +110,7 @@ RecordingImport::RecordingImport(fs::path output, fs::path source, ImportSetting
   impl_->source = std::move(source);
   impl_->settings = settings;
   if (!(settings.scan_period_s >= 0.0) || settings.scan_period_s > 1.0)
-    throw UsageError("--scan-period must be in (0, 1] s");
+    throw SettingError("scan_period_s", "must be in (0, 1] s");
   if (settings.scan_period_s > 0.0)
     impl_->cutter.emplace(std::llround(settings.scan_period_s * 1e9),
                           [impl = impl_.get()](const ScanBuffer& scan) { impl->write(scan); });

@@ -37,8 +37,14 @@ struct Source {
   std::string text;
 };
 
+/// The referrer of a file named by PresetOverrides: `key` is then the overrides' field.
+const fs::path kOverride;
+
 Source read_source(const fs::path& path, const fs::path& referrer, const std::string& key) {
-  if (!fs::is_regular_file(path)) throw InputError(referrer, key, "no such file: " + path.string());
+  if (!fs::is_regular_file(path)) {
+    if (referrer == kOverride) throw SettingError(key, "no such file: " + path.string());
+    throw InputError(referrer, key, "no such file: " + path.string());
+  }
   return {path, detail::read_text(path)};
 }
 
@@ -153,7 +159,7 @@ PreparedSimulation prepare_simulation(const fs::path& preset_file,
                                           : datasets / "uavs" / (*overrides.uav + ".json"))
           : resolve(reader.string(root, "uav", "top level"), datasets, "uavs", base);
   const Source uav_file =
-      read_source(uav_path, overrides.uav ? fs::path("--uav") : preset_file, "uav");
+      read_source(uav_path, overrides.uav ? kOverride : preset_file, "uav");
 
   // The flight.
   const auto& t = reader.object(root, "trajectory", "top level");
@@ -164,7 +170,7 @@ PreparedSimulation prepare_simulation(const fs::path& preset_file,
   gaps.bridge_s = reader.number_or(t, "bridge_gap_s", gaps.bridge_s, "trajectory");
   LoadedFlight flight;
   if (overrides.trajectory) {
-    flight = flight_from_file(*overrides.trajectory, "--trajectory", "open", placement, gaps);
+    flight = flight_from_file(*overrides.trajectory, kOverride, "trajectory", placement, gaps);
   } else if (t.contains("waypoints")) {
     const fs::path path =
         resolve(reader.string(t, "waypoints", "trajectory"), datasets, "trajectories", base);

@@ -131,7 +131,7 @@ TEST(ImportPcd, NoStampsIsAClearError) {
     import_pcd(dir, fresh_dir("rec"), {});
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("--stamps"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("no stamps file"), std::string::npos);
   }
 }
 

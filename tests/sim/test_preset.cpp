@@ -118,6 +118,29 @@ TEST(Preset, TrajectoryOverrideFromATumFile) {
   EXPECT_EQ(p.meta.provenance["trajectory"]["source"], "tum:flight.tum");
 }
 
+// An override has no file naming it: the error names the overrides' field (the CLI its flag).
+TEST(Preset, AMissingOverrideFileIsASettingErrorOfItsField) {
+  const ScratchRepo repo;
+  const fs::path preset = repo.preset("scratch", kGoodPreset);
+  PresetOverrides trajectory;
+  trajectory.trajectory = repo.root / "no-such-flight.tum";
+  try {
+    prepare_simulation(preset, trajectory);
+    ADD_FAILURE() << "no error";
+  } catch (const SettingError& e) {
+    EXPECT_EQ(e.field(), "trajectory");
+    EXPECT_EQ(e.problem(), "no such file: " + (repo.root / "no-such-flight.tum").string());
+  }
+  PresetOverrides uav;
+  uav.uav = (repo.root / "no-such-uav.json").string();
+  try {
+    prepare_simulation(preset, uav);
+    ADD_FAILURE() << "no error";
+  } catch (const SettingError& e) {
+    EXPECT_EQ(e.field(), "uav");
+  }
+}
+
 TEST(Preset, ErrorsNameTheFileAndTheKey) {
   const ScratchRepo repo;
   EXPECT_NE(error_of([&] {

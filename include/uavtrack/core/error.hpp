@@ -30,6 +30,21 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A setting out of range, named by its field (`scan_period_s`, `radii`): the same setting comes
+/// from a JSON file or from a command-line flag, and only the caller knows which to name.
+class SettingError : public UsageError {
+ public:
+  SettingError(const std::string& field, const std::string& problem)
+      : UsageError(field + ": " + problem), field_(field), problem_(problem) {}
+
+  const std::string& field() const noexcept { return field_; }
+  const std::string& problem() const noexcept { return problem_; }
+
+ private:
+  std::string field_;
+  std::string problem_;
+};
+
 inline std::string at_byte(std::uint64_t offset) { return "byte " + std::to_string(offset); }
 inline std::string at_line(std::uint64_t line) { return "line " + std::to_string(line); }
 

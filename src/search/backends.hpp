@@ -1,5 +1,5 @@
 #pragma once
-// Factories of the backends, one per file; registry.cpp maps names to them.
+// Factories of the backends, one per file; neighbor_search.cpp maps names to them.
 #include <cmath>
 #include <memory>
 #include <string>

@@ -133,14 +133,14 @@ TEST(CliImportMocap, BadCsvExitsTwoAndWritesNothing) {
 // the config file it came from.
 TEST(CliSweep, SpecErrorsNameTheFlagOrTheConfigKey) {
   const fs::path dir = scratch("sweep_errors");
-  const std::string rec = "'" + small_recording(dir).string() + "'";
-  const std::string out = " -o '" + (dir / "out").string() + "'";
-  const CliRun flag = run_cli("sweep " + rec + " --scans 2,2" + out, dir);
+  const std::string sweep =
+      "sweep '" + small_recording(dir).string() + "' -o '" + (dir / "out").string() + "'";
+  const CliRun flag = run_cli(sweep + " --scans 2,2", dir);
   EXPECT_EQ(flag.code, 2);
   EXPECT_EQ(flag.err, "uavtrack: --scans: duplicate value\n");
   const fs::path config = dir / "sweep.json";
   std::ofstream(config) << R"({"radii": [0]})";
-  const CliRun key = run_cli("sweep " + rec + " --config '" + config.string() + "'" + out, dir);
+  const CliRun key = run_cli(sweep + " --config '" + config.string() + "'", dir);
   EXPECT_EQ(key.code, 2);
   EXPECT_EQ(key.err, "uavtrack: " + config.string() + ": radii: a radius must be > 0\n");
   EXPECT_FALSE(fs::exists(dir / "out"));

@@ -105,7 +105,8 @@ function(uavtrack_layer layer)
 endfunction()
 
 uavtrack_layer(core)
-uavtrack_layer(io DEPS uavtrack_core Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::XXHASH Threads::Threads)
+uavtrack_layer(io DEPS uavtrack_core Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::XXHASH
+                      Threads::Threads)
 uavtrack_layer(sim DEPS uavtrack_io TBB::tbb)
 uavtrack_layer(search DEPS uavtrack_io uavtrack_pcl_deps nanoflann::nanoflann ${OCTOMAP_LIBRARIES})
 target_include_directories(uavtrack_search SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

@@ -65,7 +65,8 @@ void validate(const engine::SweepSpec& spec, const SweepCliOptions& o, const CLI
     engine::validate(spec);
   } catch (const SettingError& e) {
     const std::string flag = "--" + e.field();
-    if (!o.config.empty() && sub.count(flag) == 0) throw InputError(o.config, e.field(), e.problem());
+    if (!o.config.empty() && sub.count(flag) == 0)
+      throw InputError(o.config, e.field(), e.problem());
     throw UsageError(flag + ": " + e.problem());
   }
 }
@@ -83,7 +84,8 @@ int run(const SweepCliOptions& o, const CLI::App& sub) {
   engine::SweepOptions options;
   options.out_dir = o.output;
   options.threads = o.threads;
-  options.shard = naming_flags({{"shard", "--shard"}}, [&] { return engine::parse_shard(o.shard); });
+  options.shard =
+      naming_flags({{"shard", "--shard"}}, [&] { return engine::parse_shard(o.shard); });
   options.progress = progress_mode(o);
   options.stop = &g_stop;
   options.timing = !o.no_timing;

@@ -309,8 +309,7 @@ ImportSummary import_pcd(const fs::path& dir, const fs::path& output,
   } else {
     for (const fs::path& f : files) {
       const auto ns = stamp_from_name(f.stem().string());
-      if (!ns)
-        throw InputError(f, "file name", "no stamp in the name and no stamps file");
+      if (!ns) throw InputError(f, "file name", "no stamp in the name and no stamps file");
       stamps.push_back(*ns);
     }
   }

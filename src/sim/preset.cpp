@@ -158,8 +158,7 @@ PreparedSimulation prepare_simulation(const fs::path& preset_file,
           ? (is_path_like(*overrides.uav) ? fs::path(*overrides.uav)
                                           : datasets / "uavs" / (*overrides.uav + ".json"))
           : resolve(reader.string(root, "uav", "top level"), datasets, "uavs", base);
-  const Source uav_file =
-      read_source(uav_path, overrides.uav ? kOverride : preset_file, "uav");
+  const Source uav_file = read_source(uav_path, overrides.uav ? kOverride : preset_file, "uav");
 
   // The flight.
   const auto& t = reader.object(root, "trajectory", "top level");

@@ -12,7 +12,9 @@ class InputError : public std::runtime_error {
  public:
   InputError(const std::filesystem::path& file, const std::string& where, const std::string& what)
       : std::runtime_error(file.string() + ": " + where + ": " + what),
-        file_(file), where_(where), what_(what) {}
+        file_(file),
+        where_(where),
+        what_(what) {}
 
   const std::filesystem::path& file() const noexcept { return file_; }
   const std::string& where() const noexcept { return where_; }
@@ -45,7 +47,11 @@ class SettingError : public UsageError {
   std::string problem_;
 };
 
-inline std::string at_byte(std::uint64_t offset) { return "byte " + std::to_string(offset); }
-inline std::string at_line(std::uint64_t line) { return "line " + std::to_string(line); }
+inline std::string at_byte(std::uint64_t offset) {
+  return "byte " + std::to_string(offset);
+}
+inline std::string at_line(std::uint64_t line) {
+  return "line " + std::to_string(line);
+}
 
 }  // namespace uavtrack

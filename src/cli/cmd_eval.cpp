@@ -9,7 +9,7 @@
 
 #include "command.hpp"
 #include "uavtrack/eval/evaluation.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/recording.hpp"
 
 namespace uavtrack::cli {

@@ -8,7 +8,7 @@
 
 #include "point_fields.hpp"
 #include "text_file.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/importers.hpp"
 #include "uavtrack/io/pcd.hpp"
 
@@ -309,8 +309,7 @@ ImportSummary import_pcd(const fs::path& dir, const fs::path& output,
   } else {
     for (const fs::path& f : files) {
       const auto ns = stamp_from_name(f.stem().string());
-      if (!ns)
-        throw InputError(f, "file name", "no stamp in the name (give a stamps file with --stamps)");
+      if (!ns) throw InputError(f, "file name", "no stamp in the name and no stamps file");
       stamps.push_back(*ns);
     }
   }

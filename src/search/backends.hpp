@@ -1,10 +1,10 @@
 #pragma once
-// Factories of the backends, one per file; registry.cpp maps names to them.
+// Factories of the backends, one per file; neighbor_search.cpp maps names to them.
 #include <cmath>
 #include <memory>
 #include <string>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/search/neighbor_search.hpp"
 
 namespace uavtrack {

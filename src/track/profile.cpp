@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <fstream>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 
 namespace uavtrack {
 

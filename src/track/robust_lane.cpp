@@ -14,7 +14,7 @@
 #include <optional>
 
 #include "lane.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/track/background.hpp"
 #include "uavtrack/track/detector.hpp"
 #include "uavtrack/track/filter.hpp"

@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "lane.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/track/integration.hpp"
 
 namespace uavtrack {

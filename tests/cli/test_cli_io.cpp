@@ -186,5 +186,22 @@ TEST(CliEval, BadEstimateExitsTwoWithOneLine) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
 }
 
+// The library names a spec's field; the command names the flag that set it, or else the key of
+// the config file it came from.
+TEST(CliSweep, SpecErrorsNameTheFlagOrTheConfigKey) {
+  const fs::path dir = scratch("sweep_errors");
+  const std::string sweep =
+      "sweep '" + small_recording(dir).string() + "' -o '" + (dir / "out").string() + "'";
+  const CliRun flag = run_cli(sweep + " --scans 2,2", dir);
+  EXPECT_EQ(flag.code, 2);
+  EXPECT_EQ(flag.err, "uavtrack: --scans: duplicate value\n");
+  const fs::path config = dir / "sweep.json";
+  std::ofstream(config) << R"({"radii": [0]})";
+  const CliRun key = run_cli(sweep + " --config '" + config.string() + "'", dir);
+  EXPECT_EQ(key.code, 2);
+  EXPECT_EQ(key.err, "uavtrack: " + config.string() + ": radii: a radius must be > 0\n");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 }  // namespace
 }  // namespace uavtrack

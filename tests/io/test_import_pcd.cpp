@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include "import_test_support.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/importers.hpp"
 #include "uavtrack/io/pcd.hpp"
 #include "uavtrack/io/recording.hpp"
@@ -131,7 +131,7 @@ TEST(ImportPcd, NoStampsIsAClearError) {
     import_pcd(dir, fresh_dir("rec"), {});
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("--stamps"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("no stamps file"), std::string::npos);
   }
 }
 

@@ -1,11 +1,10 @@
-#include <unistd.h>
-
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/trajectory.hpp"
 #include "uavtrack/sim/preset.hpp"
 
@@ -27,7 +26,7 @@ void write(const fs::path& p, const std::string& text) {
 // A scratch repository: <tmp>/repo/datasets/{presets,scenes,uavs,trajectories}.
 struct ScratchRepo {
   fs::path root = fs::path(testing::TempDir()) /
-                 ("uavtrack-sim-presets-" + std::to_string(::getpid())) / "repo";
+                  ("uavtrack-sim-presets-" + std::to_string(::getpid())) / "repo";
   ScratchRepo() {
     fs::remove_all(root.parent_path());
     fs::create_directories(root / "datasets" / "presets");
@@ -117,6 +116,29 @@ TEST(Preset, TrajectoryOverrideFromATumFile) {
   const PreparedSimulation p = prepare_simulation(preset, o);
   EXPECT_NEAR(p.simulator.world().flight.state(1.0).position.x(), 1.0, 1e-6);
   EXPECT_EQ(p.meta.provenance["trajectory"]["source"], "tum:flight.tum");
+}
+
+// An override has no file naming it: the error names the overrides' field (the CLI its flag).
+TEST(Preset, AMissingOverrideFileIsASettingErrorOfItsField) {
+  const ScratchRepo repo;
+  const fs::path preset = repo.preset("scratch", kGoodPreset);
+  PresetOverrides trajectory;
+  trajectory.trajectory = repo.root / "no-such-flight.tum";
+  try {
+    prepare_simulation(preset, trajectory);
+    ADD_FAILURE() << "no error";
+  } catch (const SettingError& e) {
+    EXPECT_EQ(e.field(), "trajectory");
+    EXPECT_EQ(e.problem(), "no such file: " + (repo.root / "no-such-flight.tum").string());
+  }
+  PresetOverrides uav;
+  uav.uav = (repo.root / "no-such-uav.json").string();
+  try {
+    prepare_simulation(preset, uav);
+    ADD_FAILURE() << "no error";
+  } catch (const SettingError& e) {
+    EXPECT_EQ(e.field(), "uav");
+  }
 }
 
 TEST(Preset, ErrorsNameTheFileAndTheKey) {

@@ -5,7 +5,7 @@
 
 #include "track/floor_scene.hpp"
 #include "track/synthetic.hpp"
-#include "uavtrack/io/error.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/track/profile.hpp"
 #include "uavtrack/track/tracker.hpp"
 

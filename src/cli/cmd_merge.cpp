@@ -25,6 +25,8 @@ CommandRegistration reg{
         std::cout << o->output << ": " << outcome.runs << " runs from " << shards.size()
                   << " shards";
         if (outcome.missing) std::cout << ", " << outcome.missing << " planned runs missing";
+        if (outcome.ignored)
+          std::cout << ", " << outcome.ignored << " runs of other plans or code left out";
         std::cout << "\n";
         return 0;
       });

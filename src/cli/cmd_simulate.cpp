@@ -8,8 +8,10 @@
 #include <memory>
 #include <optional>
 #include <thread>
+#include <utility>
 
 #include "command.hpp"
+#include "uavtrack/engine/code_id.hpp"
 #include "uavtrack/io/error.hpp"
 #include "uavtrack/io/recording.hpp"
 #include "uavtrack/sim/preset.hpp"
@@ -29,14 +31,16 @@ struct SimulateOptions {
   bool reuse = false, list = false, quiet = false;
 };
 
-// The input hash a recording at `dir` was generated from, if it is a readable recording.
-std::optional<std::string> existing_input_hash(const fs::path& dir) {
+// What produced the recording at `dir` (its input hash and code id), if it is a readable
+// recording.
+std::optional<std::pair<std::string, std::string>> existing_origin(const fs::path& dir) {
   if (!fs::is_directory(dir)) return std::nullopt;
   try {
     const Recording rec = Recording::open(dir, Verify::lazy);
     const auto& p = rec.meta().provenance;
-    if (p.contains("input_hash") && p["input_hash"].is_string())
-      return p["input_hash"].get<std::string>();
+    if (p.contains("input_hash") && p["input_hash"].is_string() && p.contains("code") &&
+        p["code"].is_string())
+      return std::pair{p["input_hash"].get<std::string>(), p["code"].get<std::string>()};
   } catch (const std::exception&) {
     // Unreadable or foreign: regenerate.
   }
@@ -58,9 +62,13 @@ int run_simulate(const SimulateOptions& o) {
   const fs::path preset = sim::find_preset(o.preset);
   sim::PreparedSimulation prepared = sim::prepare_simulation(preset, overrides);
 
-  if (o.reuse && existing_input_hash(o.output) == prepared.input_hash) {
+  // The same inputs through other code may give other points: the simulator's code is part of
+  // what a recording is reused for.
+  const std::string& code = engine::code_id();
+  prepared.meta.provenance["code"] = code;
+  if (o.reuse && existing_origin(o.output) == std::pair{prepared.input_hash, code}) {
     std::cout << o.output << ": up to date (inputs unchanged, hash " << prepared.input_hash
-              << "); not regenerated\n";
+              << ", same code " << code << "); not regenerated\n";
     return 0;
   }
   std::optional<tbb::global_control> limit;

@@ -1,5 +1,6 @@
 // `uavtrack sweep`: every filter x N x mode x backend x radius combination over recordings,
 // resumable, shardable; see docs/sweep.md.
+#include <charconv>
 #include <chrono>
 #include <condition_variable>
 #include <csignal>
@@ -16,11 +17,11 @@ namespace uavtrack::cli {
 namespace {
 
 struct SweepCliOptions {
-  std::string config, output, shard = "1/1", progress = "auto";
+  std::string config, output, shard = "1/1", progress = "auto", verify_frames = "100";
   std::vector<std::string> recordings, filters, modes, backends;
   std::vector<int> scans;
   std::vector<double> radii;
-  bool sliding = false, quiet = false, no_timing = false;
+  bool sliding = false, quiet = false, no_timing = false, reuse_other_code = false;
   int threads = 0;
   std::size_t timing_frames = 300;
   double timing_budget_s = 0.25;
@@ -58,6 +59,16 @@ engine::SweepSpec build_spec(const SweepCliOptions& o, const CLI::App& sub) {
   return spec;
 }
 
+std::size_t verify_frames(const std::string& text) {
+  if (text == "all") return engine::kVerifyAllFrames;
+  std::size_t frames = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), frames);
+  if (ec != std::errc{} || end != text.data() + text.size() || frames == 0)
+    throw UsageError("sweep: --verify-frames: expected a frame count >= 1 or 'all', got '" + text +
+                     "'");
+  return frames;
+}
+
 engine::ProgressMode progress_mode(const SweepCliOptions& o) {
   if (o.quiet) return engine::ProgressMode::quiet;
   if (o.progress == "bar") return engine::ProgressMode::bar;
@@ -74,6 +85,8 @@ int run(const SweepCliOptions& o, const CLI::App& sub) {
   options.progress = progress_mode(o);
   options.stop = &g_stop;
   options.timing = !o.no_timing;
+  options.reuse_other_code = o.reuse_other_code;
+  options.verify_frames = verify_frames(o.verify_frames);
   options.timing_max_frames = o.timing_frames;
   options.timing_budget_s = o.timing_budget_s;
   std::signal(SIGINT, request_stop);
@@ -102,10 +115,12 @@ int run(const SweepCliOptions& o, const CLI::App& sub) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   if (!o.quiet)
-    std::cerr << o.output << ": " << outcome.skipped + outcome.ran << "/" << outcome.in_shard
-              << " combinations (" << outcome.ran << " run now, " << outcome.skipped
-              << " already done) in " << engine::Progress::format_duration(outcome.accuracy_s)
-              << ", timing pass " << engine::Progress::format_duration(outcome.timing_s) << "\n";
+    std::cerr << o.output << ": " << outcome.skipped + outcome.reused.size() + outcome.ran << "/"
+              << outcome.in_shard << " combinations (" << outcome.ran << " run now, "
+              << outcome.skipped << " already done by this code, " << outcome.reused.size()
+              << " reused from other code) in "
+              << engine::Progress::format_duration(outcome.accuracy_s) << ", timing pass "
+              << engine::Progress::format_duration(outcome.timing_s) << "\n";
   if (outcome.interrupted) {
     std::cerr << "uavtrack: sweep interrupted; finished results are kept, run the same command "
                  "again to resume\n";
@@ -137,6 +152,11 @@ CommandRegistration reg{
           ->check(CLI::IsMember({"auto", "bar", "lines"}));
       sub->add_flag("-q,--quiet", o->quiet, "No progress output");
       sub->add_flag("--no-timing", o->no_timing, "Skip the latency timing pass");
+      sub->add_option("--verify-frames", o->verify_frames,
+                      "Frames of an exact backend checked against brute force before it is "
+                      "given brute force's results (N or 'all'; default 100)");
+      sub->add_flag("--reuse-results-from-other-code", o->reuse_other_code,
+                    "Take finished results of another build for this one's (listed on stderr)");
       sub->add_option("--timing-frames", o->timing_frames, "Frames timed per group at most")
           ->check(CLI::PositiveNumber);
       sub->add_option("--timing-budget", o->timing_budget_s, "Seconds of timing per group (about)")

@@ -31,6 +31,16 @@ void copy_files(const fs::path& from, const fs::path& to, const char* sub, bool 
   }
 }
 
+// What merging relies on: a list of run hashes, each a plain file name.
+void check_manifest(const nlohmann::json& m, const fs::path& path) {
+  if (!m.is_object() || !m.contains("runs") || !m["runs"].is_array())
+    throw InputError(path, "manifest", "no list of runs (\"runs\")");
+  for (const auto& hash : m["runs"])
+    if (!hash.is_string() || hash.get<std::string>().empty() ||
+        hash.get<std::string>().find_first_not_of("0123456789abcdef") != std::string::npos)
+      throw InputError(path, "manifest", "runs: " + hash.dump() + " is not a run hash");
+}
+
 }  // namespace
 
 MergeOutcome merge_shards(const std::vector<fs::path>& shards, const fs::path& out) {
@@ -40,6 +50,7 @@ MergeOutcome merge_shards(const std::vector<fs::path>& shards, const fs::path& o
     const fs::path path = shard / "sweep.json";
     if (!fs::exists(path)) throw InputError(shard, "sweep.json", "not a sweep folder");
     const nlohmann::json m = ResultStore::read_json(path);
+    check_manifest(m, path);
     if (manifest.is_null())
       manifest = m;
     else if (m != manifest)
@@ -72,9 +83,13 @@ MergeOutcome merge_shards(const std::vector<fs::path>& shards, const fs::path& o
       else
         ++outcome.missing;
     }
+    // Leftovers of an earlier plan or of other code (a shard resumed after a rebuild) are not
+    // part of this sweep's results.
+    std::vector<fs::path> unplanned;
     for (const auto& entry : fs::directory_iterator(staged / "runs"))
-      if (!planned.count(entry.path().stem().string()))
-        throw InputError(entry.path(), "merge", "a run that is not in the sweep's plan");
+      if (!planned.count(entry.path().stem().string())) unplanned.push_back(entry.path());
+    for (const fs::path& path : unplanned) fs::remove(path);
+    outcome.ignored = unplanned.size();
     replace_directory(staged, out);
   } catch (...) {
     std::error_code ignored;

@@ -22,6 +22,23 @@ std::string hash_json(const nlohmann::json& j) {
   return hex;
 }
 
+namespace {
+
+// Every pose's bytes: an edited value changes it even when the pose count stays.
+std::uint64_t trajectory_checksum(const Trajectory& trajectory) {
+  std::vector<double> values;
+  values.reserve(trajectory.size() * 8);
+  for (std::size_t k = 0; k < trajectory.size(); ++k) {
+    const Eigen::Vector3d& p = trajectory.positions[k];
+    const Eigen::Quaterniond& q = trajectory.orientations[k];
+    values.insert(values.end(),
+                  {trajectory.stamps[k], p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()});
+  }
+  return XXH3_64bits(values.data(), values.size() * sizeof(double));
+}
+
+}  // namespace
+
 RecordingInfo describe(const Recording& recording) {
   RecordingInfo info;
   info.name = recording.path().filename().string();
@@ -33,20 +50,20 @@ RecordingInfo describe(const Recording& recording) {
     const double end = last.start_s() + recording.meta().scan_period_s;
     info.duration_s = end - first.start_s();
   }
-  nlohmann::json fingerprint = {
-      {"meta", to_json(recording.meta())},
-      {"scans", info.scans},
-      {"points", info.points},
-      {"first_ns", info.scans ? recording.scan(0).start_ns : 0},
-      {"last_ns", info.scans ? recording.scan(info.scans - 1).start_ns : 0},
-      {"ground_truth", recording.ground_truth().size()}};
+  nlohmann::json fingerprint = {{"meta", to_json(recording.meta())},
+                                {"scans", info.scans},
+                                {"points", info.points},
+                                {"scans_checksum", recording.scans_checksum()},
+                                {"ground_truth", trajectory_checksum(recording.ground_truth())}};
   info.id = info.name + "-" + hash_json(fingerprint).substr(0, 8);
   return info;
 }
 
 nlohmann::json combination_key(const RecordingInfo& recording, const TrackerConfig& config,
-                               const ApeOptions& ape, const QualityOptions& quality) {
-  return {{"format", 1},
+                               const ApeOptions& ape, const QualityOptions& quality,
+                               const std::string& code) {
+  return {{"format", 2},
+          {"code", code},
           {"recording", recording.id},
           {"tracker", to_json(config)},
           {"ape",
@@ -56,15 +73,18 @@ nlohmann::json combination_key(const RecordingInfo& recording, const TrackerConf
           {"quality", {{"distance_m", quality.distance_m}, {"loss_min_s", quality.loss_min_s}}}};
 }
 
-Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordings) {
+Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordings,
+               const std::string& code) {
   Plan plan;
+  plan.code = code;
   plan.recordings = recordings;
   for (std::size_t r = 0; r < recordings.size(); ++r)
     for (bool sliding : spec.sliding)
       for (int n : spec.scans)
         for (const std::string& backend : spec.backends) {
           Group group{r, n, sliding, backend, {}, {}};
-          group.hash = hash_json({{"recording", recordings[r].id},
+          group.hash = hash_json({{"code", code},
+                                  {"recording", recordings[r].id},
                                   {"scans", n},
                                   {"sliding", sliding},
                                   {"backend", backend},
@@ -76,9 +96,12 @@ Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordin
               config.integration = {n, sliding};
               config.backend = backend;
               config.radius_m = radius;
-              const auto key = combination_key(recordings[r], config, spec.ape, spec.quality);
+              nlohmann::json key =
+                  combination_key(recordings[r], config, spec.ape, spec.quality, code);
+              const std::string hash = hash_json(key);
+              key.erase("code");
               group.members.push_back(plan.combinations.size());
-              plan.combinations.push_back({r, config, hash_json(key)});
+              plan.combinations.push_back({r, config, hash, hash_json(key)});
             }
           plan.groups.push_back(std::move(group));
         }
@@ -158,7 +181,8 @@ nlohmann::json manifest(const SweepSpec& spec, const Plan& plan) {
                           {"duration_s", r.duration_s}});
   nlohmann::json runs = nlohmann::json::array();
   for (const Combination& c : plan.combinations) runs.push_back(c.hash);
-  return {{"format", 1},
+  return {{"format", 2},
+          {"code", plan.code},
           {"filters", filters},
           {"scans", spec.scans},
           {"modes", modes},
@@ -166,7 +190,7 @@ nlohmann::json manifest(const SweepSpec& spec, const Plan& plan) {
           {"radii", spec.radii},
           {"base", to_json(spec.base)},
           {"ape", combination_key(plan.recordings.empty() ? RecordingInfo{} : plan.recordings[0],
-                                  spec.base, spec.ape, spec.quality)["ape"]},
+                                  spec.base, spec.ape, spec.quality, plan.code)["ape"]},
           {"quality",
            {{"distance_m", spec.quality.distance_m}, {"loss_min_s", spec.quality.loss_min_s}}},
           {"recordings", recordings},

@@ -23,7 +23,8 @@ TrackStart track_start(const RecordingMeta& meta) {
 }
 
 nlohmann::json run_record(const Combination& c, const RecordingInfo& recording,
-                          const std::vector<FrameResult>& frames, const RunEvaluation& ev) {
+                          const std::vector<FrameResult>& frames, const RunEvaluation& ev,
+                          const std::string& code, const FrameSource& source) {
   // The error of each frame from the association (frames without a ground-truth match: null).
   std::vector<double> error(ev.estimate_world.size(), std::numeric_limits<double>::quiet_NaN());
   for (std::size_t k = 0; k < ev.ape.association.est_index.size() && k < ev.ape.errors.size(); ++k)
@@ -48,6 +49,8 @@ nlohmann::json run_record(const Combination& c, const RecordingInfo& recording,
   const ApeStats& a = ev.ape;
   const TrackQuality& q = ev.quality;
   return {{"hash", c.hash},
+          {"identity", c.identity},
+          {"code", code},
           {"recording", recording.id},
           {"filter", to_string(c.config.filter)},
           {"scans", c.config.integration.scans},
@@ -71,6 +74,8 @@ nlohmann::json run_record(const Combination& c, const RecordingInfo& recording,
             {"points_per_detection", q.points_per_detection}}},
           {"frames",
            {{"count", frames.size()},
+            {"computed_by_backend", source.computed},
+            {"compared_with_brute", source.compared},
             {"t", t},
             {"x", x},
             {"y", y},
@@ -104,8 +109,9 @@ nlohmann::json recording_record(const RecordingInfo& info, const Recording& reco
 
 nlohmann::json timing_record(const Group& g, const RecordingInfo& recording,
                              const TrackerConfig& config, std::size_t frames,
-                             const LatencyStats& latency) {
+                             const LatencyStats& latency, const std::string& code) {
   return {{"group", g.hash},
+          {"code", code},
           {"recording", recording.id},
           {"scans", g.scans},
           {"mode", mode_name(g.sliding)},

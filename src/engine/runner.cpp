@@ -13,7 +13,9 @@
 #include <optional>
 #include <tuple>
 
+#include "uavtrack/engine/code_id.hpp"
 #include "uavtrack/engine/machine.hpp"
+#include "uavtrack/engine/reuse.hpp"
 #include "uavtrack/engine/run_record.hpp"
 #include "uavtrack/engine/store.hpp"
 #include "uavtrack/io/error.hpp"
@@ -43,17 +45,6 @@ bool stop_requested(const SweepOptions& o) {
   return o.stop && o.stop->load(std::memory_order_relaxed);
 }
 
-void store_run(const Combination& combination, const Loaded& rec,
-               const std::vector<FrameResult>& frames, const RunEvaluation& evaluation,
-               const ResultStore& store, const SweepOptions& options, Progress& progress,
-               std::atomic<std::size_t>& ran) {
-  ResultStore::write_json(store.run_path(combination.hash),
-                          run_record(combination, rec.info, frames, evaluation), false);
-  ++ran;
-  if (options.on_run_stored) options.on_run_stored(combination);
-  progress.advance();
-}
-
 struct Context {
   const Plan& plan;
   const SweepSpec& spec;
@@ -72,6 +63,17 @@ struct Context {
     return evaluate_run(frames, rec.recording.meta(), rec.recording.ground_truth(), spec.ape,
                         spec.quality);
   }
+
+  void store_run(const Combination& combination, const Loaded& rec,
+                 const std::vector<FrameResult>& frames, const RunEvaluation& evaluation,
+                 const FrameSource& source) const {
+    ResultStore::write_json(
+        store.run_path(combination.hash),
+        run_record(combination, rec.info, frames, evaluation, plan.code, source), false);
+    ++ran;
+    if (options.on_run_stored) options.on_run_stored(combination);
+    progress.advance();
+  }
 };
 
 // One group run in full over the whole recording.
@@ -82,13 +84,14 @@ void run_group(const Context& ctx, std::size_t g) {
   for (std::size_t c : ctx.todo[g]) configs.push_back(ctx.plan.combinations[c].config);
   const auto results = track_group(rec.scans(), rec.start, configs);
   for (std::size_t k = 0; k < ctx.todo[g].size(); ++k)
-    store_run(ctx.plan.combinations[ctx.todo[g][k]], rec, results[k], ctx.evaluate(rec, results[k]),
-              ctx.store, ctx.options, ctx.progress, ctx.ran);
+    ctx.store_run(ctx.plan.combinations[ctx.todo[g][k]], rec, results[k],
+                  ctx.evaluate(rec, results[k]), {results[k].size(), 0});
 }
 
 // The scans covering the first `frames` frames of a window stream.
 std::span<const ScanView> prefix(std::span<const ScanView> scans, const Group& g,
                                  std::size_t frames) {
+  if (frames >= scans.size()) return scans;  // every frame (kVerifyAllFrames included)
   const std::size_t n = static_cast<std::size_t>(g.scans);
   const std::size_t count = g.sliding ? frames + n - 1 : frames * n;
   return scans.first(std::min(count, scans.size()));
@@ -114,16 +117,19 @@ void run_shared(const Context& ctx, std::optional<std::size_t> brute_group,
   std::vector<RunEvaluation> evaluations;
   for (const auto& frames : reference) evaluations.push_back(ctx.evaluate(rec, frames));
 
-  auto store_from_reference = [&](std::size_t g) {
+  // `verified`: per member, the frames the group's own backend computed and matched (brute
+  // force's group: none, it is the reference).
+  auto store_from_reference = [&](std::size_t g, const std::vector<std::size_t>& verified) {
     const Group& group = ctx.plan.groups[g];
     for (std::size_t k = 0; k < group.members.size(); ++k) {
       const std::size_t c = group.members[k];
       if (std::find(ctx.todo[g].begin(), ctx.todo[g].end(), c) == ctx.todo[g].end()) continue;
-      store_run(ctx.plan.combinations[c], rec, reference[k], evaluations[k], ctx.store, ctx.options,
-                ctx.progress, ctx.ran);
+      const FrameSource source = verified.empty() ? FrameSource{reference[k].size(), 0}
+                                                  : FrameSource{verified[k], verified[k]};
+      ctx.store_run(ctx.plan.combinations[c], rec, reference[k], evaluations[k], source);
     }
   };
-  if (brute_group && !ctx.todo[*brute_group].empty()) store_from_reference(*brute_group);
+  if (brute_group && !ctx.todo[*brute_group].empty()) store_from_reference(*brute_group, {});
 
   for (std::size_t g : exact_groups) {
     if (stop_requested(ctx.options)) return;
@@ -141,7 +147,9 @@ void run_shared(const Context& ctx, std::optional<std::size_t> brute_group,
         }
     if (!differs) {
       ++ctx.shared;
-      store_from_reference(g);
+      std::vector<std::size_t> verified;
+      for (const auto& frames : check) verified.push_back(frames.size());
+      store_from_reference(g, verified);
       continue;
     }
     ++ctx.diverged;
@@ -221,7 +229,32 @@ void time_group(const Plan& plan, const Group& group, const Loaded& rec, const R
   if (count > frames.size()) frames = track(prefix(rec.scans(), group, count), rec.start, config);
   ResultStore::write_json(
       store.timing_path(group.hash),
-      timing_record(group, rec.info, config, frames.size(), latency_stats(frames)));
+      timing_record(group, rec.info, config, frames.size(), latency_stats(frames), plan.code));
+}
+
+std::size_t plan_group_of(const Plan& plan, std::size_t combination) {
+  for (std::size_t g = 0; g < plan.groups.size(); ++g) {
+    const auto& m = plan.groups[g].members;
+    if (std::find(m.begin(), m.end(), combination) != m.end()) return g;
+  }
+  throw std::logic_error("combination in no group");
+}
+
+// Loud on purpose: these numbers were not produced by the code that reports them.
+void report_reuse(std::ostream& log, const Plan& plan, const std::vector<ReusedRun>& reused) {
+  if (reused.empty()) return;
+  std::map<std::string, std::size_t> per_code;
+  for (const ReusedRun& r : reused) ++per_code[r.from_code];
+  log << "\nWARNING: --reuse-results-from-other-code: " << reused.size()
+      << " results were NOT computed by this code (" << plan.code << ") but taken from:\n";
+  for (const auto& [code, count] : per_code) log << "  code " << code << ": " << count << " runs\n";
+  for (const ReusedRun& r : reused) {
+    const Combination& c = plan.combinations[r.combination];
+    log << "  reused " << c.hash << " (" << to_string(c.config.filter)
+        << " N=" << c.config.integration.scans << " " << mode_name(c.config.integration.sliding)
+        << " " << c.config.backend << " r=" << c.config.radius_m << ") from code " << r.from_code
+        << "\n";
+  }
 }
 
 }  // namespace
@@ -250,7 +283,7 @@ SweepOutcome run_sweep(const SweepSpec& spec, const SweepOptions& options) {
         throw UsageError("sweep: recording given twice: " + spec.recordings[i].string());
 
   SweepOutcome outcome;
-  outcome.plan = make_plan(spec, infos);
+  outcome.plan = make_plan(spec, infos, options.code.empty() ? code_id() : options.code);
   const Plan& plan = outcome.plan;
   const ResultStore store(options.out_dir);
   std::filesystem::create_directories(options.out_dir / "runs");
@@ -275,8 +308,18 @@ SweepOutcome run_sweep(const SweepSpec& spec, const SweepOptions& options) {
       else
         todo[g].push_back(c);
     }
-    pending += todo[g].size();
   }
+  if (options.reuse_other_code) {
+    std::vector<std::size_t> wanted;
+    for (const auto& t : todo) wanted.insert(wanted.end(), t.begin(), t.end());
+    outcome.reused = reuse_other_code(store, plan, wanted);
+    for (const ReusedRun& r : outcome.reused) {
+      auto& t = todo[plan_group_of(plan, r.combination)];
+      t.erase(std::find(t.begin(), t.end(), r.combination));
+    }
+    report_reuse(log, plan, outcome.reused);
+  }
+  for (const auto& t : todo) pending += t.size();
 
   const auto t0 = Clock::now();
   std::atomic<std::size_t> ran{0}, shared{0}, diverged{0};
@@ -306,7 +349,8 @@ SweepOutcome run_sweep(const SweepSpec& spec, const SweepOptions& options) {
   outcome.diverged = diverged;
   outcome.ran = ran;
   outcome.accuracy_s = since(t0);
-  outcome.interrupted = stop_requested(options) && outcome.skipped + outcome.ran < outcome.in_shard;
+  outcome.interrupted = stop_requested(options) &&
+                        outcome.skipped + outcome.reused.size() + outcome.ran < outcome.in_shard;
 
   const auto t1 = Clock::now();
   if (options.timing && !stop_requested(options)) {
@@ -337,11 +381,17 @@ SweepOutcome run_sweep(const SweepSpec& spec, const SweepOptions& options) {
   info["timing_pass_s"] = outcome.timing_s;
   info["interrupted"] = outcome.interrupted;
   info["exact_backends"] =
-      options.exact_backends == ExactBackends::share
-          ? "shared: brute-force results after a frame-by-frame check over the first " +
-                std::to_string(options.verify_frames) + " frames"
-          : "run in full";
+      options.exact_backends == ExactBackends::run ? "run in full"
+      : options.verify_frames == kVerifyAllFrames
+          ? "shared: brute-force results after a frame-by-frame check of every frame"
+          : "shared: brute-force results after a frame-by-frame check over the first " +
+                std::to_string(options.verify_frames) + " frames";
   info["exact_groups_shared"] = outcome.shared;
+  info["code"] = plan.code;
+  nlohmann::json reused = nlohmann::json::array();
+  for (const ReusedRun& r : outcome.reused)
+    reused.push_back({{"run", plan.combinations[r.combination].hash}, {"code", r.from_code}});
+  info["reused_from_other_code"] = reused;
   info["exact_groups_diverged"] = outcome.diverged;
   info["timing_method"] =
       "latency from a single-threaded pass after the parallel accuracy pass (at most " +

@@ -26,7 +26,7 @@ bool ResultStore::has_run(const std::string& hash) const {
   if (!fs::exists(path)) return false;
   std::ifstream in(path, std::ios::binary);
   const auto j = nlohmann::json::parse(in, nullptr, false);
-  return !j.is_discarded() && j.is_object() && j.value("hash", "") == hash;
+  return !j.is_discarded() && j.is_object() && j.contains("hash") && j["hash"] == hash;
 }
 
 bool ResultStore::has_timing(const std::string& group_hash) const {

@@ -88,6 +88,10 @@ ScanView Recording::scan(std::size_t k) const {
   return utr::view_of(impl_->scans.bytes(), impl_->blocks[k]);
 }
 
+std::uint64_t Recording::scans_checksum() const {
+  return utr::content_checksum(impl_->scans.bytes(), impl_->blocks);
+}
+
 std::vector<ScanView> Recording::scans() const {
   std::vector<ScanView> all;
   all.reserve(impl_->blocks.size());

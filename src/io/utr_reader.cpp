@@ -176,4 +176,17 @@ ScanView view_of(std::span<const std::byte> file, const ScanBlock& block) {
           std::nullopt};
 }
 
+std::uint64_t content_checksum(std::span<const std::byte> file,
+                               const std::vector<ScanBlock>& blocks) {
+  Hasher hasher;
+  for (const ScanBlock& block : blocks) {
+    BlockHeader header;
+    std::memcpy(&header, file.data() + block.payload_offset - sizeof header, sizeof header);
+    hasher.update(&header.payload_checksum, sizeof header.payload_checksum);
+    hasher.update(&block.start_ns, sizeof block.start_ns);
+    hasher.update(&block.points, sizeof block.points);
+  }
+  return hasher.digest();
+}
+
 }  // namespace uavtrack::utr

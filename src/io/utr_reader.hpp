@@ -27,4 +27,9 @@ std::vector<ScanBlock> read_blocks(std::span<const std::byte> file,
 /// The scan's columns inside `file` (no copies).
 ScanView view_of(std::span<const std::byte> file, const ScanBlock& block);
 
+/// XXH3-64 over every block's stored payload checksum, start stamp and point count: a hash of
+/// the scans' content without reading the payloads again.
+std::uint64_t content_checksum(std::span<const std::byte> file,
+                               const std::vector<ScanBlock>& blocks);
+
 }  // namespace uavtrack::utr

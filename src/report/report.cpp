@@ -173,12 +173,15 @@ void backend_tables(Document& doc, const SweepData& data, const RecordingData& r
     if (b == ref) continue;
     for (const std::string& mode : data.modes) {
       double worst_mean = 0, worst_cov = 0, worst_pos = 0;
-      std::size_t compared = 0, identical = 0;
+      std::size_t compared = 0, identical = 0, frames = 0, computed = 0, checked = 0;
       for (const RunData& r : data.runs) {
         if (r.recording != rec.id || r.backend != b || r.mode != mode) continue;
         const RunData* base = data.find(rec.id, r.filter, r.scans, mode, ref, r.radius_m);
         if (!base) continue;
         ++compared;
+        frames += r.frames;
+        computed += r.frames_computed;
+        checked += r.frames_compared;
         worst_mean = std::max(worst_mean, std::abs(r.ape_mean - base->ape_mean));
         worst_cov = std::max(worst_cov, std::abs(r.coverage - base->coverage));
         const double d = max_estimate_difference(r, *base);
@@ -188,6 +191,7 @@ void backend_tables(Document& doc, const SweepData& data, const RecordingData& r
       if (compared == 0) continue;
       const bool approx = std::find(approximate.begin(), approximate.end(), b) != approximate.end();
       rows.push_back({b, mode, approx ? "approximate" : "exact", std::to_string(compared),
+                      std::to_string(frames), std::to_string(computed), std::to_string(checked),
                       std::to_string(identical), fixed(worst_pos, 5), fixed(worst_mean, 5),
                       fixed(worst_cov * 100, 2)});
     }
@@ -196,9 +200,13 @@ void backend_tables(Document& doc, const SweepData& data, const RecordingData& r
     doc.paragraph("Accuracy against " + ref +
                   " (every filter, N and radius of the mode): runs "
                   "whose estimates are identical frame by frame, the largest difference of an "
-                  "estimate, of the mean APE and of the coverage (percentage points).");
-    doc.table({"backend", "mode", "kind", "runs", "identical", "max |Δ estimate| [m]",
-               "max |Δ mean APE| [m]", "max |Δ coverage| [pp]"},
+                  "estimate, of the mean APE and of the coverage (percentage points). An exact "
+                  "backend computes only its first frames (sweep --verify-frames), checked frame "
+                  "by frame against brute force, and is then given brute force's frames: "
+                  "\"computed\" counts the frames its own backend produced, \"compared\" those "
+                  "checked; only those frames are a comparison, the rest is brute force's.");
+    doc.table({"backend", "mode", "kind", "runs", "frames", "computed", "compared", "identical",
+               "max |Δ estimate| [m]", "max |Δ mean APE| [m]", "max |Δ coverage| [pp]"},
               rows);
   }
 }
@@ -214,7 +222,8 @@ void results_files(const SweepData& data, const fs::path& dir) {
   std::ostringstream csv;
   csv << "recording,filter,scans,mode,backend,radius_m,ape_mean_m,ape_median_m,ape_rmse_m,"
          "ape_std_m,ape_max_m,matched,coverage,loss_events,time_to_first_loss_s,detection_rate,"
-         "points_per_detection,latency_p50_ms,latency_p95_ms,latency_p99_ms,hash\n";
+         "points_per_detection,latency_p50_ms,latency_p95_ms,latency_p99_ms,frames,"
+         "frames_computed_by_backend,frames_compared_with_brute,hash\n";
   nlohmann::json rows = nlohmann::json::array();
   auto num = [](double v) { return fixed(v, 9); };
   for (const RunData& r : data.runs) {
@@ -230,7 +239,8 @@ void results_files(const SweepData& data, const fs::path& dir) {
         << "," << num(r.coverage) << "," << r.loss_events << "," << num(r.time_to_first_loss_s)
         << "," << num(r.detection_rate) << "," << num(r.points_per_detection) << ","
         << (t ? num(p50) : "") << "," << (t ? num(p95) : "") << "," << (t ? num(p99) : "") << ","
-        << r.hash << "\n";
+        << r.frames << "," << r.frames_computed << "," << r.frames_compared << "," << r.hash
+        << "\n";
     nlohmann::json row = {{"recording", name},
                           {"recording_id", r.recording},
                           {"filter", r.filter},
@@ -249,6 +259,9 @@ void results_files(const SweepData& data, const fs::path& dir) {
                           {"time_to_first_loss_s", r.time_to_first_loss_s},
                           {"detection_rate", r.detection_rate},
                           {"points_per_detection", r.points_per_detection},
+                          {"frames", r.frames},
+                          {"frames_computed_by_backend", r.frames_computed},
+                          {"frames_compared_with_brute", r.frames_compared},
                           {"hash", r.hash}};
     if (t)
       row["latency_ms"] = {{"p50", p50}, {"p95", p95}, {"p99", p99}, {"frames_timed", t->frames}};

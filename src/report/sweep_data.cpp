@@ -56,6 +56,9 @@ RunData parse_run(const nlohmann::json& j) {
   r.estimate = series(f);
   r.error = numbers(f.at("error"));
   for (const auto& d : f.at("detected")) r.detected.push_back(d.get<int>() != 0);
+  r.frames = f.at("count");
+  r.frames_computed = f.value("computed_by_backend", r.frames);
+  r.frames_compared = f.value("compared_with_brute", std::size_t{0});
   return r;
 }
 
@@ -136,6 +139,8 @@ SweepData load_sweep(const fs::path& dir) {
     for (const fs::path& path : files) {
       try {
         const nlohmann::json j = ResultStore::read_json(path);
+        // Timings of other code (a folder resumed after a rebuild) are not this sweep's.
+        if (j.value("code", "") != data.manifest.value("code", "")) continue;
         TimingData t;
         t.recording = j.at("recording");
         t.mode = j.at("mode");

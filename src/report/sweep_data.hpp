@@ -32,6 +32,9 @@ struct RunData {
   Series estimate;
   std::vector<double> error;  // per frame; NaN without a ground-truth match
   std::vector<bool> detected;
+  // The exact-backend shortcut (engine/runner.hpp): frames the run's own backend computed and,
+  // of those, compared with brute force; the others are brute force's.
+  std::size_t frames = 0, frames_computed = 0, frames_compared = 0;
 };
 
 struct LatencyData {

@@ -16,8 +16,9 @@ inline Eigen::Vector3d synthetic_target(double t) {
 }
 
 /// Writes `dir` (replacing nothing: it must not exist) with `seconds` of 100 Hz scans.
+/// `nudge_m` moves the last point of the first scan along x (same counts, other content).
 inline void write_synthetic_recording(const std::filesystem::path& dir, double seconds = 2.0,
-                                      unsigned seed = 7) {
+                                      unsigned seed = 7, float nudge_m = 0.0f) {
   RecordingMeta meta;
   meta.scan_period_s = 0.01;
   meta.initial_time_s = 0.0;
@@ -45,6 +46,7 @@ inline void write_synthetic_recording(const std::filesystem::path& dir, double s
       scan.push_back({30.0f, static_cast<float>(unit(rng) * 20 - 10),
                       static_cast<float>(unit(rng) * 6 - 1), 10, 0, 0,
                       static_cast<std::uint32_t>(i * 150'000)});
+    if (k == 0) scan.x.back() += nudge_m;
     writer.write_scan(scan.view());
   }
   for (int k = 0; k <= scans * 2; ++k) gt.push_back(k * 0.005, synthetic_target(k * 0.005));

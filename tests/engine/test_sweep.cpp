@@ -81,14 +81,14 @@ fs::path* SweepTest::root_ = nullptr;
 
 TEST_F(SweepTest, PlanCoversEveryCombinationOnceWithDistinctHashes) {
   const SweepSpec s = spec();
-  const Plan plan = make_plan(s, {{"rec-00000000", "rec", 10, 100, 0.1}});
+  const Plan plan = make_plan(s, {{"rec-00000000", "rec", 10, 100, 0.1}}, "code-a");
   EXPECT_EQ(plan.combinations.size(), 3u * 2 * 2 * s.backends.size());
   EXPECT_EQ(plan.groups.size(), 2u * 2 * s.backends.size());
   std::set<std::string> hashes;
   for (const auto& c : plan.combinations) hashes.insert(c.hash);
   EXPECT_EQ(hashes.size(), plan.combinations.size());
   // The same spec gives the same hashes (they name result files across processes).
-  EXPECT_EQ(make_plan(s, {{"rec-00000000", "rec", 10, 100, 0.1}}).combinations[3].hash,
+  EXPECT_EQ(make_plan(s, {{"rec-00000000", "rec", 10, 100, 0.1}}, "code-a").combinations[3].hash,
             plan.combinations[3].hash);
   // Every group member shares the group's window stream.
   for (const Group& g : plan.groups)
@@ -97,6 +97,61 @@ TEST_F(SweepTest, PlanCoversEveryCombinationOnceWithDistinctHashes) {
       EXPECT_EQ(plan.combinations[m].config.integration.sliding, g.sliding);
       EXPECT_EQ(plan.combinations[m].config.backend, g.backend);
     }
+}
+
+TEST_F(SweepTest, TheCodeIsPartOfEveryHashButNotOfTheIdentity) {
+  const RecordingInfo rec{"rec-00000000", "rec", 10, 100, 0.1};
+  const Plan a = make_plan(spec(), {rec}, "code-a"), b = make_plan(spec(), {rec}, "code-b");
+  ASSERT_EQ(a.combinations.size(), b.combinations.size());
+  for (std::size_t c = 0; c < a.combinations.size(); ++c) {
+    EXPECT_NE(a.combinations[c].hash, b.combinations[c].hash);
+    EXPECT_EQ(a.combinations[c].identity, b.combinations[c].identity);
+  }
+  for (std::size_t g = 0; g < a.groups.size(); ++g) EXPECT_NE(a.groups[g].hash, b.groups[g].hash);
+}
+
+TEST_F(SweepTest, AResumeUnderOtherCodeRecomputesEverything) {
+  SweepOptions old_code = options("other_code", 2), new_code = old_code;
+  old_code.code = "00000000000000aa";
+  new_code.code = "00000000000000bb";
+  old_code.timing = new_code.timing = true;
+  old_code.timing_max_frames = new_code.timing_max_frames = 20;
+  run_sweep(spec(), old_code);
+  const SweepOutcome again = run_sweep(spec(), new_code);
+  EXPECT_EQ(again.skipped, 0u);
+  EXPECT_EQ(again.ran, again.plan.combinations.size());
+  EXPECT_EQ(again.timed, again.plan.groups.size());
+  const ResultStore store(new_code.out_dir);
+  for (const Combination& c : again.plan.combinations)
+    EXPECT_EQ(ResultStore::read_json(store.run_path(c.hash)).at("code"), new_code.code);
+  for (const Group& g : again.plan.groups)
+    EXPECT_EQ(ResultStore::read_json(store.timing_path(g.hash)).at("code"), new_code.code);
+  EXPECT_EQ(ResultStore::read_json(store.manifest_path()).at("code"), new_code.code);
+  // Back under the old code, its results are still there and still its own.
+  EXPECT_EQ(run_sweep(spec(), old_code).ran, 0u);
+}
+
+TEST_F(SweepTest, ReusingResultsOfOtherCodeIsExplicitAndLoud) {
+  SweepOptions old_code = options("reuse_code", 2), new_code = old_code;
+  old_code.code = "00000000000000aa";
+  new_code.code = "00000000000000bb";
+  new_code.reuse_other_code = true;
+  std::ostringstream log;
+  new_code.log = &log;
+  run_sweep(spec(), old_code);
+  const SweepOutcome reused = run_sweep(spec(), new_code);
+  EXPECT_EQ(reused.ran, 0u);
+  EXPECT_EQ(reused.reused.size(), reused.plan.combinations.size());
+  EXPECT_NE(log.str().find("NOT computed by this code (00000000000000bb)"), std::string::npos);
+  EXPECT_NE(log.str().find("code 00000000000000aa: " +
+                           std::to_string(reused.plan.combinations.size()) + " runs"),
+            std::string::npos);
+  const ResultStore store(new_code.out_dir);
+  const auto run = ResultStore::read_json(store.run_path(reused.plan.combinations[0].hash));
+  EXPECT_EQ(run.at("code"), old_code.code);
+  EXPECT_EQ(run.at("reused_by_code"), new_code.code);
+  EXPECT_EQ(ResultStore::read_json(store.info_path()).at("reused_from_other_code").size(),
+            reused.plan.combinations.size());
 }
 
 TEST_F(SweepTest, ShardsPartitionTheGroups) {
@@ -114,14 +169,17 @@ TEST_F(SweepTest, ShardsPartitionTheGroups) {
   }
 }
 
-TEST_F(SweepTest, ResultsAreByteIdenticalForOneAndTwoThreads) {
+TEST_F(SweepTest, ResultsAreByteIdenticalForOneTwoAndFiveThreads) {
   const SweepOutcome one = run_sweep(spec(), options("threads1", 1));
   const SweepOutcome two = run_sweep(spec(), options("threads2", 2));
+  // More threads than cores (and than some task lists): tasks finish in yet another order.
+  run_sweep(spec(), options("threads5", 5));
   EXPECT_EQ(one.ran, one.plan.combinations.size());
   EXPECT_EQ(two.ran, two.plan.combinations.size());
   const auto a = result_files(*root_ / "threads1"), b = result_files(*root_ / "threads2");
   EXPECT_EQ(a.size(), one.plan.combinations.size() + 2);  // runs + manifest + recording
   EXPECT_EQ(a, b);
+  EXPECT_EQ(a, result_files(*root_ / "threads5"));
   // A run file holds a real evaluation.
   const auto run = ResultStore::read_json(
       ResultStore(*root_ / "threads1").run_path(one.plan.combinations[0].hash));
@@ -219,11 +277,28 @@ TEST_F(SweepTest, TimingPassWritesOneFilePerGroup) {
   EXPECT_TRUE(fs::exists(store.info_path()));
 }
 
-TEST_F(SweepTest, SharingBruteForceWithExactBackendsGivesTheSameBytesAsRunningThem) {
-  SweepSpec s = spec();
+// The run files of a result folder without the record of how their frames came about (which
+// the exact-backend shortcut changes and nothing else): hash -> JSON.
+std::map<std::string, nlohmann::json> runs_without_frame_source(const fs::path& dir) {
+  std::map<std::string, nlohmann::json> runs;
+  for (const auto& entry : fs::directory_iterator(dir / "runs")) {
+    nlohmann::json run = ResultStore::read_json(entry.path());
+    run["frames"].erase("computed_by_backend");
+    run["frames"].erase("compared_with_brute");
+    runs[entry.path().stem().string()] = run;
+  }
+  return runs;
+}
+
+SweepSpec exact_backends_spec(SweepSpec s) {
   s.backends = {"brute"};
   for (const auto& b : search_backend_names())
     if (b != "brute" && make_search(b)->exact()) s.backends.push_back(b);
+  return s;
+}
+
+TEST_F(SweepTest, SharingBruteForceWithExactBackendsGivesTheSameResultsAsRunningThem) {
+  const SweepSpec s = exact_backends_spec(spec());
   if (s.backends.size() < 2) GTEST_SKIP() << "no exact backend besides brute in this build";
   SweepOptions shared = options("exact_shared", 2), full = options("exact_full", 2);
   shared.verify_frames = 10;
@@ -234,7 +309,36 @@ TEST_F(SweepTest, SharingBruteForceWithExactBackendsGivesTheSameBytesAsRunningTh
   EXPECT_EQ(a.diverged, 0u);
   EXPECT_EQ(b.shared, 0u);
   EXPECT_EQ(a.ran, b.ran);
-  EXPECT_EQ(result_files(shared.out_dir), result_files(full.out_dir));
+  EXPECT_EQ(runs_without_frame_source(shared.out_dir), runs_without_frame_source(full.out_dir));
+  // Each run file says how its frames came about.
+  for (const Combination& c : a.plan.combinations) {
+    const auto shortcut = ResultStore::read_json(ResultStore(shared.out_dir).run_path(c.hash));
+    const auto own = ResultStore::read_json(ResultStore(full.out_dir).run_path(c.hash));
+    const std::size_t count = own.at("frames").at("count");
+    EXPECT_EQ(own.at("frames").at("computed_by_backend"), count);
+    EXPECT_EQ(own.at("frames").at("compared_with_brute"), 0);
+    const std::size_t verified = c.config.backend == "brute" ? 0 : 10;
+    EXPECT_EQ(shortcut.at("frames").at("computed_by_backend"),
+              c.config.backend == "brute" ? count : verified);
+    EXPECT_EQ(shortcut.at("frames").at("compared_with_brute"), verified);
+  }
+}
+
+TEST_F(SweepTest, VerifyingEveryFrameComparesTheWholeRecording) {
+  const SweepSpec s = exact_backends_spec(spec());
+  if (s.backends.size() < 2) GTEST_SKIP() << "no exact backend besides brute in this build";
+  SweepOptions o = options("exact_verify_all", 2);
+  o.verify_frames = kVerifyAllFrames;
+  const SweepOutcome outcome = run_sweep(s, o);
+  EXPECT_EQ(outcome.diverged, 0u);
+  for (const Combination& c : outcome.plan.combinations) {
+    if (c.config.backend == "brute") continue;
+    const auto frames =
+        ResultStore::read_json(ResultStore(o.out_dir).run_path(c.hash)).at("frames");
+    EXPECT_GT(frames.at("count").get<int>(), 10);
+    EXPECT_EQ(frames.at("computed_by_backend"), frames.at("count"));
+    EXPECT_EQ(frames.at("compared_with_brute"), frames.at("count"));
+  }
 }
 
 TEST_F(SweepTest, BadSpecsAreUsageErrors) {

@@ -10,6 +10,7 @@ namespace uavtrack::engine {
 struct MergeOutcome {
   std::size_t runs = 0;     // combinations in the merged set
   std::size_t missing = 0;  // planned but in no shard (an unfinished shard)
+  std::size_t ignored = 0;  // run files of other plans or other code, left out
 };
 
 /// Throws InputError naming the folder when a shard is not a sweep folder or belongs to another

@@ -11,15 +11,24 @@
 
 namespace uavtrack::engine {
 
+/// How a run's frames came about (the exact-backend shortcut, see runner.hpp): the rest of
+/// its frames are brute force's.
+struct FrameSource {
+  std::size_t computed = 0;  // by the run's own backend
+  std::size_t compared = 0;  // of those, checked frame by frame against brute force
+};
+
+/// `code`: the code id that computed it (see code_id.hpp).
 nlohmann::json run_record(const Combination& combination, const RecordingInfo& recording,
-                          const std::vector<FrameResult>& frames, const RunEvaluation& evaluation);
+                          const std::vector<FrameResult>& frames, const RunEvaluation& evaluation,
+                          const std::string& code, const FrameSource& source);
 
 nlohmann::json recording_record(const RecordingInfo& info, const Recording& recording);
 
 /// The timing file of a group: latency percentiles of the timing pass.
 nlohmann::json timing_record(const Group& group, const RecordingInfo& recording,
                              const TrackerConfig& config, std::size_t frames,
-                             const LatencyStats& latency);
+                             const LatencyStats& latency, const std::string& code);
 
 /// Where the tracker starts: the recording's known initial position, in the sensor frame.
 TrackStart track_start(const RecordingMeta& meta);

@@ -11,20 +11,28 @@
 // ones bit for bit. With ExactBackends::share (the default) an exact backend's group is run over
 // a prefix of `verify_frames` frames only, checked frame by frame against brute force, and then
 // given brute force's full results (run in full instead if anything differs); its latency still
-// comes from its own timing pass. The run files are the same either way.
-// Finished work is skipped on a re-run; a stop request lets running tasks finish (each is one
-// group), starts nothing new and returns `interrupted`.
+// comes from its own timing pass. The results are the same either way; each run file says how
+// many of its frames its own backend computed and how many were compared with brute force
+// (frames.computed_by_backend, frames.compared_with_brute).
+// Finished work of the same code (see code_id.hpp: it is part of every hash) is skipped on a
+// re-run, results of other code are recomputed unless `reuse_other_code` says otherwise; a stop
+// request lets running tasks finish (each is one group), starts nothing new and returns
+// `interrupted`.
 #include <atomic>
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
+#include <limits>
 
 #include "uavtrack/engine/progress.hpp"
+#include "uavtrack/engine/reuse.hpp"
 #include "uavtrack/engine/sweep.hpp"
 
 namespace uavtrack::engine {
 
 enum class ExactBackends { share, run };
+/// verify_frames: check an exact backend against brute force over the whole recording.
+inline constexpr std::size_t kVerifyAllFrames = std::numeric_limits<std::size_t>::max();
 
 struct SweepOptions {
   std::filesystem::path out_dir;
@@ -34,6 +42,8 @@ struct SweepOptions {
   std::ostream* log = nullptr;              // progress and summary lines; default std::cerr
   const std::atomic<bool>* stop = nullptr;  // e.g. set by a SIGINT handler
   std::function<void(const Combination&)> on_run_stored;  // after each runs/<hash>.json
+  std::string code;                                       // empty: code_id() of this binary
+  bool reuse_other_code = false;  // take results of other code for this code's (see reuse.hpp)
   ExactBackends exact_backends = ExactBackends::share;
   std::size_t verify_frames = 100;  // frames of an exact backend checked against brute force
   bool timing = true;
@@ -44,11 +54,12 @@ struct SweepOptions {
 
 struct SweepOutcome {
   Plan plan;
-  std::size_t in_shard = 0;  // combinations of this shard
-  std::size_t skipped = 0;   // already finished before this session
-  std::size_t ran = 0;       // finished in this session
-  std::size_t timed = 0;     // groups timed in this session
-  std::size_t shared = 0;    // exact-backend groups given brute force's verified results
+  std::size_t in_shard = 0;       // combinations of this shard
+  std::size_t skipped = 0;        // already finished (by this code) before this session
+  std::vector<ReusedRun> reused;  // taken from other code (reuse_other_code only)
+  std::size_t ran = 0;            // finished in this session
+  std::size_t timed = 0;          // groups timed in this session
+  std::size_t shared = 0;         // exact-backend groups given brute force's verified results
   std::size_t diverged = 0;  // exact-backend groups that differed from brute force (run in full)
   bool interrupted = false;
   double accuracy_s = 0, timing_s = 0;  // wall time of each pass in this session

@@ -35,8 +35,9 @@ SweepSpec spec_from_json(const nlohmann::json& j, const std::filesystem::path& s
 void validate(const SweepSpec& spec);
 std::vector<std::string> expand_backends(const std::vector<std::string>& names);  // "all"
 
-/// What identifies a recording in results: its folder name and a fingerprint of its metadata,
-/// scan count, point count and time span (not its path, which differs between machines).
+/// What identifies a recording in results: its folder name and a hash of its content: the
+/// metadata, every scan block's stored XXH3 payload checksum, start stamp and point count, and
+/// every ground-truth pose (not its path, which differs between machines).
 struct RecordingInfo {
   std::string id;  // "<name>-<8 hex>"
   std::string name;
@@ -51,7 +52,8 @@ std::string mode_name(bool sliding);  // "tumbling" | "sliding"
 struct Combination {
   std::size_t recording = 0;  // index into Plan::recordings
   TrackerConfig config;
-  std::string hash;  // of the recording id, the tracker config and the evaluation options
+  std::string hash;      // of the key: recording id, tracker config, evaluation options, code id
+  std::string identity;  // of the same key without the code id: what was computed, not by what
 };
 
 /// Combinations sharing recording, N, mode and backend: one window stream serves them all.
@@ -65,16 +67,21 @@ struct Group {
 };
 
 struct Plan {
+  std::string code;  // code_id() of the code computing the plan's results
   std::vector<RecordingInfo> recordings;
   std::vector<Combination> combinations;  // recording, mode, N, backend, filter, radius order
   std::vector<Group> groups;
 };
 
-Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordings);
+/// `code` (see code_id.hpp) enters every combination's and group's hash: results of other code
+/// are never taken for this code's.
+Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordings,
+               const std::string& code);
 
 /// The canonical identity of a combination (what its hash is taken over).
 nlohmann::json combination_key(const RecordingInfo& recording, const TrackerConfig& config,
-                               const ApeOptions& ape, const QualityOptions& quality);
+                               const ApeOptions& ape, const QualityOptions& quality,
+                               const std::string& code);
 /// 16 hex digits of XXH3-64 over the compact JSON dump (keys sorted).
 std::string hash_json(const nlohmann::json& j);
 

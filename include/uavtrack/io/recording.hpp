@@ -36,7 +36,10 @@ struct TargetInfo {
   double bounding_radius_m = 0.35;  // sphere around the centre holding the whole target
 };
 
-enum class NoReturnPolicy { dropped, flagged };  // flagged: kept as (0,0,0), as the Livox recorder does
+enum class NoReturnPolicy {
+  dropped,
+  flagged
+};  // flagged: kept as (0,0,0), as the Livox recorder does
 
 struct RecordingMeta {
   int format_version = kRecordingFormatVersion;
@@ -47,7 +50,8 @@ struct RecordingMeta {
   double initial_time_s = 0.0;  // clock of the scans and of the ground truth
   Eigen::Vector3d initial_position_world = Eigen::Vector3d::Zero();
   NoReturnPolicy no_return = NoReturnPolicy::dropped;
-  nlohmann::json provenance = nlohmann::json::object();  // simulator preset/seed/trajectory, or importer/source/hash
+  nlohmann::json provenance =
+      nlohmann::json::object();  // simulator preset/seed/trajectory, or importer/source/hash
   std::string notes;
 };
 
@@ -70,8 +74,11 @@ class Recording {
   const Trajectory& ground_truth() const;  // empty when the recording has none
   std::size_t scan_count() const;
   std::uint64_t point_count() const;
-  ScanView scan(std::size_t k) const;      // random access through the index
-  std::vector<ScanView> scans() const;     // all, in time order
+  ScanView scan(std::size_t k) const;   // random access through the index
+  std::vector<ScanView> scans() const;  // all, in time order
+  /// A hash of every scan's content, from the blocks' stored XXH3 payload checksums (which
+  /// Verify::all checks against the payloads on open).
+  std::uint64_t scans_checksum() const;
 
  private:
   struct Impl;
@@ -86,7 +93,8 @@ class RecordingWriter {
   RecordingWriter(RecordingWriter&&) noexcept;
   ~RecordingWriter();  // unfinished: the staging directory is removed
 
-  /// Rejects NaN/Inf coordinates and start times going back (UsageError-free: std::invalid_argument).
+  /// Rejects NaN/Inf coordinates and start times going back (UsageError-free:
+  /// std::invalid_argument).
   void write_scan(const ScanView& scan);
   void set_ground_truth(Trajectory ground_truth);
   void set_meta(RecordingMeta meta);  // e.g. provenance known only at the end

@@ -20,8 +20,9 @@
 
 namespace uavtrack::sim {
 
-/// Bumped whenever the simulator's output for the same inputs changes (it is part of the
-/// input hash that decides whether a generated recording can be reused).
+/// Names the simulator's output format in a recording's provenance. Whether a recording can be
+/// reused (`simulate --reuse`) does not rest on bumping it: the provenance also records the
+/// code id (engine/code_id.hpp) of the binary that simulated it, and reuse needs both equal.
 inline constexpr const char* kSimulatorVersion = "uavtrack-sim 1";
 
 struct World {

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 
 #include "point_fields.hpp"
@@ -218,39 +219,56 @@ PcdCloud parse_pcd(std::string_view bytes, const fs::path& source, std::int64_t 
   return {std::move(frame.scan), frame.dropped_non_finite};
 }
 
-std::optional<std::int64_t> parse_seconds_ns(std::string_view text) {
+namespace {
+// Built with += only: GCC 12 warns falsely (-Wrestrict) on '+' chains of short strings.
+std::string quoted(std::string_view text, std::string_view after = "") {
+  std::string out = "'";
+  out += text;
+  out += '\'';
+  out += after;
+  return out;
+}
+}  // namespace
+
+ParsedStamp parse_seconds_ns(std::string_view text) {
   const std::size_t dot = text.find('.');
   const std::string_view whole = text.substr(0, dot);
   const std::string_view fraction = dot == std::string_view::npos ? "" : text.substr(dot + 1);
-  std::int64_t seconds = 0;
-  if (whole.empty() || whole.size() > 10 || !parse_number(whole, seconds) || whole[0] == '-' ||
-      whole[0] == '+')
-    return std::nullopt;
+  if (whole.empty() || whole.find_first_not_of("0123456789") != std::string_view::npos ||
+      fraction.find_first_not_of("0123456789") != std::string_view::npos)
+    return {std::nullopt, "expected seconds, found " + quoted(text)};
   if (fraction.size() > 9 && fraction.substr(9).find_first_not_of('0') != std::string_view::npos)
-    return std::nullopt;  // below a nanosecond
+    return {std::nullopt, quoted(text, " s is finer than a nanosecond")};
   std::int64_t ns = 0, scale = 100'000'000;
-  for (std::size_t i = 0; i < fraction.size(); ++i) {
-    if (!std::isdigit(static_cast<unsigned char>(fraction[i]))) return std::nullopt;
-    if (i < 9) ns += (fraction[i] - '0') * scale, scale /= 10;
-  }
-  return seconds * 1'000'000'000 + ns;
+  for (std::size_t i = 0; i < fraction.size() && i < 9; ++i, scale /= 10)
+    ns += (fraction[i] - '0') * scale;
+  // Checked before multiplying: 9999999999 s is past what int64 nanoseconds hold.
+  constexpr std::int64_t kMax = std::numeric_limits<std::int64_t>::max();
+  std::int64_t seconds = 0;
+  if (!parse_number(whole, seconds) || seconds > (kMax - ns) / 1'000'000'000)
+    return {std::nullopt, quoted(text, " s is out of range (int64 nanoseconds end at ") +
+                              std::to_string(kMax / 1'000'000'000) + " s)"};
+  return {seconds * 1'000'000'000 + ns, ""};
 }
 
-std::optional<std::int64_t> stamp_from_name(std::string_view stem) {
+ParsedStamp stamp_from_name(std::string_view stem) {
   std::size_t start = stem.size();
   while (start > 0 &&
          (std::isdigit(static_cast<unsigned char>(stem[start - 1])) || stem[start - 1] == '.'))
     --start;
   std::string_view number = stem.substr(start);
   while (!number.empty() && number.front() == '.') number.remove_prefix(1);
-  if (number.empty()) return std::nullopt;
+  if (number.empty()) return {std::nullopt, "no stamp in the name"};
   if (number.find('.') != std::string_view::npos || number.size() <= 15)
-    return number.size() <= 10 || number.find('.') != std::string_view::npos
-               ? parse_seconds_ns(number)
-               : std::nullopt;
+    return parse_seconds_ns(number);
+  if (number.size() < 19)  // 16 digits is how microsecond stamps since the epoch look
+    return {std::nullopt, quoted(number, ": ") + std::to_string(number.size()) +
+                              " digits, neither seconds nor nanoseconds since the epoch (19 "
+                              "digits); microseconds?"};
   std::int64_t ns = 0;
-  if (number.size() > 19 || !parse_number(number, ns)) return std::nullopt;
-  return ns;
+  if (!parse_number(number, ns))
+    return {std::nullopt, quoted(number, " ns is out of range (int64 nanoseconds)")};
+  return {ns, ""};
 }
 
 namespace {
@@ -296,11 +314,9 @@ ImportSummary import_pcd(const fs::path& dir, const fs::path& output,
       while (!line.empty() && (line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);
       while (!line.empty() && (line.front() == ' ' || line.front() == '\t')) line.remove_prefix(1);
       if (line.empty() || line[0] == '#') return;
-      const auto ns = parse_seconds_ns(line);
-      if (!ns)
-        throw InputError(*options.stamps, at_line(n),
-                         "expected seconds, found '" + std::string(line) + "'");
-      stamps.push_back(*ns);
+      const ParsedStamp stamp = parse_seconds_ns(line);
+      if (!stamp.ns) throw InputError(*options.stamps, at_line(n), stamp.problem);
+      stamps.push_back(*stamp.ns);
     });
     if (stamps.size() != files.size())
       throw InputError(*options.stamps, "stamps",
@@ -308,10 +324,10 @@ ImportSummary import_pcd(const fs::path& dir, const fs::path& output,
                            std::to_string(files.size()) + " .pcd files");
   } else {
     for (const fs::path& f : files) {
-      const auto ns = stamp_from_name(f.stem().string());
-      if (!ns)
-        throw InputError(f, "file name", "no stamp in the name (give a stamps file with --stamps)");
-      stamps.push_back(*ns);
+      const ParsedStamp stamp = stamp_from_name(f.stem().string());
+      if (!stamp.ns)
+        throw InputError(f, "file name", stamp.problem + " (give a stamps file with --stamps)");
+      stamps.push_back(*stamp.ns);
     }
   }
   // The first file stands for the source (hash, name); the directory is in the provenance.

@@ -83,13 +83,53 @@ TEST(ImportPcd, BinaryWithDoublesAndStampsFile) {
 }
 
 TEST(ImportPcd, StampsFromNames) {
-  EXPECT_EQ(stamp_from_name("1644735354.901"), 1'644'735'354'901'000'000);
-  EXPECT_EQ(stamp_from_name("scan_1644735354.000000001"), 1'644'735'354'000'000'001);
-  EXPECT_EQ(stamp_from_name("1644735354901234567"), 1'644'735'354'901'234'567);
-  EXPECT_EQ(stamp_from_name("12"), 12'000'000'000);
-  EXPECT_EQ(stamp_from_name("cloud"), std::nullopt);
-  EXPECT_EQ(stamp_from_name("1.2.3"), std::nullopt);
-  EXPECT_EQ(stamp_from_name("99999999999999999999"), std::nullopt);
+  EXPECT_EQ(stamp_from_name("1644735354.901").ns, 1'644'735'354'901'000'000);
+  EXPECT_EQ(stamp_from_name("scan_1644735354.000000001").ns, 1'644'735'354'000'000'001);
+  EXPECT_EQ(stamp_from_name("1644735354901234567").ns, 1'644'735'354'901'234'567);
+  EXPECT_EQ(stamp_from_name("12").ns, 12'000'000'000);
+  EXPECT_EQ(stamp_from_name("cloud").problem, "no stamp in the name");
+  EXPECT_EQ(stamp_from_name("1.2.3").ns, std::nullopt);
+  EXPECT_EQ(stamp_from_name("99999999999999999999").ns, std::nullopt);
+}
+
+// 9999999999 s does not fit int64 nanoseconds: once signed overflow (UB) before any check.
+TEST(ImportPcd, StampsPastInt64NanosecondsAreOutOfRange) {
+  for (const char* text : {"9999999999", "9223372037", "9223372036.854775808", "123456789012345"}) {
+    const ParsedStamp stamp = stamp_from_name(text);
+    EXPECT_EQ(stamp.ns, std::nullopt) << text;
+    EXPECT_NE(stamp.problem.find("out of range"), std::string::npos) << stamp.problem;
+    EXPECT_EQ(parse_seconds_ns(text).ns, std::nullopt) << text;
+  }
+  EXPECT_EQ(parse_seconds_ns("9223372036.854775807").ns, std::numeric_limits<std::int64_t>::max());
+  EXPECT_EQ(parse_seconds_ns("-1").problem, "expected seconds, found '-1'");
+}
+
+TEST(ImportPcd, SixteenDigitNamesAreNotTakenForNanoseconds) {
+  const ParsedStamp micro = stamp_from_name("1644735354901234");
+  EXPECT_EQ(micro.ns, std::nullopt);
+  EXPECT_NE(micro.problem.find("16 digits"), std::string::npos) << micro.problem;
+  EXPECT_NE(micro.problem.find("microseconds?"), std::string::npos) << micro.problem;
+  EXPECT_EQ(stamp_from_name("164473535490123456").ns, std::nullopt);  // 18 digits
+}
+
+TEST(ImportPcd, AnOutOfRangeFileNameIsOneErrorLine) {
+  const fs::path dir = fresh_dir("far_future"), out = fresh_dir("far_future_rec");
+  fs::create_directories(dir);
+  write_text(dir / "9999999999.pcd", header("x y z", "4 4 4", "F F F", 1, "ascii") + "1 2 3\n");
+  try {
+    import_pcd(dir, out, {});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (dir / "9999999999.pcd").string() +
+                  ": file name: '9999999999' s is out of range (int64 nanoseconds end at "
+                  "9223372036 s) (give a stamps file with --stamps)");
+  }
+  write_text(dir / "stamps.txt", "9999999999\n");
+  PcdImportOptions options;
+  options.stamps = dir / "stamps.txt";
+  EXPECT_THROW(import_pcd(dir, out, options), InputError);
+  EXPECT_FALSE(fs::exists(out));
 }
 
 std::string pcd_error(const std::string& text) {
@@ -99,6 +139,14 @@ std::string pcd_error(const std::string& text) {
     return e.what();
   }
   return "no error";
+}
+
+// fuzz_pcd found it (b74cdad): point times at -2^62 and +2^62 overflowed int64 in the span
+// check, which then let the frame through. The same input is in the fuzz corpus.
+TEST(ImportPcd, PointTimesAtPlusMinusTwoToThe62AreRejectedNotOverflowed) {
+  const std::string text = header("x y z t", "4 4 4 8", "F F F I", 2, "ascii") +
+                           "1 2 3 -4611686018427387904\n4 5 6 4611686018427387904\n";
+  EXPECT_EQ(pcd_error(text), "bad.pcd: data: point times span more than 4.29 s within one frame");
 }
 
 TEST(ImportPcd, MalformedFilesNameTheLineOrByte) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iosfwd>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "uavtrack/io/scan.hpp"
@@ -27,12 +28,21 @@ enum class PcdEncoding { ascii, binary };
 /// PCL and CloudCompare read them as they are, and parse_pcd reads them back bit for bit.
 void write_pcd(std::ostream& out, const ScanView& scan, PcdEncoding encoding);
 
-/// The stamp a file name carries: the trailing number of its stem, seconds when it has a
-/// fraction or at most 15 digits ("1644735354.901.pcd", "12.pcd"), else nanoseconds
-/// ("1644735354901234567.pcd"). Exact: no floating point involved.
-std::optional<std::int64_t> stamp_from_name(std::string_view stem);
+/// A stamp read from text, or why the text is not one.
+struct ParsedStamp {
+  std::optional<std::int64_t> ns;
+  std::string problem;  // when !ns: e.g. "'9999999999' s is out of range (...)"
+};
 
-/// A decimal number of seconds ("1644735354.901234567") in nanoseconds, exactly.
-std::optional<std::int64_t> parse_seconds_ns(std::string_view text);
+/// The stamp a file name carries: the trailing number of its stem, seconds when it has a
+/// fraction or at most 15 digits ("1644735354.901.pcd", "12.pcd"; beyond 9223372036 s out of
+/// range), nanoseconds with 19 digits ("1644735354901234567.pcd"). 16 to 18 digits are
+/// rejected: microseconds (16) read as nanoseconds would squeeze a flight into a millisecond.
+/// Exact: no floating point involved.
+ParsedStamp stamp_from_name(std::string_view stem);
+
+/// A decimal number of seconds ("1644735354.901234567") in nanoseconds, exactly; no sign, at
+/// most nanosecond resolution, within int64 nanoseconds.
+ParsedStamp parse_seconds_ns(std::string_view text);
 
 }  // namespace uavtrack

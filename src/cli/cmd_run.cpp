@@ -1,5 +1,6 @@
 // `uavtrack run REC`: track the target through a recording with one configuration, evaluate it
 // against the ground truth and write estimate.tum, frames.csv and summary.json.
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <fstream>
@@ -7,6 +8,8 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "command.hpp"
 #include "uavtrack/eval/evaluation.hpp"
@@ -93,6 +96,32 @@ std::string frames_csv(const std::vector<FrameResult>& frames, const RunEvaluati
   return out;
 }
 
+// The run's files appear together or not at all: staged beside the output folder, then
+// swapped in. A folder holding anything else is not ours to replace.
+void write_outputs(const fs::path& output,
+                   const std::vector<std::pair<std::string, std::string>>& files) {
+  fs::path dir = fs::absolute(output).lexically_normal();
+  if (!dir.has_filename()) dir = dir.parent_path();  // "out/"
+  if (fs::exists(dir)) {
+    if (!fs::is_directory(dir)) throw UsageError("run: -o " + output.string() + " is not a folder");
+    for (const auto& entry : fs::directory_iterator(dir))
+      if (std::none_of(files.begin(), files.end(),
+                       [&](const auto& f) { return f.first == entry.path().filename(); }))
+        throw UsageError("run: -o " + output.string() + " holds " +
+                         entry.path().filename().string() +
+                         ", which a run does not write; refusing to replace the folder");
+  }
+  const fs::path staged = temporary_sibling(dir);
+  try {
+    for (const auto& [name, text] : files) write_text_atomically(staged / name, text);
+    replace_directory(staged, dir);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove_all(staged, ignored);
+    throw;
+  }
+}
+
 int run(const RunOptions& o) {
   const TrackerConfig config = make_config(o);
   const Recording rec = Recording::open(o.recording);
@@ -124,11 +153,9 @@ int run(const RunOptions& o) {
   summary["recording"] = fs::path(o.recording).filename().string();
   summary["config"] = to_json(config);
 
-  const fs::path dir = o.output;
-  fs::create_directories(dir);
-  write_tum(dir / "estimate.tum", e.estimate_world);
-  write_text_atomically(dir / "frames.csv", frames_csv(frames, e, rec.ground_truth()));
-  write_text_atomically(dir / "summary.json", summary.dump(2) + "\n");
+  write_outputs(o.output, {{"estimate.tum", format_tum(e.estimate_world)},
+                           {"frames.csv", frames_csv(frames, e, rec.ground_truth())},
+                           {"summary.json", summary.dump(2) + "\n"}});
   std::cout << o.output << ": " << frames.size() << " frames, APE mean " << e.ape.mean
             << " m (rmse " << e.ape.rmse << ", " << e.ape.matched << " matched), coverage "
             << e.quality.coverage << ", detection rate " << e.quality.detection_rate << "\n";

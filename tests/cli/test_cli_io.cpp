@@ -4,12 +4,15 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <set>
 
+#include "engine/synthetic_recording.hpp"
 #include "uavtrack/io/recording.hpp"
 
 namespace uavtrack {
@@ -127,6 +130,64 @@ TEST(CliImportMocap, BadCsvExitsTwoAndWritesNothing) {
                        ": line 1: missing column 'nsecs' (needs secs, nsecs, x, y, z in the "
                        "header)\n");
   EXPECT_FALSE(fs::exists(dir / "out.tum"));
+}
+
+TEST(CliRun, WritesItsThreeFilesAsOneFolderAndReplacesOnlyItsOwn) {
+  const fs::path dir = scratch("run_outputs");
+  testing_support::write_synthetic_recording(dir / "rec", 1.0);
+  const std::string args =
+      "run '" + (dir / "rec").string() + "' -o '" + (dir / "out").string() + "'";
+  ASSERT_EQ(run_cli(args, dir).code, 0);
+  std::set<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir / "out"))
+    names.insert(entry.path().filename().string());
+  EXPECT_EQ(names, (std::set<std::string>{"estimate.tum", "frames.csv", "summary.json"}));
+  const std::string summary = slurp(dir / "out" / "summary.json");
+  ASSERT_EQ(run_cli(args + " --filter cv", dir).code, 0);  // replaced whole
+  EXPECT_NE(slurp(dir / "out" / "summary.json"), summary);
+
+  std::ofstream(dir / "out" / "notes.txt") << "mine";
+  const CliRun r = run_cli(args, dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("holds notes.txt, which a run does not write"));
+  EXPECT_EQ(slurp(dir / "out" / "notes.txt"), "mine");
+  std::size_t partials = 0;
+  for (const auto& entry : fs::directory_iterator(dir))
+    partials += entry.path().filename().string().find(".partial-") != std::string::npos;
+  EXPECT_EQ(partials, 0u);
+}
+
+std::size_t lines(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(CliParse, AnUnknownOptionIsOneLineAndExitTwo) {
+  const fs::path dir = scratch("parse_unknown");
+  const CliRun r = run_cli("sweep --bogus -o '" + (dir / "out").string() + "'", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_THAT(r.err, StartsWith("uavtrack: sweep: "));
+  EXPECT_THAT(r.err, HasSubstr("--bogus"));
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(CliParse, AMissingRequiredOptionAndAnUnknownCommandAreOneLineEach) {
+  const fs::path dir = scratch("parse_missing");
+  for (const char* args : {"sweep rec", "no-such-command", "run", "sweep --threads=-1 -o x"}) {
+    const CliRun r = run_cli(args, dir);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_THAT(r.err, StartsWith("uavtrack: ")) << args;
+    EXPECT_EQ(lines(r.err), 1u) << args << ": " << r.err;
+  }
+}
+
+TEST(CliParse, HelpStillPrintsInFull) {
+  const fs::path dir = scratch("parse_help");
+  const CliRun r = run_cli("sweep --help", dir);
+  EXPECT_EQ(r.code, 0);
+  EXPECT_THAT(r.out, HasSubstr("--reuse-results-from-other-code"));
+  EXPECT_GT(lines(r.out), 10u);
 }
 
 }  // namespace

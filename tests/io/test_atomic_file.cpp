@@ -1,10 +1,12 @@
 // Outputs appear whole or not at all.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
+#include <thread>
 
 #include "uavtrack/io/atomic_file.hpp"
 
@@ -71,6 +73,35 @@ TEST(AtomicFile, ReplaceDirectory) {
   EXPECT_EQ(slurp(dir / "target" / "newer.txt"), "newer");
   EXPECT_FALSE(fs::exists(dir / "target" / "new.txt")) << "the old content is gone whole";
   EXPECT_EQ(entries(dir), 1u) << "no staging or moved-aside directory left";
+}
+
+// A reader looking at the target while it is replaced over and over must always find a whole
+// version of it: moving the old one aside first left a moment with no target at all.
+TEST(AtomicFile, ReplaceDirectoryNeverLeavesTheTargetMissing) {
+  const fs::path dir = scratch("swap");
+  auto stage = [&](int version) {
+    const fs::path staged = dir / ("staged" + std::to_string(version));
+    fs::create_directories(staged);
+    std::ofstream(staged / "version") << version;
+    return staged;
+  };
+  replace_directory(stage(0), dir / "target");
+  std::atomic<bool> done{false};
+  std::atomic<int> missing{0}, looks{0};
+  std::thread reader([&] {
+    while (!done) {
+      if (!fs::exists(dir / "target" / "version")) ++missing;
+      ++looks;
+    }
+  });
+  for (int version = 1; version <= 300; ++version)
+    replace_directory(stage(version), dir / "target");
+  done = true;
+  reader.join();
+  EXPECT_GT(looks.load(), 0);
+  EXPECT_EQ(missing.load(), 0);
+  EXPECT_EQ(slurp(dir / "target" / "version"), "300");
+  EXPECT_EQ(entries(dir), 1u);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #pragma once
-// Outputs appear whole or not at all: everything is written to a temporary sibling and renamed
-// into place, so an interrupted run never leaves a half-written file behind.
+// Outputs appear whole or not at all: everything is written to a temporary sibling, synced to the
+// disk and renamed into place, then the directory is synced, so neither an interrupted run nor
+// a power loss leaves a half-written file behind.
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
@@ -18,8 +19,10 @@ void write_text_atomically(const std::filesystem::path& path, std::string_view t
 /// A unique temporary sibling name for `path` ("<name>.partial-<pid>-<n>").
 std::filesystem::path temporary_sibling(const std::filesystem::path& path);
 
-/// Replaces directory `target` by the fully written directory `staged` (rename; an existing
-/// target is moved aside first and removed after).
+/// Replaces directory `target` by the fully written directory `staged`: every file in `staged`
+/// is synced, then the two are swapped in one step (renameat2 RENAME_EXCHANGE), so `target`
+/// always exists, and the old content is removed. Where the filesystem cannot exchange, the
+/// old target is moved aside just before the rename (a moment without it).
 void replace_directory(const std::filesystem::path& staged, const std::filesystem::path& target);
 
 }  // namespace uavtrack

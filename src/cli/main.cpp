@@ -30,6 +30,32 @@ CLI::App* group(CLI::App& app, const std::string& name, const std::string& descr
   return sub;
 }
 
+namespace {
+
+// "sweep", "sim pattern": the subcommands parsed so far, so the error says where it is.
+std::string parsed_command(const CLI::App& app) {
+  std::string path;
+  for (const CLI::App* at = &app; !at->get_subcommands().empty();) {
+    at = at->get_subcommands().front();
+    path += (path.empty() ? "" : " ") + at->get_name();
+  }
+  return path;
+}
+
+// Help and --version print as CLI11 formats them; a wrong option is one line like every other
+// error, so scripts can grep a single format.
+int parse_error(const CLI::App& app, const CLI::ParseError& e) {
+  if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+  std::string what = e.what();
+  std::replace(what.begin(), what.end(), '\n', ' ');
+  while (!what.empty() && what.back() == ' ') what.pop_back();
+  const std::string where = parsed_command(app);
+  std::cerr << "uavtrack: " << (where.empty() ? "" : where + ": ") << what << " (see uavtrack "
+            << (where.empty() ? "" : where + " ") << "--help)\n";
+  return 2;
+}
+
+}  // namespace
 }  // namespace uavtrack::cli
 
 int main(int argc, char** argv) {
@@ -46,7 +72,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return cli::parse_error(app, e);
   }
   try {
     return cli::chosen() ? cli::chosen()() : 2;

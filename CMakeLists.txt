@@ -177,21 +177,40 @@ endif()
 
 # ---------------------------------------------------------------------------------------------
 # Fuzzers (clang): every tests/fuzz/fuzz_*.cpp becomes a libFuzzer target with ASan + UBSan.
-# Each links the smallest library holding its parser (only the config fuzzer needs the track
-# layer), and `uavtrack_fuzzers` builds them all without the rest of the project.
+# Each links the smallest library holding its parser (track for the tracker config, engine for
+# sweep configs and folders, sim for the simulator's JSON, else io), and `uavtrack_fuzzers`
+# builds them all without the rest of the project.
+file(GLOB fuzz_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_*.cpp)
+function(uavtrack_fuzz_link target name)
+  if(name STREQUAL "fuzz_config")
+    target_link_libraries(${target} PRIVATE uavtrack_track)
+  elseif(name MATCHES "^fuzz_sweep_")
+    target_link_libraries(${target} PRIVATE uavtrack_engine)
+  elseif(name MATCHES "^fuzz_sim_")
+    target_link_libraries(${target} PRIVATE uavtrack_sim)
+  else()
+    target_link_libraries(${target} PRIVATE uavtrack_io)
+  endif()
+endfunction()
 if(UAVTRACK_FUZZ)
-  file(GLOB fuzz_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_*.cpp)
   add_custom_target(uavtrack_fuzzers)
   foreach(source ${fuzz_sources})
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})
     target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-    if(name STREQUAL "fuzz_config")
-      target_link_libraries(${name} PRIVATE uavtrack_track)
-    else()
-      target_link_libraries(${name} PRIVATE uavtrack_io)
-    endif()
+    uavtrack_fuzz_link(${name} ${name})
     add_dependencies(uavtrack_fuzzers ${name})
+  endforeach()
+elseif(UAVTRACK_TESTS)
+  # The kept corpus of every fuzz target, replayed by ctest through the same entry point (and so
+  # under ASan + UBSan in the sanitizer build).
+  foreach(source ${fuzz_sources})
+    get_filename_component(name ${source} NAME_WE)
+    string(REGEX REPLACE "^fuzz_" "" corpus ${name})
+    add_executable(${name}_replay ${source} ${PROJECT_SOURCE_DIR}/tests/fuzz/replay/replay_main.cpp)
+    uavtrack_fuzz_link(${name}_replay ${name})
+    add_test(NAME fuzz_corpus.${corpus}
+             COMMAND ${name}_replay ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/${corpus})
   endforeach()
 endif()

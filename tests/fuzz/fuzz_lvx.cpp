@@ -1,12 +1,14 @@
-// Livox LVX v1.1 (parse_lvx).
+// Livox LVX v1.1 (parse_lvx) into the real import back end; an odd size re-cuts into 10 ms scans.
+#include <functional>
+
 #include "fuzz_support.hpp"
 #include "uavtrack/io/lvx.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace uavtrack;
   return fuzz::guarded([&] {
-    std::size_t points = 0;
-    parse_lvx({data, size}, "fuzz.lvx",
-              [&](ScanBuffer&& frame, std::size_t, const std::string&) { points += frame.size(); });
+    fuzz::ImportSink sink(fuzz::as_text(data, size), size % 2 == 1);
+    parse_lvx({data, size}, "fuzz.lvx", std::ref(sink));
+    sink.finish();
   });
 }

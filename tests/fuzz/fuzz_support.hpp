@@ -9,11 +9,13 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 
 #include "uavtrack/io/error.hpp"
+#include "uavtrack/io/importers.hpp"
 
 namespace uavtrack::fuzz {
 
@@ -34,11 +36,14 @@ inline std::string_view as_text(const std::uint8_t* data, std::size_t size) {
   return {reinterpret_cast<const char*>(data), size};
 }
 
-/// A private directory for this process, for parsers that read files.
+/// A private directory for this process, for parsers that read files; in memory when possible
+/// (outputs are fsynced, which a disk would make the bottleneck of a fuzz run).
 inline const std::filesystem::path& scratch_dir() {
   static const std::filesystem::path dir = [] {
-    auto d =
-        std::filesystem::temp_directory_path() / ("uavtrack-fuzz-" + std::to_string(::getpid()));
+    const std::filesystem::path base = std::filesystem::is_directory("/dev/shm")
+                                           ? std::filesystem::path("/dev/shm")
+                                           : std::filesystem::temp_directory_path();
+    auto d = base / ("uavtrack-fuzz-" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
     return d;
   }();
@@ -56,5 +61,25 @@ inline std::pair<std::string_view, std::string_view> split_at_nul(std::string_vi
   if (nul == std::string_view::npos) return {s, {}};
   return {s.substr(0, nul), s.substr(nul + 1)};
 }
+
+/// The importers' real back end (reordering, re-cutting into scans, range checks, the writer)
+/// behind a fuzzed parser, so import_sink.cpp and recut.cpp run under the fuzzer too.
+class ImportSink {
+ public:
+  ImportSink(std::string_view source_bytes, bool recut) {
+    write_file(source_, source_bytes);
+    ImportSettings settings;
+    settings.scan_period_s = recut ? 0.01 : 0.0;
+    import_.emplace(scratch_dir() / "imported", source_, settings);
+  }
+  void operator()(ScanBuffer&& frame, std::size_t dropped, const std::string& where) {
+    import_->add_frame(std::move(frame), dropped, where);
+  }
+  void finish() { (void)import_->finish({{"importer", "fuzz"}}); }
+
+ private:
+  std::filesystem::path source_ = scratch_dir() / "source";
+  std::optional<RecordingImport> import_;
+};
 
 }  // namespace uavtrack::fuzz

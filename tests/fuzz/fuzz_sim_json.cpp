@@ -1,0 +1,26 @@
+// The simulator's JSON inputs: the first byte picks scene, UAV model or waypoint flight, the
+// rest is the file. Bad input must be an InputError or UsageError.
+#include <string>
+
+#include "fuzz_support.hpp"
+#include "uavtrack/sim/flight.hpp"
+#include "uavtrack/sim/scene.hpp"
+#include "uavtrack/sim/uav_model.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace uavtrack;
+  if (size < 1) return 0;
+  const std::string text(fuzz::as_text(data + 1, size - 1));
+  return fuzz::guarded([&] {
+    switch (data[0] % 3) {
+      case 0:
+        (void)sim::parse_scene(text, "fuzz-scene.json");
+        break;
+      case 1:
+        (void)sim::parse_uav_model(text, "fuzz-uav.json");
+        break;
+      default:
+        (void)sim::parse_waypoint_flight(text, "fuzz-flight.json");
+    }
+  });
+}

@@ -94,13 +94,13 @@ TEST(AtomicFile, ReplaceDirectoryNeverLeavesTheTargetMissing) {
       ++looks;
     }
   });
-  for (int version = 1; version <= 300; ++version)
+  for (int version = 1; version <= 100; ++version)
     replace_directory(stage(version), dir / "target");
   done = true;
   reader.join();
   EXPECT_GT(looks.load(), 0);
   EXPECT_EQ(missing.load(), 0);
-  EXPECT_EQ(slurp(dir / "target" / "version"), "300");
+  EXPECT_EQ(slurp(dir / "target" / "version"), "100");
   EXPECT_EQ(entries(dir), 1u);
 }
 

@@ -6,8 +6,9 @@
 //   timing/<group>.json      latency of one (recording, N, mode, backend) from the timing pass
 //   timing/sweep-info.json   machine, commit, date, threads, wall times of the last session
 // Files under runs/ and recordings/ and sweep.json are byte-identical whatever the thread
-// count, the order the tasks ran in, sharding or resuming; timing/ holds measurements and is
-// excluded from that guarantee. Every file is written atomically.
+// count, the order the tasks ran in, sharding or resuming by one build (the code id is part of
+// every run and group hash, see code_id.hpp); timing/ holds measurements and is excluded from
+// that guarantee. Every file is written atomically.
 #include <filesystem>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -29,7 +30,8 @@ class ResultStore {
   std::filesystem::path info_path() const { return dir_ / "timing" / "sweep-info.json"; }
 
   /// A run counts as finished when its file parses and names the same hash (anything else,
-  /// e.g. a file truncated by a full disk, is redone).
+  /// e.g. a file truncated by a full disk, is redone). The hash holds the code id, so results
+  /// of other code are never found here.
   bool has_run(const std::string& hash) const;
   bool has_timing(const std::string& group_hash) const;
 

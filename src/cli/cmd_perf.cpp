@@ -5,18 +5,16 @@
 //   perf record   Google Benchmark JSON + callgrind outputs -> one record appended to the history
 //   perf compare  the newest record against the previous one and a baseline -> latest.md/.png
 #include <oneapi/tbb/global_control.h>
-#include <sys/utsname.h>
 
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <thread>
 
 #include "command.hpp"
 #include "uavtrack/engine/machine.hpp"
+#include "uavtrack/eval/trackable_recording.hpp"
 #include "uavtrack/io/atomic_file.hpp"
 #include "uavtrack/io/error.hpp"
-#include "uavtrack/io/recording.hpp"
 #include "uavtrack/report/perf.hpp"
 #include "uavtrack/search/neighbor_search.hpp"
 #include "uavtrack/sim/preset.hpp"
@@ -74,16 +72,9 @@ std::uint64_t checksum(const std::vector<FrameResult>& frames) {
 int run_replay(const ReplayOptions& o) {
   // One thread: instruction counts must not depend on how TBB splits (or spins on) the work.
   tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
-  const Recording recording = Recording::open(o.recording);
-  std::vector<ScanView> raw = recording.scans();
-  if (o.max_scans > 0 && raw.size() > o.max_scans) raw.resize(o.max_scans);
-  const ReturnScans returns(raw);  // before the measured replay, as in the sweep
-  const std::span<const ScanView> scans = returns.scans();
-
-  const RecordingMeta& meta = recording.meta();
-  const Eigen::Vector4d world(meta.initial_position_world.x(), meta.initial_position_world.y(),
-                              meta.initial_position_world.z(), 1.0);
-  const TrackStart start{meta.initial_time_s, (meta.sensor_to_world.inverse() * world).head<3>()};
+  // The returns are taken before the measured replay, as in the sweep.
+  const TrackableRecording recording(Recording::open(o.recording), o.max_scans);
+  const std::span<const ScanView> scans = recording.scans();
   TrackerConfig config;
   config.filter = parse_filter(o.filter);
   config.backend = o.backend;
@@ -91,7 +82,7 @@ int run_replay(const ReplayOptions& o) {
   config.integration.sliding = o.sliding;
   make_search(config.backend);  // an unknown name fails here, before anything is measured
 
-  const std::vector<FrameResult> frames = measured_replay(scans, start, config);
+  const std::vector<FrameResult> frames = measured_replay(scans, recording.start(), config);
   std::size_t detected = 0;
   for (const FrameResult& f : frames) detected += f.detected ? 1 : 0;
   std::cout << "replay " << o.backend << " " << (o.sliding ? "sliding" : "tumbling")
@@ -132,14 +123,13 @@ struct RecordOptions {
   std::string clock = "cpu";
 };
 
+// The history's machine keys (cpu, cpus, compiler, host, kernel), kept as they were recorded.
 nlohmann::json machine_summary() {
-  nlohmann::json m = {{"cpu", engine::cpu_model()},
-                      {"cpus", std::thread::hardware_concurrency()},
-                      {"compiler", "GCC " __VERSION__}};
-  utsname u{};
-  if (uname(&u) == 0) {
-    m["host"] = u.nodename;
-    m["kernel"] = std::string(u.sysname) + " " + u.release;
+  const engine::Machine machine = engine::this_machine();
+  nlohmann::json m = {{"cpu", machine.cpu}, {"cpus", machine.cpus}, {"compiler", machine.compiler}};
+  if (!machine.host.empty()) {
+    m["host"] = machine.host;
+    m["kernel"] = machine.kernel;
   }
   return m;
 }

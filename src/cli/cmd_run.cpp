@@ -9,11 +9,10 @@
 #include <string>
 
 #include "command.hpp"
-#include "uavtrack/eval/evaluation.hpp"
+#include "uavtrack/eval/trackable_recording.hpp"
 #include "uavtrack/io/atomic_file.hpp"
 #include "uavtrack/io/error.hpp"
-#include "uavtrack/io/recording.hpp"
-#include "uavtrack/track/tracker.hpp"
+#include "uavtrack/io/json_reader.hpp"
 
 namespace uavtrack::cli {
 namespace {
@@ -29,27 +28,11 @@ struct RunOptions {
   CLI::Option *scans_opt = nullptr, *radius_opt = nullptr;
 };
 
-TrackerConfig read_config_file(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "open", "cannot read the config file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path, at_byte(e.byte), "not valid JSON");
-  }
-  try {
-    return config_from_json(j);
-  } catch (const UsageError& e) {
-    std::string what = e.what();
-    if (what.rfind("config: ", 0) == 0) what.erase(0, 8);
-    throw InputError(path, "config", what);
-  }
-}
-
 // The config file (if any) first, then every option given on the command line over it.
 TrackerConfig make_config(const RunOptions& o) {
-  TrackerConfig c = o.config_file.empty() ? TrackerConfig{} : read_config_file(o.config_file);
+  TrackerConfig c = o.config_file.empty()
+                        ? TrackerConfig{}
+                        : config_from_json(json_io::read_file(o.config_file), o.config_file);
   if (!o.filter.empty()) c.filter = parse_filter(o.filter);
   if (o.scans_opt->count() > 0) c.integration.scans = o.scans;
   if (o.sliding) c.integration.sliding = true;
@@ -95,30 +78,28 @@ std::string frames_csv(const std::vector<FrameResult>& frames, const RunEvaluati
 
 int run(const RunOptions& o) {
   const TrackerConfig config = make_config(o);
-  const Recording rec = Recording::open(o.recording);
+  const TrackableRecording tracked(Recording::open(o.recording));
+  const Recording& rec = tracked.recording();
   if (rec.scan_count() == 0) throw InputError(o.recording, "scans", "the recording has no scans");
   if (rec.ground_truth().empty())
     throw InputError(o.recording, "ground truth",
                      "the recording has none (groundtruth.tum), so the run cannot be evaluated");
-  const RecordingMeta& meta = rec.meta();
-  const Eigen::Affine3d world_to_sensor = Eigen::Affine3d(meta.sensor_to_world).inverse();
-  const TrackStart start{meta.initial_time_s, world_to_sensor * meta.initial_position_world};
-
-  const ReturnScans returns(rec.scans());
-  const std::span<const ScanView> scans = returns.scans();
-  const std::vector<FrameResult> frames = track(scans, start, config);
-  if (frames.empty())
+  // Fewer scans than N give no frame in either integration mode.
+  const std::size_t scans = tracked.scans().size();
+  if (scans < static_cast<std::size_t>(config.integration.scans))
     throw InputError(o.recording, "scans",
-                     std::to_string(scans.size()) +
+                     std::to_string(scans) +
                          " scans are fewer than N = " + std::to_string(config.integration.scans));
   ApeOptions ape_options;
   ape_options.t_max_diff = o.t_max_diff;
-  RunEvaluation e;
+  TrackedRun run;
   try {
-    e = evaluate_run(frames, meta, rec.ground_truth(), ape_options);
+    run = std::move(tracked.run(std::span(&config, 1), ape_options).front());
   } catch (const std::invalid_argument& error) {
     throw InputError(o.recording, "ground truth", error.what());
   }
+  const std::vector<FrameResult>& frames = run.frames;
+  const RunEvaluation& e = run.evaluation;
 
   nlohmann::json summary = to_json(e);
   summary["recording"] = fs::path(o.recording).filename().string();

@@ -11,6 +11,7 @@
 #include "uavtrack/engine/runner.hpp"
 #include "uavtrack/engine/store.hpp"
 #include "uavtrack/io/error.hpp"
+#include "uavtrack/io/json_reader.hpp"
 
 namespace uavtrack::cli {
 namespace {
@@ -40,7 +41,7 @@ extern "C" void request_stop(int signal) {
 engine::SweepSpec build_spec(const SweepCliOptions& o, const CLI::App& sub) {
   engine::SweepSpec spec;
   if (!o.config.empty())
-    spec = engine::spec_from_json(engine::ResultStore::read_json(o.config), o.config, spec);
+    spec = engine::spec_from_json(json_io::read_file(o.config), o.config, spec);
   if (!o.recordings.empty()) spec.recordings.assign(o.recordings.begin(), o.recordings.end());
   if (sub.count("--filters")) {
     spec.filters.clear();

@@ -1,5 +1,7 @@
 #include "uavtrack/engine/machine.hpp"
 
+#include <sys/utsname.h>
+
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -38,11 +40,20 @@ std::string utc_now() {
   return buffer;
 }
 
+Machine this_machine() {
+  Machine m{cpu_model(), std::thread::hardware_concurrency(), "GCC " __VERSION__, "", ""};
+  utsname u{};
+  if (uname(&u) == 0) {
+    m.host = u.nodename;
+    m.kernel = std::string(u.sysname) + " " + u.release;
+  }
+  return m;
+}
+
 nlohmann::json machine_info() {
-  return {{"nproc", std::thread::hardware_concurrency()},
-          {"cpu", cpu_model()},
-          {"commit", git_commit()},
-          {"date", utc_now()}};
+  const Machine machine = this_machine();
+  return {
+      {"nproc", machine.cpus}, {"cpu", machine.cpu}, {"commit", git_commit()}, {"date", utc_now()}};
 }
 
 }  // namespace uavtrack::engine

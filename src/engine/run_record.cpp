@@ -17,11 +17,6 @@ nlohmann::json percentiles(const Percentiles& p) {
 
 }  // namespace
 
-TrackStart track_start(const RecordingMeta& meta) {
-  const Eigen::Affine3d sensor_to_world(meta.sensor_to_world);
-  return {meta.initial_time_s, sensor_to_world.inverse() * meta.initial_position_world};
-}
-
 nlohmann::json run_record(const Combination& c, const RecordingInfo& recording,
                           const std::vector<FrameResult>& frames, const RunEvaluation& ev) {
   // The error of each frame from the association (frames without a ground-truth match: null).

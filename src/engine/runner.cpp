@@ -16,7 +16,9 @@
 #include "uavtrack/engine/machine.hpp"
 #include "uavtrack/engine/run_record.hpp"
 #include "uavtrack/engine/store.hpp"
+#include "uavtrack/eval/trackable_recording.hpp"
 #include "uavtrack/io/error.hpp"
+#include "uavtrack/track/integration.hpp"
 #include "uavtrack/track/tracker.hpp"
 
 namespace uavtrack::engine {
@@ -31,12 +33,11 @@ double since(Clock::time_point t0) {
 // A recording opened once and shared read-only by every task: the scans are its returns, views
 // into its memory map or, when it keeps no-return shots, into one cleaned copy.
 struct Loaded {
-  Recording recording;
+  TrackableRecording tracked;
   RecordingInfo info;
-  ReturnScans returns;
-  TrackStart start;
 
-  std::span<const ScanView> scans() const { return returns.scans(); }
+  std::span<const ScanView> scans() const { return tracked.scans(); }
+  const TrackStart& start() const { return tracked.start(); }
 };
 
 bool stop_requested(const SweepOptions& o) {
@@ -68,9 +69,8 @@ struct Context {
   std::mutex& log_mutex;
   std::ostream& log;
 
-  RunEvaluation evaluate(const Loaded& rec, const std::vector<FrameResult>& frames) const {
-    return evaluate_run(frames, rec.recording.meta(), rec.recording.ground_truth(), spec.ape,
-                        spec.quality);
+  std::vector<TrackedRun> run(const Loaded& rec, const std::vector<TrackerConfig>& configs) const {
+    return rec.tracked.run(configs, spec.ape, spec.quality);
   }
 };
 
@@ -80,18 +80,19 @@ void run_group(const Context& ctx, std::size_t g) {
   const Loaded& rec = ctx.recordings[group.recording];
   std::vector<TrackerConfig> configs;
   for (std::size_t c : ctx.todo[g]) configs.push_back(ctx.plan.combinations[c].config);
-  const auto results = track_group(rec.scans(), rec.start, configs);
+  const auto runs = ctx.run(rec, configs);
   for (std::size_t k = 0; k < ctx.todo[g].size(); ++k)
-    store_run(ctx.plan.combinations[ctx.todo[g][k]], rec, results[k], ctx.evaluate(rec, results[k]),
+    store_run(ctx.plan.combinations[ctx.todo[g][k]], rec, runs[k].frames, runs[k].evaluation,
               ctx.store, ctx.options, ctx.progress, ctx.ran);
 }
 
 // The scans covering the first `frames` frames of a window stream.
 std::span<const ScanView> prefix(std::span<const ScanView> scans, const Group& g,
                                  std::size_t frames) {
-  const std::size_t n = static_cast<std::size_t>(g.scans);
-  const std::size_t count = g.sliding ? frames + n - 1 : frames * n;
-  return scans.first(std::min(count, scans.size()));
+  const WindowStream stream(scans, {g.scans, g.sliding});
+  if (frames >= stream.frame_count()) return scans;
+  if (frames == 0) return scans.first(0);
+  return scans.first(stream.first_scan(frames - 1) + static_cast<std::size_t>(g.scans));
 }
 
 bool same_frame(const FrameResult& a, const FrameResult& b) {
@@ -110,17 +111,15 @@ void run_shared(const Context& ctx, std::optional<std::size_t> brute_group,
     configs.push_back(ctx.plan.combinations[m].config);
     configs.back().backend = "brute";
   }
-  const auto reference = track_group(rec.scans(), rec.start, configs);
-  std::vector<RunEvaluation> evaluations;
-  for (const auto& frames : reference) evaluations.push_back(ctx.evaluate(rec, frames));
+  const auto reference = ctx.run(rec, configs);
 
   auto store_from_reference = [&](std::size_t g) {
     const Group& group = ctx.plan.groups[g];
     for (std::size_t k = 0; k < group.members.size(); ++k) {
       const std::size_t c = group.members[k];
       if (std::find(ctx.todo[g].begin(), ctx.todo[g].end(), c) == ctx.todo[g].end()) continue;
-      store_run(ctx.plan.combinations[c], rec, reference[k], evaluations[k], ctx.store, ctx.options,
-                ctx.progress, ctx.ran);
+      store_run(ctx.plan.combinations[c], rec, reference[k].frames, reference[k].evaluation,
+                ctx.store, ctx.options, ctx.progress, ctx.ran);
     }
   };
   if (brute_group && !ctx.todo[*brute_group].empty()) store_from_reference(*brute_group);
@@ -131,11 +130,11 @@ void run_shared(const Context& ctx, std::optional<std::size_t> brute_group,
     std::vector<TrackerConfig> own = configs;
     for (TrackerConfig& c : own) c.backend = group.backend;
     const auto check =
-        track_group(prefix(rec.scans(), group, ctx.options.verify_frames), rec.start, own);
+        track_group(prefix(rec.scans(), group, ctx.options.verify_frames), rec.start(), own);
     std::optional<std::size_t> differs;
     for (std::size_t k = 0; k < check.size() && !differs; ++k)
       for (std::size_t i = 0; i < check[k].size(); ++i)
-        if (i >= reference[k].size() || !same_frame(check[k][i], reference[k][i])) {
+        if (i >= reference[k].frames.size() || !same_frame(check[k][i], reference[k].frames[i])) {
           differs = i;
           break;
         }
@@ -211,14 +210,14 @@ void time_group(const Plan& plan, const Group& group, const Loaded& rec, const R
                 const SweepOptions& options) {
   const TrackerConfig& config = plan.combinations[group.members.front()].config;
   // A short probe (which doubles as warm-up) sizes the measured prefix to the time budget.
-  auto frames = track(prefix(rec.scans(), group, options.timing_min_frames), rec.start, config);
+  auto frames = track(prefix(rec.scans(), group, options.timing_min_frames), rec.start(), config);
   double per_frame = 0;
   for (const FrameResult& f : frames) per_frame += f.integrate_s + f.search_s + f.filter_s;
   per_frame /= std::max<std::size_t>(frames.size(), 1);
   const auto wanted = static_cast<std::size_t>(options.timing_budget_s / std::max(per_frame, 1e-7));
   const std::size_t count =
       std::clamp(wanted, options.timing_min_frames, options.timing_max_frames);
-  if (count > frames.size()) frames = track(prefix(rec.scans(), group, count), rec.start, config);
+  if (count > frames.size()) frames = track(prefix(rec.scans(), group, count), rec.start(), config);
   ResultStore::write_json(
       store.timing_path(group.hash),
       timing_record(group, rec.info, config, frames.size(), latency_stats(frames)));
@@ -239,9 +238,7 @@ SweepOutcome run_sweep(const SweepSpec& spec, const SweepOptions& options) {
     if (recording.ground_truth().empty())
       throw InputError(path, "groundtruth.tum", "a sweep needs the recording's ground truth");
     RecordingInfo info = describe(recording);
-    ReturnScans returns(recording.scans());
-    const TrackStart start = track_start(recording.meta());
-    recordings.push_back({std::move(recording), info, std::move(returns), start});
+    recordings.push_back({TrackableRecording(std::move(recording)), info});
     infos.push_back(std::move(info));
   }
   for (std::size_t i = 0; i < infos.size(); ++i)
@@ -259,7 +256,7 @@ SweepOutcome run_sweep(const SweepSpec& spec, const SweepOptions& options) {
   ResultStore::write_json(store.manifest_path(), manifest(spec, plan));
   for (std::size_t r = 0; r < recordings.size(); ++r)
     ResultStore::write_json(store.recording_path(infos[r].id),
-                            recording_record(infos[r], recordings[r].recording), false);
+                            recording_record(infos[r], recordings[r].tracked.recording()), false);
 
   // What is left to do, per group of this shard.
   std::vector<std::size_t> groups;

@@ -1,72 +1,88 @@
 // The sweep's config file: the same axes as the command line, plus the base tracker parameters.
+#include <optional>
+
 #include "uavtrack/engine/sweep.hpp"
 #include "uavtrack/io/error.hpp"
+#include "uavtrack/io/json_reader.hpp"
 
-namespace uavtrack::engine {
+namespace uavtrack {
+
+template <class V, json_io::Either<ApeOptions> S>
+void fields(V& v, S& ape) {
+  v("align", ape.align);
+  v("correct_scale", ape.correct_scale);
+  v("t_max_diff", ape.t_max_diff);
+}
+
+template <class V, json_io::Either<QualityOptions> S>
+void fields(V& v, S& quality) {
+  v("distance_m", quality.distance_m);
+  v("loss_min_s", quality.loss_min_s);
+}
+
+namespace engine {
 namespace {
 
-template <typename T>
-std::vector<T> list_of(const nlohmann::json& j, const char* key, const std::filesystem::path& src) {
-  const nlohmann::json& v = j.at(key);
-  if (!v.is_array()) throw UsageError(src.string() + ": '" + key + "' must be a list");
-  try {
-    return v.get<std::vector<T>>();
-  } catch (const nlohmann::json::exception&) {
-    throw UsageError(src.string() + ": '" + key + "' has an entry of the wrong type");
-  }
+enum class Mode { tumbling, sliding };
+constexpr json_io::Name<Mode> kModeNames[] = {{Mode::tumbling, "tumbling"},
+                                              {Mode::sliding, "sliding"}};
+constexpr std::span<const json_io::Name<Mode>> names(Mode) {
+  return kModeNames;
+}
+
+// The file's keys; an absent axis keeps the base spec's.
+struct SpecFile {
+  std::optional<std::vector<std::string>> recordings;  // relative to the file's folder
+  std::optional<std::vector<FilterKind>> filters;
+  std::optional<std::vector<int>> scans;
+  std::optional<std::vector<Mode>> modes;
+  std::optional<std::vector<std::string>> backends;  // "all" allowed
+  std::optional<std::vector<double>> radii;
+  TrackerConfig tracker;
+  ApeOptions ape;
+  QualityOptions quality;
+};
+
+template <class V, json_io::Either<SpecFile> S>
+void fields(V& v, S& f) {
+  v("recordings", f.recordings);
+  v("filters", f.filters);
+  v("scans", f.scans);
+  v("modes", f.modes);
+  v("backends", f.backends);
+  v("radii", f.radii);
+  v("tracker", f.tracker);
+  v("ape", f.ape);
+  v("quality", f.quality);
 }
 
 }  // namespace
 
 SweepSpec spec_from_json(const nlohmann::json& j, const std::filesystem::path& source,
                          SweepSpec spec) {
-  if (!j.is_object()) throw UsageError(source.string() + ": a sweep config must be a JSON object");
-  static const std::vector<std::string> kKeys{
-      "recordings", "filters", "scans", "modes", "backends", "radii", "tracker", "ape", "quality"};
-  for (const auto& [key, value] : j.items())
-    if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end())
-      throw UsageError(source.string() + ": unknown key '" + key + "'");
-  if (j.contains("recordings")) {
+  SpecFile file;
+  file.tracker = spec.base;
+  file.ape = spec.ape;
+  file.quality = spec.quality;
+  json_io::read(j, source, file);
+  if (file.recordings) {
     spec.recordings.clear();
-    for (const auto& r : list_of<std::string>(j, "recordings", source))
+    for (const std::string& r : *file.recordings)
       spec.recordings.push_back(source.parent_path() / r);
   }
-  if (j.contains("filters")) {
-    spec.filters.clear();
-    for (const auto& f : list_of<std::string>(j, "filters", source))
-      spec.filters.push_back(parse_filter(f));
-  }
-  if (j.contains("scans")) spec.scans = list_of<int>(j, "scans", source);
-  if (j.contains("modes")) {
+  if (file.filters) spec.filters = *file.filters;
+  if (file.scans) spec.scans = *file.scans;
+  if (file.modes) {
     spec.sliding.clear();
-    for (const auto& m : list_of<std::string>(j, "modes", source)) {
-      if (m != "tumbling" && m != "sliding")
-        throw UsageError(source.string() + ": mode '" + m + "' (tumbling or sliding)");
-      spec.sliding.push_back(m == "sliding");
-    }
+    for (const Mode m : *file.modes) spec.sliding.push_back(m == Mode::sliding);
   }
-  if (j.contains("backends"))
-    spec.backends = expand_backends(list_of<std::string>(j, "backends", source));
-  if (j.contains("radii")) spec.radii = list_of<double>(j, "radii", source);
-  try {
-    if (j.contains("tracker")) spec.base = config_from_json(j.at("tracker"), spec.base);
-    if (j.contains("ape")) {
-      const auto& a = j.at("ape");
-      spec.ape.align = a.value("align", spec.ape.align);
-      spec.ape.correct_scale = a.value("correct_scale", spec.ape.correct_scale);
-      spec.ape.t_max_diff = a.value("t_max_diff", spec.ape.t_max_diff);
-    }
-    if (j.contains("quality")) {
-      const auto& q = j.at("quality");
-      spec.quality.distance_m = q.value("distance_m", spec.quality.distance_m);
-      spec.quality.loss_min_s = q.value("loss_min_s", spec.quality.loss_min_s);
-    }
-  } catch (const UsageError& e) {
-    throw UsageError(source.string() + ": " + e.what());
-  } catch (const nlohmann::json::exception& e) {
-    throw UsageError(source.string() + ": " + e.what());
-  }
+  if (file.backends) spec.backends = expand_backends(*file.backends);
+  if (file.radii) spec.radii = *file.radii;
+  spec.base = file.tracker;
+  spec.ape = file.ape;
+  spec.quality = file.quality;
   return spec;
 }
 
-}  // namespace uavtrack::engine
+}  // namespace engine
+}  // namespace uavtrack

@@ -1,10 +1,10 @@
 #include "uavtrack/engine/store.hpp"
 
-#include <fstream>
-#include <sstream>
+#include <optional>
 
 #include "uavtrack/io/atomic_file.hpp"
 #include "uavtrack/io/error.hpp"
+#include "uavtrack/io/json_reader.hpp"
 
 namespace uavtrack::engine {
 namespace fs = std::filesystem;
@@ -21,19 +21,28 @@ fs::path ResultStore::recording_path(const std::string& id) const {
   return dir_ / "recordings" / (id + ".json");
 }
 
+namespace {
+
+// A result file that is absent or unreadable (an interrupted sweep's) is simply not there yet.
+std::optional<nlohmann::json> stored_object(const fs::path& path) {
+  if (!fs::exists(path)) return std::nullopt;
+  try {
+    nlohmann::json j = json_io::read_file(path);
+    if (j.is_object()) return j;
+  } catch (const InputError&) {
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 bool ResultStore::has_run(const std::string& hash) const {
-  const fs::path path = run_path(hash);
-  if (!fs::exists(path)) return false;
-  std::ifstream in(path, std::ios::binary);
-  const auto j = nlohmann::json::parse(in, nullptr, false);
-  return !j.is_discarded() && j.is_object() && j.value("hash", "") == hash;
+  const auto j = stored_object(run_path(hash));
+  return j && j->value("hash", "") == hash;
 }
 
 bool ResultStore::has_timing(const std::string& group_hash) const {
-  std::ifstream in(timing_path(group_hash), std::ios::binary);
-  if (!in) return false;
-  const auto j = nlohmann::json::parse(in, nullptr, false);
-  return !j.is_discarded() && j.is_object();
+  return stored_object(timing_path(group_hash)).has_value();
 }
 
 std::mutex& ResultStore::write_mutex() {
@@ -48,15 +57,7 @@ void ResultStore::write_json(const fs::path& path, const nlohmann::json& j, bool
 }
 
 nlohmann::json ResultStore::read_json(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "open", "cannot read the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  try {
-    return nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path, at_byte(e.byte), "not valid JSON");
-  }
+  return json_io::read_file(path);
 }
 
 void ResultStore::remove_partials() const {

@@ -5,30 +5,11 @@
 
 #include "mapped_file.hpp"
 #include "recording_files.hpp"
-#include "text_file.hpp"
 #include "uavtrack/io/error.hpp"
 #include "utr_reader.hpp"
 
 namespace uavtrack {
 namespace fs = std::filesystem;
-
-namespace {
-
-RecordingMeta read_meta(const fs::path& path) {
-  const std::string text = read_text(path);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // what() is "[json.exception.parse_error.101] parse error at line L, column C: ..."
-    std::string what = e.what();
-    if (const auto end = what.find("] "); end != std::string::npos) what.erase(0, end + 2);
-    throw InputError(path, at_byte(e.byte), "invalid JSON: " + what);
-  }
-  return meta_from_json(j, path);
-}
-
-}  // namespace
 
 struct Recording::Impl {
   fs::path dir;
@@ -50,7 +31,8 @@ Recording Recording::open(const fs::path& dir, Verify verify) {
                      fs::exists(dir) ? "not a recording directory (expected recording.json, "
                                        "scans.utr inside)"
                                      : "no such recording");
-  RecordingMeta meta = read_meta(dir / kMetaFile);
+  const fs::path meta_path = dir / kMetaFile;
+  RecordingMeta meta = meta_from_json(json_io::read_file(meta_path), meta_path);
   Trajectory ground_truth;
   if (fs::exists(dir / kGroundTruthFile)) ground_truth = read_tum(dir / kGroundTruthFile);
 

@@ -5,10 +5,9 @@
 #include <string>
 #include <string_view>
 
-namespace uavtrack {
+#include "uavtrack/io/json_reader.hpp"  // read_text
 
-/// The file's bytes; InputError "<path>: open: ..." when it cannot be read.
-std::string read_text(const std::filesystem::path& path);
+namespace uavtrack {
 
 /// Calls f(line, line_number) for each line (1-based), without the '\n' and a trailing '\r'.
 template <class F>

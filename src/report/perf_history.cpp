@@ -8,6 +8,7 @@
 
 #include "uavtrack/io/atomic_file.hpp"
 #include "uavtrack/io/error.hpp"
+#include "uavtrack/io/json_reader.hpp"
 #include "uavtrack/report/perf.hpp"
 
 namespace uavtrack::perf {
@@ -15,21 +16,12 @@ namespace {
 
 using nlohmann::json;
 
-std::string read_whole(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "open", "cannot read the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-json parse_json(const std::string& text, const std::filesystem::path& source, int line) {
+// The history has one record a line: its errors name the line.
+json parse_line(const std::string& text, const std::filesystem::path& source, int line) {
   try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    const std::string where = line > 0 ? at_line(static_cast<std::uint64_t>(line))
-                                       : at_byte(static_cast<std::uint64_t>(e.byte));
-    throw InputError(source, where, "invalid JSON");
+    return json_io::parse(text, source);
+  } catch (const InputError&) {
+    throw InputError(source, at_line(static_cast<std::uint64_t>(line)), "not valid JSON");
   }
 }
 
@@ -92,17 +84,17 @@ Record record_from_json(const json& j, const std::filesystem::path& source, int 
 std::vector<Record> read_history(const std::filesystem::path& path) {
   std::vector<Record> history;
   if (!std::filesystem::exists(path)) return history;
-  std::istringstream text(read_whole(path));
+  std::istringstream text(read_text(path));
   std::string line;
   for (int number = 1; std::getline(text, line); ++number) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    history.push_back(record_from_json(parse_json(line, path, number), path, number));
+    history.push_back(record_from_json(parse_line(line, path, number), path, number));
   }
   return history;
 }
 
 void append_history(const std::filesystem::path& path, const Record& record) {
-  std::string text = std::filesystem::exists(path) ? read_whole(path) : std::string();
+  std::string text = std::filesystem::exists(path) ? read_text(path) : std::string();
   if (!text.empty() && text.back() != '\n') text += '\n';
   text += to_json(record).dump() + '\n';
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
@@ -122,8 +114,10 @@ std::string with_null_for_non_finite(const std::string& text) {
     const char c = text[i];
     if (in_string) {
       out += c;
-      if (c == '\\' && i + 1 < text.size()) out += text[++i];
-      else if (c == '"') in_string = false;
+      if (c == '\\' && i + 1 < text.size())
+        out += text[++i];
+      else if (c == '"')
+        in_string = false;
       continue;
     }
     if (c == '"') in_string = true;
@@ -144,7 +138,7 @@ std::string with_null_for_non_finite(const std::string& text) {
 }  // namespace
 
 void read_benchmark_json(const std::filesystem::path& path, Record& record) {
-  const json j = parse_json(with_null_for_non_finite(read_whole(path)), path, 0);
+  const json j = json_io::parse(with_null_for_non_finite(read_text(path)), path);
   if (!j.contains("benchmarks") || !j["benchmarks"].is_array())
     throw InputError(path, "top level", "no \"benchmarks\" array (not a Google Benchmark report)");
   if (record.clock != "cpu" && record.clock != "real")
@@ -177,7 +171,7 @@ void read_benchmark_json(const std::filesystem::path& path, Record& record) {
 }
 
 std::uint64_t read_callgrind_total(const std::filesystem::path& path) {
-  std::istringstream text(read_whole(path));
+  std::istringstream text(read_text(path));
   std::string line;
   std::optional<std::uint64_t> summary;
   for (int number = 1; std::getline(text, line); ++number) {

@@ -1,9 +1,11 @@
 #include "uavtrack/sim/flight.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 #include "json_support.hpp"
+#include "uavtrack/io/error.hpp"
 
 namespace uavtrack::sim {
 
@@ -52,35 +54,60 @@ bool Flight::has_ground_truth(double t) const {
                       [t](const auto& gap) { return t > gap.first && t < gap.second; });
 }
 
+namespace {
+
+struct WaypointFile {
+  double t = 0.0;
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  std::optional<Eigen::Vector3d> v;  // absent: from the neighbours (central difference)
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  bool stop = false;  // the velocity is the given one (zero when absent)
+};
+
+template <class V, json_io::Either<WaypointFile> S>
+void fields(V& v, S& w) {
+  v("t", w.t, json_io::required);
+  v("p", w.p, json_io::required);
+  v("v", w.v);
+  v("a", w.a);
+  v("stop", w.stop);
+}
+
+struct FlightFile {
+  std::string name;
+  std::string description;
+  std::string frame;  // in words, for whoever reads the file
+  std::vector<WaypointFile> waypoints;
+};
+
+template <class V, json_io::Either<FlightFile> S>
+void fields(V& v, S& f) {
+  v("name", f.name);
+  v("description", f.description);
+  v("frame", f.frame);
+  v("waypoints", f.waypoints, json_io::required);
+}
+
+}  // namespace
+
 Flight parse_waypoint_flight(const std::string& text, const std::filesystem::path& source) {
-  const detail::JsonReader reader(source);
-  const nlohmann::json root = reader.parse(text);
-  if (!root.contains("waypoints") || !root.at("waypoints").is_array() ||
-      root.at("waypoints").size() < 2)
-    reader.fail("waypoints", "expected an array of at least two waypoints");
-  const auto& wps = root.at("waypoints");
+  const auto file = detail::read_as<FlightFile>(text, source);
+  if (file.waypoints.size() < 2)
+    throw InputError(source, "waypoints", "expected an array of at least two waypoints");
   std::vector<Knot> knots;
   std::vector<char> given;  // velocity fixed by the file (or a stop)
-  for (std::size_t k = 0; k < wps.size(); ++k) {
-    const std::string where = "waypoints[" + std::to_string(k) + "]";
-    if (!wps[k].is_object()) reader.fail(where, "expected an object");
+  for (std::size_t k = 0; k < file.waypoints.size(); ++k) {
+    const WaypointFile& w = file.waypoints[k];
+    if (!knots.empty() && !(w.t > knots.back().t))
+      throw InputError(source, "waypoints[" + std::to_string(k) + "].t",
+                       "times must increase strictly");
     Knot knot;
-    knot.t = reader.number(wps[k], "t", where);
-    knot.position = reader.vec3(wps[k], "p", where);
-    if (!knots.empty() && !(knot.t > knots.back().t))
-      reader.fail(where + ".t", "times must increase strictly");
-    bool fixed = false;
-    if (wps[k].contains("v")) {
-      knot.velocity = reader.vec3(wps[k], "v", where);
-      fixed = true;
-    }
-    if (wps[k].contains("a")) knot.acceleration = reader.vec3(wps[k], "a", where);
-    if (wps[k].contains("stop")) {
-      if (!wps[k].at("stop").is_boolean()) reader.fail(where + ".stop", "expected true or false");
-      fixed = fixed || wps[k].at("stop").get<bool>();
-    }
+    knot.t = w.t;
+    knot.position = w.p;
+    knot.velocity = w.v.value_or(Eigen::Vector3d::Zero());
+    knot.acceleration = w.a;
     knots.push_back(knot);
-    given.push_back(fixed);
+    given.push_back(w.v || w.stop);
   }
   for (std::size_t k = 1; k + 1 < knots.size(); ++k) {
     if (given[k]) continue;
@@ -91,7 +118,7 @@ Flight parse_waypoint_flight(const std::string& text, const std::filesystem::pat
 }
 
 Flight load_waypoint_flight(const std::filesystem::path& path) {
-  return parse_waypoint_flight(detail::read_text(path), path);
+  return parse_waypoint_flight(read_text(path), path);
 }
 
 Flight flight_from_samples(const Trajectory& samples, const Placement& placement,

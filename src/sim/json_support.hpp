@@ -1,45 +1,78 @@
 #pragma once
-// Reading the simulator's data files: every error names the file and the key.
+// What the simulator's data files share: primitives (scene objects, UAV parts) and material
+// tables, as the files spell them, for json_io's reader. Every error names the file and the key.
 #include <Eigen/Core>
 #include <filesystem>
-#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
+#include "uavtrack/io/json_reader.hpp"
 #include "uavtrack/sim/geometry.hpp"
 #include "uavtrack/sim/scene.hpp"
 
 namespace uavtrack::sim::detail {
 
-class JsonReader {
- public:
-  JsonReader(const std::filesystem::path& file) : file_(file) {}
+enum class ShapeName { box, room, cylinder, disc, sphere };
+inline constexpr json_io::Name<ShapeName> kShapeNames[] = {{ShapeName::box, "box"},
+                                                           {ShapeName::room, "room"},
+                                                           {ShapeName::cylinder, "cylinder"},
+                                                           {ShapeName::disc, "disc"},
+                                                           {ShapeName::sphere, "sphere"}};
+constexpr std::span<const json_io::Name<ShapeName>> names(ShapeName) {
+  return kShapeNames;
+}
 
-  nlohmann::json parse(const std::string& text) const;
-  [[noreturn]] void fail(const std::string& where, const std::string& what) const;
-
-  double number(const nlohmann::json& j, const std::string& key, const std::string& where) const;
-  double number_or(const nlohmann::json& j, const std::string& key, double fallback,
-                   const std::string& where) const;
-  std::string string(const nlohmann::json& j, const std::string& key,
-                     const std::string& where) const;
-  Eigen::Vector3d vec3(const nlohmann::json& j, const std::string& key,
-                       const std::string& where) const;
-  const nlohmann::json& object(const nlohmann::json& j, const std::string& key,
-                               const std::string& where) const;
-
-  /// The file's "materials" object merged over the built-in table.
-  MaterialTable materials(const nlohmann::json& root) const;
-  /// One primitive: {"shape": box|cylinder|sphere|room, "centre", sizes, "material" or
-  /// "reflectivity", "fill", "yaw_deg" or "axis"}.
-  Primitive primitive(const nlohmann::json& j, const MaterialTable& materials,
-                      const std::string& where) const;
-
-  const std::filesystem::path& file() const { return file_; }
-
- private:
-  std::filesystem::path file_;
+/// {"shape", "centre", sizes by shape, "material" or "reflectivity", "fill", "yaw_deg" or
+/// "axis"}; "name" only labels the primitive for whoever reads the file.
+struct PrimitiveFile {
+  std::string name;
+  ShapeName shape = ShapeName::box;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  std::optional<Eigen::Vector3d> half_extents;  // box, room
+  std::optional<double> radius;                 // cylinder, disc, sphere
+  std::optional<double> length;                 // cylinder
+  std::optional<double> thickness;              // disc: a propeller's swept disc, a wheel
+  std::optional<std::string> material;
+  std::optional<double> reflectivity;
+  double fill = 1.0;
+  std::optional<double> yaw_deg;
+  std::optional<Eigen::Vector3d> axis;
 };
 
-std::string read_text(const std::filesystem::path& path);
+template <class V, json_io::Either<PrimitiveFile> S>
+void fields(V& v, S& p) {
+  using json_io::positive;
+  v("name", p.name);
+  v("shape", p.shape, json_io::required);
+  v("centre", p.centre, json_io::required);
+  v("half_extents", p.half_extents, positive);
+  v("radius", p.radius, positive);
+  v("length", p.length, positive);
+  v("thickness", p.thickness, positive);
+  v("material", p.material);
+  v("reflectivity", p.reflectivity, json_io::within(0, 1));
+  v("fill", p.fill, json_io::Bound{0, 1, true});
+  v("yaw_deg", p.yaw_deg);
+  v("axis", p.axis);
+}
+
+/// A file's "materials" (name -> reflectivity) start as the built-in table and override it.
+inline constexpr json_io::Bound kReflectivity = json_io::within(0, 1);
+
+/// One primitive of `file` at key path `where` ("objects[3]").
+Primitive make_primitive(const PrimitiveFile& p, const MaterialTable& materials,
+                         const std::filesystem::path& file, const std::string& where);
+
+/// The reflectivity of material `name`; InputError at `where` when it is unknown.
+double material_reflectivity(const MaterialTable& materials, const std::string& name,
+                             const std::filesystem::path& file, const std::string& where);
+
+/// Parses `text` (from `source`) into a file struct with json_io's reader.
+template <class File>
+File read_as(const std::string& text, const std::filesystem::path& source) {
+  File file;
+  json_io::read(json_io::parse(text, source), source, file);
+  return file;
+}
 
 }  // namespace uavtrack::sim::detail

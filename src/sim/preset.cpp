@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <numbers>
+#include <optional>
 
 #include "json_support.hpp"
 #include "uavtrack/io/error.hpp"
@@ -20,6 +21,95 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+struct TransformFile {
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  double yaw_deg = 0.0;
+};
+
+template <class V, json_io::Either<TransformFile> S>
+void fields(V& v, S& t) {
+  v("translation", t.translation);
+  v("yaw_deg", t.yaw_deg);
+}
+
+// One of waypoints (a datasets/trajectories name or file), shared_mocap (a file of
+// ../shared/data/mocap) or file (TUM or mocap CSV beside the preset).
+struct TrajectoryFile {
+  std::optional<std::string> waypoints, shared_mocap, file;
+  TransformFile transform;
+  double skip_s = 0.0;
+  double bridge_gap_s = GapPolicy{}.bridge_s;
+};
+
+template <class V, json_io::Either<TrajectoryFile> S>
+void fields(V& v, S& t) {
+  v("waypoints", t.waypoints);
+  v("shared_mocap", t.shared_mocap);
+  v("file", t.file);
+  v("transform", t.transform);
+  v("skip_s", t.skip_s);
+  v("bridge_gap_s", t.bridge_gap_s);
+}
+
+enum class YawMode { velocity, fixed };
+constexpr json_io::Name<YawMode> kYawModeNames[] = {{YawMode::velocity, "velocity"},
+                                                    {YawMode::fixed, "fixed"}};
+constexpr std::span<const json_io::Name<YawMode>> names(YawMode) {
+  return kYawModeNames;
+}
+
+struct AttitudeFile {
+  YawMode yaw = YawMode::velocity;
+  double fixed_yaw_deg = 0.0;
+};
+
+template <class V, json_io::Either<AttitudeFile> S>
+void fields(V& v, S& a) {
+  v("yaw", a.yaw);
+  v("fixed_yaw_deg", a.fixed_yaw_deg);
+}
+
+struct SensorMountFile {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  double pitch_deg = 0.0;  // up: x towards +z
+  double yaw_deg = 0.0;
+};
+
+template <class V, json_io::Either<SensorMountFile> S>
+void fields(V& v, S& m) {
+  v("position_m", m.position_m, json_io::required);
+  v("pitch_deg", m.pitch_deg);
+  v("yaw_deg", m.yaw_deg);
+}
+
+struct PresetFile {
+  std::string name, description, scene;
+  std::optional<std::string> uav;  // may come from --uav instead
+  TrajectoryFile trajectory;
+  std::optional<AttitudeFile> attitude;
+  SensorMountFile sensor;
+  std::uint64_t seed = 1;
+  std::optional<double> duration_s;  // absent: the flight's length
+  double clock_start_s = 0.0;
+  std::optional<NoReturnPolicy> no_return;
+};
+
+template <class V, json_io::Either<PresetFile> S>
+void fields(V& v, S& p) {
+  using json_io::required;
+  v("name", p.name, required);
+  v("description", p.description, required);
+  v("scene", p.scene, required);
+  v("uav", p.uav);
+  v("trajectory", p.trajectory, required);
+  v("attitude", p.attitude);
+  v("sensor", p.sensor, required);
+  v("seed", p.seed);
+  v("duration_s", p.duration_s);
+  v("clock_start_s", p.clock_start_s);
+  v("no_return", p.no_return);
+}
 
 bool is_path_like(const std::string& s) {
   return s.find('/') != std::string::npos || s.ends_with(".json");
@@ -39,19 +129,14 @@ struct Source {
 
 Source read_source(const fs::path& path, const fs::path& referrer, const std::string& key) {
   if (!fs::is_regular_file(path)) throw InputError(referrer, key, "no such file: " + path.string());
-  return {path, detail::read_text(path)};
+  return {path, read_text(path)};
 }
 
-Eigen::Isometry3d placement_transform(const detail::JsonReader& reader, const nlohmann::json& t) {
+Eigen::Isometry3d placement_transform(const TransformFile& t) {
   Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
-  if (!t.contains("transform")) return transform;
-  const auto& j = reader.object(t, "transform", "trajectory");
-  if (j.contains("translation"))
-    transform.translation() = reader.vec3(j, "translation", "trajectory.transform");
+  transform.translation() = t.translation;
   transform.linear() =
-      Eigen::AngleAxisd(reader.number_or(j, "yaw_deg", 0.0, "trajectory.transform") * kDegToRad,
-                        Eigen::Vector3d::UnitZ())
-          .toRotationMatrix();
+      Eigen::AngleAxisd(t.yaw_deg * kDegToRad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return transform;
 }
 
@@ -135,94 +220,78 @@ fs::path find_preset(const std::string& name_or_file, const fs::path& datasets_d
 PreparedSimulation prepare_simulation(const fs::path& preset_file,
                                       const PresetOverrides& overrides) {
   const Source preset = read_source(preset_file, preset_file, "open");
-  const detail::JsonReader reader(preset_file);
-  const nlohmann::json root = reader.parse(preset.text);
+  const auto root = detail::read_as<PresetFile>(preset.text, preset_file);
   // datasets/presets/<file>: the datasets directory is the preset's grandparent, and the
   // repository root (beside which ../shared lives) is the datasets directory's parent.
   const fs::path base = fs::absolute(preset_file).parent_path();
   const fs::path datasets = base.parent_path();
   const fs::path repo_root = datasets.parent_path();
 
-  const std::string name = reader.string(root, "name", "top level");
+  const std::string& name = root.name;
   const Source scene_file =
-      read_source(resolve(reader.string(root, "scene", "top level"), datasets, "scenes", base),
-                  preset_file, "scene");
-  const fs::path uav_path =
-      overrides.uav
-          ? (is_path_like(*overrides.uav) ? fs::path(*overrides.uav)
-                                          : datasets / "uavs" / (*overrides.uav + ".json"))
-          : resolve(reader.string(root, "uav", "top level"), datasets, "uavs", base);
+      read_source(resolve(root.scene, datasets, "scenes", base), preset_file, "scene");
+  if (!overrides.uav && !root.uav) throw InputError(preset_file, "uav", "missing");
+  const fs::path uav_path = overrides.uav ? (is_path_like(*overrides.uav)
+                                                 ? fs::path(*overrides.uav)
+                                                 : datasets / "uavs" / (*overrides.uav + ".json"))
+                                          : resolve(*root.uav, datasets, "uavs", base);
   const Source uav_file =
       read_source(uav_path, overrides.uav ? fs::path("--uav") : preset_file, "uav");
 
   // The flight.
-  const auto& t = reader.object(root, "trajectory", "top level");
+  const TrajectoryFile& t = root.trajectory;
   Placement placement;
-  placement.transform = placement_transform(reader, t);
-  placement.skip_s = reader.number_or(t, "skip_s", 0.0, "trajectory");
+  placement.transform = placement_transform(t.transform);
+  placement.skip_s = t.skip_s;
   GapPolicy gaps;
-  gaps.bridge_s = reader.number_or(t, "bridge_gap_s", gaps.bridge_s, "trajectory");
+  gaps.bridge_s = t.bridge_gap_s;
   LoadedFlight flight;
   if (overrides.trajectory) {
     flight = flight_from_file(*overrides.trajectory, "--trajectory", "open", placement, gaps);
-  } else if (t.contains("waypoints")) {
-    const fs::path path =
-        resolve(reader.string(t, "waypoints", "trajectory"), datasets, "trajectories", base);
+  } else if (t.waypoints) {
+    const fs::path path = resolve(*t.waypoints, datasets, "trajectories", base);
     flight = flight_from_file(path, preset_file, "trajectory.waypoints", placement, gaps);
-  } else if (t.contains("shared_mocap")) {
-    const std::string file = reader.string(t, "shared_mocap", "trajectory");
+  } else if (t.shared_mocap) {
     const fs::path shared = repo_root / ".." / "shared";
     if (!fs::is_directory(shared))
-      reader.fail("trajectory.shared_mocap",
-                  "needs the shared motion-capture flights in ../shared beside the repository (" +
-                      shared.lexically_normal().string() + " is absent)");
-    const fs::path path = shared / "data" / "mocap" / file;
+      throw InputError(preset_file, "trajectory.shared_mocap",
+                       "needs the shared motion-capture flights in ../shared beside the "
+                       "repository (" +
+                           shared.lexically_normal().string() + " is absent)");
+    const fs::path path = shared / "data" / "mocap" / *t.shared_mocap;
     flight = flight_from_file(path, preset_file, "trajectory.shared_mocap", placement, gaps);
-  } else if (t.contains("file")) {
-    const fs::path path = base / reader.string(t, "file", "trajectory");
-    flight = flight_from_file(path, preset_file, "trajectory.file", placement, gaps);
+  } else if (t.file) {
+    flight = flight_from_file(base / *t.file, preset_file, "trajectory.file", placement, gaps);
   } else {
-    reader.fail("trajectory", "expected \"waypoints\", \"shared_mocap\" or \"file\"");
+    throw InputError(preset_file, "trajectory",
+                     "expected \"waypoints\", \"shared_mocap\" or \"file\"");
   }
 
   World world;
   world.scene = parse_scene(scene_file.text, scene_file.path);
   world.uav = parse_uav_model(uav_file.text, uav_file.path);
   world.flight = flight.flight;
-  if (root.contains("attitude")) {
-    const auto& a = reader.object(root, "attitude", "top level");
-    const std::string yaw = a.contains("yaw") ? reader.string(a, "yaw", "attitude") : "velocity";
-    if (yaw != "velocity" && yaw != "fixed")
-      reader.fail("attitude.yaw", "expected \"velocity\" or \"fixed\"");
-    world.attitude.yaw_follows_velocity = yaw == "velocity";
-    world.attitude.fixed_yaw_deg = reader.number_or(a, "fixed_yaw_deg", 0.0, "attitude");
+  if (root.attitude) {
+    world.attitude.yaw_follows_velocity = root.attitude->yaw == YawMode::velocity;
+    world.attitude.fixed_yaw_deg = root.attitude->fixed_yaw_deg;
   }
-  const auto& s = reader.object(root, "sensor", "top level");
-  const Eigen::Vector3d position = reader.vec3(s, "position_m", "sensor");
-  const double pitch = reader.number_or(s, "pitch_deg", 0.0, "sensor") * kDegToRad;
-  const double yaw = reader.number_or(s, "yaw_deg", 0.0, "sensor") * kDegToRad;
+  const double pitch = root.sensor.pitch_deg * kDegToRad;
+  const double yaw = root.sensor.yaw_deg * kDegToRad;
   world.sensor_to_world.linear() =
       (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
        Eigen::AngleAxisd(-pitch, Eigen::Vector3d::UnitY()))  // pitch up: x towards +z
           .toRotationMatrix();
-  world.sensor_to_world.translation() = position;
+  world.sensor_to_world.translation() = root.sensor.position_m;
 
   SimulationConfig config;
-  config.seed = overrides.seed.value_or(
-      static_cast<std::uint64_t>(reader.number_or(root, "seed", 1.0, "top level")));
+  config.seed = overrides.seed.value_or(root.seed);
   const double flight_length = world.flight.end_s() - world.flight.start_s();
-  config.duration_s = overrides.duration_s.value_or(
-      reader.number_or(root, "duration_s", flight_length, "top level"));
+  config.duration_s = overrides.duration_s.value_or(root.duration_s.value_or(flight_length));
   if (!(config.duration_s > 0.0) || config.duration_s > 24 * 3600.0)
     throw UsageError("duration must be within (0, 86400] s, got " +
                      std::to_string(config.duration_s));
-  config.clock_start_s = reader.number_or(root, "clock_start_s", 0.0, "top level");
-  if (root.contains("no_return")) {
-    const std::string policy = reader.string(root, "no_return", "top level");
-    if (policy != "dropped" && policy != "flagged")
-      reader.fail("no_return", "expected \"dropped\" or \"flagged\"");
-    config.no_return = policy == "dropped" ? NoReturnPolicy::dropped : NoReturnPolicy::flagged;
-  }
+  config.clock_start_s = root.clock_start_s;
+  if (root.no_return) config.no_return = *root.no_return;
 
   // What the recording depends on, by content: a changed file changes the hash.
   const std::string seed_text = std::to_string(config.seed);
@@ -233,7 +302,7 @@ PreparedSimulation prepare_simulation(const fs::path& preset_file,
                     duration_text;
 
   RecordingMeta meta;
-  meta.notes = reader.string(root, "description", "top level");
+  meta.notes = root.description;
   meta.provenance = {
       {"generator", "uavtrack simulate"},
       {"simulator_version", kSimulatorVersion},
@@ -247,14 +316,14 @@ PreparedSimulation prepare_simulation(const fs::path& preset_file,
       {"input_hash", content_hash(all)},
   };
   for (const auto& [key, value] : flight.report.items()) meta.provenance["trajectory"][key] = value;
-  meta.sensor.parameters = {
-      {"range_noise_m", config.returns.range_noise_m},
-      {"angular_noise_deg", config.returns.angular_noise_deg},
-      {"divergence_deg",
-       {config.returns.divergence_vertical_deg, config.returns.divergence_horizontal_deg}},
-      {"footprint_samples", config.returns.footprint_samples},
-      {"min_range_m", config.returns.min_range_m},
-      {"false_alarm_rate", config.returns.false_alarm_rate}};
+  const ReturnModelConfig& r = config.returns;
+  meta.sensor.parameters =
+      json_io::write(HorizonParameters{r.range_noise_m,
+                                       r.angular_noise_deg,
+                                       {r.divergence_vertical_deg, r.divergence_horizontal_deg},
+                                       r.footprint_samples,
+                                       r.min_range_m,
+                                       r.false_alarm_rate});
   const std::string hash = content_hash(all);
   return {Simulator(std::move(world), config), std::move(meta), hash};
 }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <vector>
 
 #include "json_support.hpp"
 
@@ -90,53 +92,85 @@ std::optional<Hit> Scene::cast(const Ray& ray, double max_range) const {
   return best;
 }
 
+namespace {
+
+struct ReliefFile {
+  double amplitude_m = 0.0;
+  double wavelength_m = 1.0;
+  double heading_deg = 0.0;
+  double phase_deg = 0.0;
+};
+
+template <class V, json_io::Either<ReliefFile> S>
+void fields(V& v, S& r) {
+  v("amplitude_m", r.amplitude_m, json_io::required);
+  v("wavelength_m", r.wavelength_m, json_io::required, json_io::positive);
+  v("heading_deg", r.heading_deg);
+  v("phase_deg", r.phase_deg);
+}
+
+struct GroundFile {
+  double height_m = 0.0;
+  std::string material;
+  std::vector<ReliefFile> relief;
+};
+
+template <class V, json_io::Either<GroundFile> S>
+void fields(V& v, S& g) {
+  v("height_m", g.height_m);
+  v("material", g.material, json_io::required);
+  v("relief", g.relief);
+}
+
+struct SceneFile {
+  std::string name;
+  std::string description;
+  MaterialTable materials = default_materials();
+  std::optional<GroundFile> ground;
+  std::vector<detail::PrimitiveFile> objects;
+};
+
+template <class V, json_io::Either<SceneFile> S>
+void fields(V& v, S& s) {
+  v("name", s.name, json_io::required);
+  v("description", s.description);
+  v("materials", s.materials, detail::kReflectivity);
+  v("ground", s.ground);
+  v("objects", s.objects);
+}
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+}  // namespace
+
 Scene parse_scene(const std::string& text, const std::filesystem::path& source) {
-  const detail::JsonReader reader(source);
-  const nlohmann::json root = reader.parse(text);
-  const MaterialTable materials = reader.materials(root);
+  const auto file = detail::read_as<SceneFile>(text, source);
   Scene scene;
-  scene.name = reader.string(root, "name", "top level");
-  if (root.contains("ground")) {
-    const auto& g = reader.object(root, "ground", "top level");
+  scene.name = file.name;
+  if (file.ground) {
     Ground ground;
-    ground.height_m = reader.number_or(g, "height_m", 0.0, "ground");
-    const std::string material = reader.string(g, "material", "ground");
-    const auto found = materials.find(material);
-    if (found == materials.end())
-      reader.fail("ground.material", "unknown material \"" + material + "\"");
-    ground.reflectivity = found->second;
-    if (g.contains("relief")) {
-      if (!g.at("relief").is_array()) reader.fail("ground.relief", "expected an array");
-      for (std::size_t k = 0; k < g.at("relief").size(); ++k) {
-        const auto& r = g.at("relief")[k];
-        const std::string where = "ground.relief[" + std::to_string(k) + "]";
-        if (!r.is_object()) reader.fail(where, "expected an object");
-        ReliefTerm term;
-        term.amplitude_m = reader.number(r, "amplitude_m", where);
-        const double wavelength = reader.number(r, "wavelength_m", where);
-        if (!(wavelength > 0.0)) reader.fail(where + ".wavelength_m", "must be positive");
-        const double heading =
-            reader.number_or(r, "heading_deg", 0.0, where) * std::numbers::pi / 180.0;
-        term.wavevector = 2.0 * std::numbers::pi / wavelength *
-                          Eigen::Vector2d(std::cos(heading), std::sin(heading));
-        term.phase_rad = reader.number_or(r, "phase_deg", 0.0, where) * std::numbers::pi / 180.0;
-        ground.relief.push_back(term);
-      }
+    ground.height_m = file.ground->height_m;
+    ground.reflectivity = detail::material_reflectivity(file.materials, file.ground->material,
+                                                        source, "ground.material");
+    for (const ReliefFile& r : file.ground->relief) {
+      ReliefTerm term;
+      term.amplitude_m = r.amplitude_m;
+      const double heading = r.heading_deg * kDegToRad;
+      term.wavevector = 2.0 * std::numbers::pi / r.wavelength_m *
+                        Eigen::Vector2d(std::cos(heading), std::sin(heading));
+      term.phase_rad = r.phase_deg * kDegToRad;
+      ground.relief.push_back(term);
     }
     scene.ground = ground;
   }
-  if (root.contains("objects")) {
-    if (!root.at("objects").is_array()) reader.fail("objects", "expected an array");
-    const auto& objects = root.at("objects");
-    for (std::size_t k = 0; k < objects.size(); ++k)
-      scene.primitives.push_back(
-          reader.primitive(objects[k], materials, "objects[" + std::to_string(k) + "]"));
-  }
+  for (std::size_t k = 0; k < file.objects.size(); ++k)
+    scene.primitives.push_back(detail::make_primitive(file.objects[k], file.materials, source,
+                                                      "objects[" + std::to_string(k) + "]"));
   return scene;
 }
 
 Scene load_scene(const std::filesystem::path& path) {
-  return parse_scene(detail::read_text(path), path);
+  return parse_scene(read_text(path), path);
 }
 
 Scene sphere_scene(double radius_m, double reflectivity) {

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "json_support.hpp"
+#include "uavtrack/io/error.hpp"
 
 namespace uavtrack::sim {
 
@@ -11,23 +12,39 @@ std::optional<Hit> UavModel::cast_body(const Ray& body_ray, double max_range) co
   return nearest_hit(parts, body_ray, max_range);
 }
 
+namespace {
+
+struct UavFile {
+  std::string name;
+  std::string description;
+  double size_m = 0.0;
+  MaterialTable materials = default_materials();
+  std::vector<detail::PrimitiveFile> parts;
+};
+
+template <class V, json_io::Either<UavFile> S>
+void fields(V& v, S& u) {
+  v("name", u.name, json_io::required);
+  v("description", u.description);
+  v("size_m", u.size_m, json_io::required, json_io::positive);
+  v("materials", u.materials, detail::kReflectivity);
+  v("parts", u.parts, json_io::required);
+}
+
+}  // namespace
+
 UavModel parse_uav_model(const std::string& text, const std::filesystem::path& source) {
-  const detail::JsonReader reader(source);
-  const nlohmann::json root = reader.parse(text);
-  const MaterialTable materials = reader.materials(root);
+  const auto file = detail::read_as<UavFile>(text, source);
+  if (file.parts.empty()) throw InputError(source, "parts", "expected a non-empty array of parts");
   UavModel model;
-  model.name = reader.string(root, "name", "top level");
-  if (root.contains("description"))
-    model.description = reader.string(root, "description", "top level");
-  model.size_m = reader.number(root, "size_m", "top level");
-  if (!(model.size_m > 0.0)) reader.fail("size_m", "must be positive");
-  if (!root.contains("parts") || !root.at("parts").is_array() || root.at("parts").empty())
-    reader.fail("parts", "expected a non-empty array of parts");
-  const auto& parts = root.at("parts");
-  for (std::size_t k = 0; k < parts.size(); ++k) {
+  model.name = file.name;
+  model.description = file.description;
+  model.size_m = file.size_m;
+  for (std::size_t k = 0; k < file.parts.size(); ++k) {
     const std::string where = "parts[" + std::to_string(k) + "]";
-    Primitive p = reader.primitive(parts[k], materials, where);
-    if (p.shape == Shape::room) reader.fail(where + ".shape", "a UAV part cannot be a room");
+    Primitive p = detail::make_primitive(file.parts[k], file.materials, source, where);
+    if (p.shape == Shape::room)
+      throw InputError(source, where + ".shape", "a UAV part cannot be a room");
     model.bounding_radius_m =
         std::max(model.bounding_radius_m, p.centre.norm() + p.bounding_radius);
     model.parts.push_back(p);
@@ -36,7 +53,7 @@ UavModel parse_uav_model(const std::string& text, const std::filesystem::path& s
 }
 
 UavModel load_uav_model(const std::filesystem::path& path) {
-  return parse_uav_model(detail::read_text(path), path);
+  return parse_uav_model(read_text(path), path);
 }
 
 Eigen::Matrix3d multirotor_attitude(const Eigen::Vector3d& velocity,

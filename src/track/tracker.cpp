@@ -3,6 +3,7 @@
 // configuration predicts, searches its radius around the prediction and updates its filter.
 #include "uavtrack/track/tracker.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <memory>
@@ -22,9 +23,7 @@ double seconds(Clock::time_point from, Clock::time_point to) {
 }
 
 bool same_search(const SearchParams& a, const SearchParams& b) {
-  return a.octree_resolution_m == b.octree_resolution_m &&
-         a.octomap_resolution_m == b.octomap_resolution_m && a.voxel_cell_m == b.voxel_cell_m &&
-         a.voxelgrid_leaf_m == b.voxelgrid_leaf_m && a.kdtree_leaf_size == b.kdtree_leaf_size;
+  return json_io::write(a) == json_io::write(b);  // every field, as config.hpp lists them
 }
 
 void check_group(std::span<const TrackerConfig> configs) {
@@ -71,6 +70,11 @@ struct Lane {
 };
 
 }  // namespace
+
+TrackStart track_start(const RecordingMeta& meta) {
+  const Eigen::Affine3d sensor_to_world(meta.sensor_to_world);
+  return {meta.initial_time_s, sensor_to_world.inverse() * meta.initial_position_world};
+}
 
 std::vector<std::vector<FrameResult>> track_group(std::span<const ScanView> scans,
                                                   const TrackStart& start,

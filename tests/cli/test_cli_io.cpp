@@ -129,5 +129,91 @@ TEST(CliImportMocap, BadCsvExitsTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir / "out.tum"));
 }
 
+// Every JSON input rejects a key it does not know, naming its path: a one-bit typo must not
+// silently leave a default in place.
+struct UnknownKeys : ::testing::Test {
+  fs::path dir = scratch(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::path datasets = fs::path(UAVTRACK_SOURCE_DIR) / "datasets";
+
+  void expect_rejected(const std::string& args, const fs::path& file, const std::string& key) {
+    const CliRun r = run_cli(args, dir);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(r.err, "uavtrack: " + file.string() + ": " + key + ": unknown key\n");
+  }
+  // A copy of a shipped file with one more key.
+  fs::path with_key(const fs::path& shipped, const std::string& key) const {
+    auto j = nlohmann::json::parse(slurp(shipped));
+    j[key] = 1;
+    const fs::path copy = dir / shipped.filename();
+    std::ofstream(copy) << j.dump(1);
+    return copy;
+  }
+  fs::path preset(const std::string& scene, const std::string& uav,
+                  const std::string& extra = "") const {
+    const fs::path p = dir / "preset.json";
+    std::ofstream(p) << R"({"name": "p", "description": "d", "scene": ")" << scene
+                     << R"(", "uav": ")" << uav << R"(", "trajectory": {"waypoints": ")"
+                     << (datasets / "trajectories" / "hover.json").string()
+                     << R"("}, "sensor": {"position_m": [0, 0, 1.2]}, "duration_s": 0.05)" << extra
+                     << "}";
+    return p;
+  }
+  std::string simulate(const fs::path& preset_file) const {
+    return "simulate --preset '" + preset_file.string() + "' -q -o '" + (dir / "out").string() +
+           "'";
+  }
+};
+
+TEST_F(UnknownKeys, RecordingJsonWithAFlippedBit) {
+  const fs::path rec = dir / "rec";
+  RecordingMeta meta;
+  meta.sensor.parameters = {{"angular_noise_deg", 0.05}, {"range_noise_m", 0.02}};
+  RecordingWriter writer(rec, meta);
+  writer.finish();
+  std::string text = slurp(rec / "recording.json");
+  ASSERT_EQ(run_cli("info '" + rec.string() + "'", dir).code, 0);
+  text.replace(text.find("angular_noise_deg"), 17, "angul!r_noise_deg");
+  std::ofstream(rec / "recording.json", std::ios::trunc) << text;
+  expect_rejected("info '" + rec.string() + "'", rec / "recording.json",
+                  "sensor.parameters.angul!r_noise_deg");
+}
+
+TEST_F(UnknownKeys, Preset) {
+  const std::string scene = (datasets / "scenes" / "open-field.json").string();
+  const std::string uav = (datasets / "uavs" / "dji-tello.json").string();
+  ASSERT_EQ(run_cli(simulate(preset(scene, uav)), dir).code, 0);
+  expect_rejected(simulate(preset(scene, uav, R"(, "sede": 2)")), dir / "preset.json", "sede");
+}
+
+TEST_F(UnknownKeys, Scene) {
+  const fs::path scene = with_key(datasets / "scenes" / "open-field.json", "grund");
+  const std::string uav = (datasets / "uavs" / "dji-tello.json").string();
+  expect_rejected(simulate(preset(scene.string(), uav)), scene, "grund");
+}
+
+TEST_F(UnknownKeys, UavModel) {
+  const std::string scene = (datasets / "scenes" / "open-field.json").string();
+  const fs::path uav = with_key(datasets / "uavs" / "dji-tello.json", "size");
+  expect_rejected(simulate(preset(scene, uav.string())), uav, "size");
+}
+
+TEST_F(UnknownKeys, TrackerConfig) {
+  const fs::path config = dir / "config.json";
+  std::ofstream(config) << R"({"filter": "kf", "kf": {"sigma_q": 1}})";
+  expect_rejected("run '" + small_recording(dir).string() + "' --config '" + config.string() +
+                      "' -o '" + (dir / "run").string() + "'",
+                  config, "kf.sigma_q");
+  EXPECT_FALSE(fs::exists(dir / "run"));
+}
+
+TEST_F(UnknownKeys, SweepSpec) {
+  const fs::path config = dir / "sweep.json";
+  std::ofstream(config) << R"({"scans": [2], "tracker": {"radius": 0.6}})";
+  expect_rejected("sweep '" + small_recording(dir).string() + "' --config '" + config.string() +
+                      "' -q -o '" + (dir / "sweep").string() + "'",
+                  config, "tracker.radius");
+  EXPECT_FALSE(fs::exists(dir / "sweep"));
+}
+
 }  // namespace
 }  // namespace uavtrack

@@ -265,9 +265,21 @@ TEST_F(SweepTest, ConfigFileKeysOverrideTheDefaults) {
   EXPECT_EQ(s.sliding, std::vector<bool>{true});
   EXPECT_EQ(s.backends, search_backend_names());
   EXPECT_DOUBLE_EQ(s.base.radius_m, 0.6);
-  EXPECT_THROW(spec_from_json({{"filterz", {"kf"}}}, "sweep.json"), UsageError);
-  EXPECT_THROW(spec_from_json({{"scans", "2"}}, "sweep.json"), UsageError);
-  EXPECT_THROW(spec_from_json({{"modes", {"sideways"}}}, "sweep.json"), UsageError);
+  auto error = [](const nlohmann::json& bad) {
+    try {
+      spec_from_json(bad, "sweep.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error({{"filterz", {"kf"}}}), "sweep.json: filterz: unknown key");
+  EXPECT_EQ(error({{"tracker", {{"kf", {{"sigma_q", 1}}}}}}),
+            "sweep.json: tracker.kf.sigma_q: unknown key");
+  EXPECT_EQ(error({{"ape", {{"allign", true}}}}), "sweep.json: ape.allign: unknown key");
+  EXPECT_EQ(error({{"scans", "2"}}), "sweep.json: scans: expected an array, found string");
+  EXPECT_EQ(error({{"modes", {"sideways"}}}),
+            "sweep.json: modes[0]: expected one of \"tumbling\", \"sliding\", found \"sideways\"");
 }
 
 }  // namespace

@@ -1,9 +1,8 @@
 // The whole run on a recording written to disk: tracking in the sensor frame, evaluation in the
 // world frame through the extrinsic, and (when the CLI is built) `uavtrack run` / `uavtrack ape`
 // with their outputs and bad-input exits.
-#include <unistd.h>
-
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <Eigen/Geometry>
 #include <cstdlib>
@@ -12,7 +11,7 @@
 #include <sstream>
 
 #include "track/synthetic.hpp"
-#include "uavtrack/eval/evaluation.hpp"
+#include "uavtrack/eval/trackable_recording.hpp"
 #include "uavtrack/io/recording.hpp"
 
 namespace uavtrack {
@@ -70,26 +69,35 @@ struct RecordingFixture : testing::Test {
 };
 
 TEST_F(RecordingFixture, TracksAndEvaluatesInTheWorldFrame) {
-  const Recording rec = Recording::open(dir / "rec");
-  const RecordingMeta& meta = rec.meta();
-  const TrackStart start{meta.initial_time_s, Eigen::Affine3d(meta.sensor_to_world).inverse() *
-                                                  meta.initial_position_world};
-  EXPECT_TRUE(start.position_sensor.isApprox(target.centre(target.start_s()), 1e-9));
-  const auto scans = rec.scans();
-  for (const FilterKind filter : {FilterKind::kf, FilterKind::ekf, FilterKind::cv}) {
-    TrackerConfig config;
-    config.filter = filter;
-    const RunEvaluation e = evaluate_run(track(scans, start, config), meta, rec.ground_truth());
-    EXPECT_EQ(e.ape.matched, 150u) << to_string(filter);
-    EXPECT_LT(e.ape.mean, 0.2) << to_string(filter);
-    EXPECT_GT(e.quality.coverage, 0.99) << to_string(filter);
+  const TrackableRecording rec(Recording::open(dir / "rec"));
+  EXPECT_TRUE(rec.start().position_sensor.isApprox(target.centre(target.start_s()), 1e-9));
+  EXPECT_EQ(rec.start().stamp_s, rec.recording().meta().initial_time_s);
+  std::vector<TrackerConfig> configs(3);
+  configs[0].filter = FilterKind::kf;
+  configs[1].filter = FilterKind::ekf;
+  configs[2].filter = FilterKind::cv;
+  const std::vector<TrackedRun> runs = rec.run(configs);
+  ASSERT_EQ(runs.size(), configs.size());
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const std::string filter = to_string(configs[k].filter);
+    const RunEvaluation& e = runs[k].evaluation;
+    EXPECT_EQ(runs[k].frames.size(), 150u) << filter;
+    EXPECT_EQ(e.ape.matched, 150u) << filter;
+    EXPECT_LT(e.ape.mean, 0.2) << filter;
+    EXPECT_GT(e.quality.coverage, 0.99) << filter;
     EXPECT_EQ(e.quality.loss_events, 0u);
     EXPECT_DOUBLE_EQ(e.quality.detection_rate, 1.0);
     // In the sensor frame the estimates would be metres off.
-    RecordingMeta identity = meta;
+    RecordingMeta identity = rec.recording().meta();
     identity.sensor_to_world.setIdentity();
-    EXPECT_GT(evaluate_run(track(scans, start, config), identity, rec.ground_truth()).ape.mean, 3);
+    EXPECT_GT(evaluate_run(runs[k].frames, identity, rec.recording().ground_truth()).ape.mean, 3);
   }
+}
+
+TEST_F(RecordingFixture, AShortReplayTracksTheFirstScansOnly) {
+  const TrackableRecording rec(Recording::open(dir / "rec"), 20);
+  EXPECT_EQ(rec.scans().size(), 20u);
+  EXPECT_EQ(rec.scans().front().start_ns, rec.recording().scan(0).start_ns);
 }
 
 TEST_F(RecordingFixture, CommandLine) {

@@ -89,7 +89,7 @@ TEST_F(CorruptRecording, FutureMetadataVersion) {
   meta["format_version"] = 7;
   write_bytes(dir_ / "recording.json", meta.dump());
   const std::string message = open_error(dir_);
-  EXPECT_THAT(message, StartsWith((dir_ / "recording.json").string() + ": key 'format_version': "));
+  EXPECT_THAT(message, StartsWith((dir_ / "recording.json").string() + ": format_version: "));
   EXPECT_THAT(message, HasSubstr("format version 7 is newer than this reader (1)"));
 }
 
@@ -97,12 +97,12 @@ TEST_F(CorruptRecording, MalformedMetadata) {
   write_bytes(dir_ / "recording.json", "{\"format_version\": 1,\n \"scan_period_s\": }");
   const std::string message = open_error(dir_);
   EXPECT_THAT(message, StartsWith((dir_ / "recording.json").string() + ": byte "));
-  EXPECT_THAT(message, HasSubstr("invalid JSON"));
+  EXPECT_THAT(message, HasSubstr("not valid JSON"));
 
   write_bytes(dir_ / "recording.json", R"({"format_version": 1, "sensor": {"lasers": "six"}})");
-  EXPECT_THAT(open_error(dir_), HasSubstr("key 'sensor.lasers': expected an integer"));
+  EXPECT_THAT(open_error(dir_), HasSubstr("sensor.lasers: expected an integer"));
   write_bytes(dir_ / "recording.json", R"({"format_version": 1, "no_return": "kept"})");
-  EXPECT_THAT(open_error(dir_), HasSubstr("key 'no_return': expected \"dropped\" or \"flagged\""));
+  EXPECT_THAT(open_error(dir_), HasSubstr("no_return: expected one of \"dropped\", \"flagged\""));
 }
 
 TEST_F(CorruptRecording, MissingScanFile) {

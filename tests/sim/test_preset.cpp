@@ -1,6 +1,5 @@
-#include <unistd.h>
-
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -27,7 +26,7 @@ void write(const fs::path& p, const std::string& text) {
 // A scratch repository: <tmp>/repo/datasets/{presets,scenes,uavs,trajectories}.
 struct ScratchRepo {
   fs::path root = fs::path(testing::TempDir()) /
-                 ("uavtrack-sim-presets-" + std::to_string(::getpid())) / "repo";
+                  ("uavtrack-sim-presets-" + std::to_string(::getpid())) / "repo";
   ScratchRepo() {
     fs::remove_all(root.parent_path());
     fs::create_directories(root / "datasets" / "presets");
@@ -148,7 +147,7 @@ TEST(Preset, ErrorsNameTheFileAndTheKey) {
   text = kGoodPreset;
   text.replace(text.find("\"sensor\""), 8, "\"sensr\"");
   const std::string sensor = error_of([&] { prepare_simulation(repo.preset("s", text)); });
-  EXPECT_NE(sensor.find("missing \"sensor\""), std::string::npos) << sensor;
+  EXPECT_NE(sensor.find("s.json: sensor: missing"), std::string::npos) << sensor;
 
   PresetOverrides o;
   o.duration_s = -1.0;

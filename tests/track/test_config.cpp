@@ -2,14 +2,15 @@
 
 #include "uavtrack/io/error.hpp"
 #include "uavtrack/track/config.hpp"
+#include "uavtrack/track/tracker.hpp"
 
 namespace uavtrack {
 namespace {
 
 std::string usage_error(const nlohmann::json& j) {
   try {
-    config_from_json(j);
-  } catch (const UsageError& e) {
+    config_from_json(j, "config.json");
+  } catch (const InputError& e) {
     return e.what();
   }
   return "";
@@ -39,11 +40,41 @@ TEST(Config, ReadsOnlyTheKeysGiven) {
 }
 
 TEST(Config, UnknownKeysAreNamed) {
-  const std::string what =
-      usage_error(nlohmann::json::parse(R"({"radius": 1, "kf": {"sigma_q": 1, "sigma_z": 0.1}})"));
-  EXPECT_NE(what.find("radius"), std::string::npos) << what;
-  EXPECT_NE(what.find("kf.sigma_q"), std::string::npos) << what;
-  EXPECT_EQ(what.find("sigma_z"), std::string::npos) << what;
+  EXPECT_EQ(usage_error(nlohmann::json::parse(R"({"kf": {"sigma_q": 1, "sigma_z": 0.1}})")),
+            "config.json: kf.sigma_q: unknown key");
+  EXPECT_EQ(usage_error(nlohmann::json::parse(R"({"radius": 1})")),
+            "config.json: radius: unknown key");
+}
+
+TEST(Config, ValidateNamesTheField) {
+  TrackerConfig c;
+  EXPECT_NO_THROW(validate(c));
+  c.ekf.initial_vz_sigma = 0;
+  EXPECT_THROW(validate(c), UsageError);
+  c = {};
+  c.integration.scans = 0;
+  try {
+    validate(c);
+    FAIL();
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(), "config: integration.scans: must be at least 1, found 0");
+  }
+}
+
+TEST(Config, SameSearchComparesEveryField) {
+  // track_group refuses configurations whose backends' parameters differ in any field.
+  const std::vector<TrackerConfig> same(2);
+  std::vector<ScanBuffer> buffers(2);
+  std::vector<ScanView> scans;
+  for (std::size_t k = 0; k < buffers.size(); ++k) {
+    buffers[k].start_ns = static_cast<std::int64_t>(k) * 10'000'000;
+    buffers[k].push_back({1, 0, 0, 0, 0, 0, 0});
+    scans.push_back(buffers[k].view());
+  }
+  EXPECT_NO_THROW(track_group(scans, {}, same));
+  std::vector<TrackerConfig> differ(2);
+  differ[1].search.kdtree_leaf_size = 11;
+  EXPECT_THROW(track_group(scans, {}, differ), UsageError);
 }
 
 TEST(Config, WrongTypesAndValuesAreUsageErrors) {

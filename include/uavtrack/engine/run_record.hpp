@@ -21,7 +21,4 @@ nlohmann::json timing_record(const Group& group, const RecordingInfo& recording,
                              const TrackerConfig& config, std::size_t frames,
                              const LatencyStats& latency);
 
-/// Where the tracker starts: the recording's known initial position, in the sensor frame.
-TrackStart track_start(const RecordingMeta& meta);
-
 }  // namespace uavtrack::engine

@@ -7,6 +7,7 @@
 // end, so a recording that exists is complete; a writer that dies leaves only the staging
 // directory, whose scans.utr has no footer and is rejected by the reader.
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "uavtrack/io/json_reader.hpp"
 #include "uavtrack/io/scan.hpp"
 #include "uavtrack/io/trajectory.hpp"
 
@@ -36,7 +38,40 @@ struct TargetInfo {
   double bounding_radius_m = 0.35;  // sphere around the centre holding the whole target
 };
 
-enum class NoReturnPolicy { dropped, flagged };  // flagged: kept as (0,0,0), as the Livox recorder does
+enum class NoReturnPolicy {
+  dropped,
+  flagged
+};  // flagged: kept as (0,0,0), as the Livox recorder does
+inline constexpr json_io::Name<NoReturnPolicy> kNoReturnNames[] = {
+    {NoReturnPolicy::dropped, "dropped"}, {NoReturnPolicy::flagged, "flagged"}};
+constexpr std::span<const json_io::Name<NoReturnPolicy>> names(NoReturnPolicy) {
+  return kNoReturnNames;
+}
+
+/// sensor.parameters of a "livox-horizon" recording: the simulated Horizon's return model (the
+/// simulator writes them from this list; imports of a real Horizon carry none). They are read
+/// strictly, so a corrupted key is an error rather than a silently missing noise figure. Other
+/// sensor models' parameters are model-specific and free-form (this reader cannot know them).
+struct HorizonParameters {
+  double range_noise_m = 0;
+  double angular_noise_deg = 0;
+  std::array<double, 2> divergence_deg{};  // vertical, horizontal
+  int footprint_samples = 0;
+  double min_range_m = 0;
+  double false_alarm_rate = 0;
+};
+inline constexpr const char* kHorizonModel = "livox-horizon";
+
+template <class V, json_io::Either<HorizonParameters> S>
+void fields(V& v, S& p) {
+  const json_io::Bound non_negative = json_io::at_least(0);
+  v("range_noise_m", p.range_noise_m, non_negative);
+  v("angular_noise_deg", p.angular_noise_deg, non_negative);
+  v("divergence_deg", p.divergence_deg, non_negative);
+  v("footprint_samples", p.footprint_samples, non_negative);
+  v("min_range_m", p.min_range_m, non_negative);
+  v("false_alarm_rate", p.false_alarm_rate, json_io::within(0, 1));
+}
 
 struct RecordingMeta {
   int format_version = kRecordingFormatVersion;
@@ -47,11 +82,14 @@ struct RecordingMeta {
   double initial_time_s = 0.0;  // clock of the scans and of the ground truth
   Eigen::Vector3d initial_position_world = Eigen::Vector3d::Zero();
   NoReturnPolicy no_return = NoReturnPolicy::dropped;
-  nlohmann::json provenance = nlohmann::json::object();  // simulator preset/seed/trajectory, or importer/source/hash
+  nlohmann::json provenance =
+      nlohmann::json::object();  // simulator preset/seed/trajectory, or importer/source/hash
   std::string notes;
 };
 
 nlohmann::json to_json(const RecordingMeta& meta);
+/// Keys are the field names, nested as the structs are; absent keys take their defaults (hand-
+/// written recordings stay short), format_version is required, unknown keys are an InputError.
 RecordingMeta meta_from_json(const nlohmann::json& j, const std::filesystem::path& source);
 
 enum class Verify { all, lazy };  // all: every block's checksum and coordinates checked on open
@@ -70,8 +108,8 @@ class Recording {
   const Trajectory& ground_truth() const;  // empty when the recording has none
   std::size_t scan_count() const;
   std::uint64_t point_count() const;
-  ScanView scan(std::size_t k) const;      // random access through the index
-  std::vector<ScanView> scans() const;     // all, in time order
+  ScanView scan(std::size_t k) const;   // random access through the index
+  std::vector<ScanView> scans() const;  // all, in time order
 
  private:
   struct Impl;
@@ -86,7 +124,8 @@ class RecordingWriter {
   RecordingWriter(RecordingWriter&&) noexcept;
   ~RecordingWriter();  // unfinished: the staging directory is removed
 
-  /// Rejects NaN/Inf coordinates and start times going back (UsageError-free: std::invalid_argument).
+  /// Rejects NaN/Inf coordinates and start times going back (UsageError-free:
+  /// std::invalid_argument).
   void write_scan(const ScanView& scan);
   void set_ground_truth(Trajectory ground_truth);
   void set_meta(RecordingMeta meta);  // e.g. provenance known only at the end

@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include "uavtrack/io/recording.hpp"
 #include "uavtrack/io/scan.hpp"
 #include "uavtrack/track/config.hpp"
 
@@ -26,6 +27,9 @@ struct TrackStart {
   double stamp_s = 0;
   Eigen::Vector3d position_sensor = Eigen::Vector3d::Zero();
 };
+
+/// Where the tracker starts on a recording: its known initial position, in the sensor frame.
+TrackStart track_start(const RecordingMeta& meta);
 
 /// Runs the tracker over `scans` (time order). Throws UsageError on a bad config
 /// (N < 1, unknown backend, see validate()) and std::invalid_argument on no scans.

@@ -1,0 +1,40 @@
+#pragma once
+// One recording made ready for tracking and evaluation, the way every caller tracks one (the
+// sweep, `uavtrack run`, `uavtrack perf replay`, the tests): opened, its returns taken (no-return
+// shots removed), the tracker started at the recording's known initial position.
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "uavtrack/eval/evaluation.hpp"
+#include "uavtrack/io/recording.hpp"
+#include "uavtrack/track/tracker.hpp"
+
+namespace uavtrack {
+
+struct TrackedRun {
+  std::vector<FrameResult> frames;
+  RunEvaluation evaluation;
+};
+
+class TrackableRecording {
+ public:
+  /// `max_scans` > 0: only the first max_scans scans (a short replay).
+  explicit TrackableRecording(Recording recording, std::size_t max_scans = 0);
+
+  const Recording& recording() const { return recording_; }
+  std::span<const ScanView> scans() const { return returns_.scans(); }
+  const TrackStart& start() const { return start_; }
+
+  /// Every configuration over one window stream (track_group's rules), each run evaluated
+  /// against the recording's ground truth (evaluate_run's exceptions).
+  std::vector<TrackedRun> run(std::span<const TrackerConfig> configs, const ApeOptions& ape = {},
+                              const QualityOptions& quality = {}) const;
+
+ private:
+  Recording recording_;
+  ReturnScans returns_;
+  TrackStart start_;
+};
+
+}  // namespace uavtrack

@@ -1,0 +1,33 @@
+#include "uavtrack/eval/trackable_recording.hpp"
+
+#include <algorithm>
+
+namespace uavtrack {
+namespace {
+
+std::vector<ScanView> first_scans(const Recording& recording, std::size_t max_scans) {
+  std::vector<ScanView> scans = recording.scans();
+  if (max_scans > 0) scans.resize(std::min(max_scans, scans.size()));
+  return scans;
+}
+
+}  // namespace
+
+TrackableRecording::TrackableRecording(Recording recording, std::size_t max_scans)
+    : recording_(std::move(recording)),
+      returns_(first_scans(recording_, max_scans)),
+      start_(track_start(recording_.meta())) {}
+
+std::vector<TrackedRun> TrackableRecording::run(std::span<const TrackerConfig> configs,
+                                                const ApeOptions& ape,
+                                                const QualityOptions& quality) const {
+  std::vector<TrackedRun> runs;
+  for (auto& frames : track_group(scans(), start_, configs)) {
+    RunEvaluation evaluation =
+        evaluate_run(frames, recording_.meta(), recording_.ground_truth(), ape, quality);
+    runs.push_back({std::move(frames), std::move(evaluation)});
+  }
+  return runs;
+}
+
+}  // namespace uavtrack

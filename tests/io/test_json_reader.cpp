@@ -1,0 +1,148 @@
+// json_io: one field list reads, writes and validates a struct; every error names the file and
+// the key path.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "uavtrack/io/json_reader.hpp"
+
+namespace uavtrack {
+namespace {
+
+using ::testing::HasSubstr;
+
+enum class Colour { red, green };
+constexpr json_io::Name<Colour> kColourNames[] = {{Colour::red, "red"}, {Colour::green, "green"}};
+constexpr std::span<const json_io::Name<Colour>> names(Colour) {
+  return kColourNames;
+}
+
+struct Inner {
+  double gain = 1.0;
+  int count = 3;
+};
+
+template <class V, json_io::Either<Inner> S>
+void fields(V& v, S& s) {
+  v("gain", s.gain, json_io::positive);
+  v("count", s.count, json_io::within(1, 10));
+}
+
+struct Outer {
+  std::string name;
+  Colour colour = Colour::red;
+  Inner inner;
+  std::vector<Inner> items;
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();
+  std::optional<bool> flag;
+};
+
+template <class V, json_io::Either<Outer> S>
+void fields(V& v, S& s) {
+  v("name", s.name, json_io::required);
+  v("colour", s.colour);
+  v("inner", s.inner);
+  v("items", s.items);
+  v("at", s.at);
+  v("flag", s.flag);
+}
+
+std::string read_error(const std::string& text) {
+  try {
+    Outer out;
+    json_io::read(json_io::parse(text, "in.json"), "in.json", out);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(JsonReader, ReadsTheKeysGivenOverTheDefaults) {
+  Outer out;
+  json_io::read(json_io::parse(R"({"name": "a", "colour": "green", "inner": {"count": 5},
+                                   "items": [{}, {"gain": 2}], "at": [1, 2, 3]})",
+                               "in.json"),
+                "in.json", out);
+  EXPECT_EQ(out.name, "a");
+  EXPECT_EQ(out.colour, Colour::green);
+  EXPECT_EQ(out.inner.count, 5);
+  EXPECT_EQ(out.inner.gain, 1.0);
+  ASSERT_EQ(out.items.size(), 2u);
+  EXPECT_EQ(out.items[1].gain, 2.0);
+  EXPECT_EQ(out.at, Eigen::Vector3d(1, 2, 3));
+  EXPECT_FALSE(out.flag);
+}
+
+TEST(JsonReader, UnknownKeysAreNamedByTheirPath) {
+  EXPECT_EQ(read_error(R"({"name": "a", "inner": {"gian": 2}})"),
+            "in.json: inner.gian: unknown key");
+  EXPECT_EQ(read_error(R"({"name": "a", "items": [{}, {"cont": 1}]})"),
+            "in.json: items[1].cont: unknown key");
+  EXPECT_EQ(read_error(R"({"name": "a", "nmae": "b"})"), "in.json: nmae: unknown key");
+}
+
+TEST(JsonReader, WrongTypesNameThePathAndTheExpectedType) {
+  EXPECT_EQ(read_error(R"({"name": 3})"), "in.json: name: expected a string, found number");
+  EXPECT_EQ(read_error(R"({"name": "a", "inner": {"count": 2.5}})"),
+            "in.json: inner.count: expected an integer, found number");
+  EXPECT_EQ(read_error(R"({"name": "a", "inner": []})"),
+            "in.json: inner: expected an object, found array");
+  EXPECT_EQ(read_error(R"({"name": "a", "at": [1, 2]})"),
+            "in.json: at: expected 3 entries, found 2");
+  EXPECT_EQ(read_error(R"({"name": "a", "colour": "blue"})"),
+            "in.json: colour: expected one of \"red\", \"green\", found \"blue\"");
+  EXPECT_EQ(read_error("[1]"), "in.json: top level: expected an object, found array");
+}
+
+TEST(JsonReader, RulesAndRequiredKeys) {
+  EXPECT_EQ(read_error("{}"), "in.json: name: missing");
+  EXPECT_EQ(read_error(R"({"name": "a", "inner": {"gain": 0}})"),
+            "in.json: inner.gain: must be positive, found 0.0");
+  EXPECT_EQ(read_error(R"({"name": "a", "items": [{"count": 11}]})"),
+            "in.json: items[0].count: must be within [1, 10], found 11");
+  EXPECT_EQ(read_error(R"({"name": "a", "at": [1, 2, 1e999]})"),
+            "in.json: top level: not valid JSON: a number out of range");
+}
+
+TEST(JsonReader, ParseErrorsGiveTheByteOffset) {
+  EXPECT_EQ(read_error("{\"name\": }"), "in.json: byte 10: not valid JSON");
+  const std::filesystem::path missing = std::filesystem::path(testing::TempDir()) / "no-such.json";
+  try {
+    json_io::read_file(missing);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), testing::StartsWith(missing.string() + ": open: "));
+  }
+}
+
+TEST(JsonReader, WriteAndValidateUseTheSameFields) {
+  Outer out;
+  out.name = "b";
+  out.items = {Inner{2.0, 4}};
+  out.flag = true;
+  const nlohmann::json j = json_io::write(out);
+  EXPECT_EQ(j, nlohmann::json::parse(R"({"name": "b", "colour": "red",
+      "inner": {"gain": 1.0, "count": 3}, "items": [{"gain": 2.0, "count": 4}],
+      "at": [0.0, 0.0, 0.0], "flag": true})"));
+  Outer back;
+  json_io::read(j, "w.json", back);
+  EXPECT_EQ(json_io::write(back), j);
+
+  EXPECT_NO_THROW(json_io::validate(out));
+  out.at.z() = std::nan("");
+  EXPECT_THROW(json_io::validate(out), UsageError);
+  out.at.z() = 0;
+  out.inner.gain = -1;
+  try {
+    json_io::validate(out);
+    FAIL();
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(), "inner.gain: must be positive, found -1.0");
+  }
+}
+
+}  // namespace
+}  // namespace uavtrack

@@ -201,12 +201,8 @@ class Reader {
   /// The first key no field asked for is an error.
   void finish() const;
 
-  bool has(const char* key) const { return object_.contains(key); }
-  [[noreturn]] void fail(const std::string& path, const std::string& what) const;
-  const std::filesystem::path& file() const { return file_; }
-  const std::string& path() const { return path_; }
-
  private:
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const;
   void read_value(const nlohmann::json& v, const std::string& path, bool& out) const;
   void read_value(const nlohmann::json& v, const std::string& path, int& out) const;
   void read_value(const nlohmann::json& v, const std::string& path, std::uint64_t& out) const;

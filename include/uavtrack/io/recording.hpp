@@ -23,8 +23,10 @@ namespace uavtrack {
 
 inline constexpr int kRecordingFormatVersion = 1;
 
+inline constexpr const char* kHorizonModel = "livox-horizon";
+
 struct SensorInfo {
-  std::string model = "livox-horizon";
+  std::string model = kHorizonModel;
   double fov_horizontal_deg = 81.7;
   double fov_vertical_deg = 25.1;
   double point_rate_hz = 240000.0;
@@ -38,10 +40,8 @@ struct TargetInfo {
   double bounding_radius_m = 0.35;  // sphere around the centre holding the whole target
 };
 
-enum class NoReturnPolicy {
-  dropped,
-  flagged
-};  // flagged: kept as (0,0,0), as the Livox recorder does
+// flagged: kept as (0,0,0), as the Livox recorder does.
+enum class NoReturnPolicy { dropped, flagged };
 inline constexpr json_io::Name<NoReturnPolicy> kNoReturnNames[] = {
     {NoReturnPolicy::dropped, "dropped"}, {NoReturnPolicy::flagged, "flagged"}};
 constexpr std::span<const json_io::Name<NoReturnPolicy>> names(NoReturnPolicy) {
@@ -60,7 +60,6 @@ struct HorizonParameters {
   double min_range_m = 0;
   double false_alarm_rate = 0;
 };
-inline constexpr const char* kHorizonModel = "livox-horizon";
 
 template <class V, json_io::Either<HorizonParameters> S>
 void fields(V& v, S& p) {

@@ -67,7 +67,7 @@ struct Bound {
   bool low_open = false;
 
   bool holds(double v) const { return (low_open ? v > low : v >= low) && v <= high; }
-  std::string rule() const;  // "must be positive", "must be within 1..256", ...
+  std::string rule() const;  // "must be positive", "must be within [1, 256]", ...
 };
 inline constexpr Bound positive{0.0, std::numeric_limits<double>::infinity(), true};
 constexpr Bound at_least(double low) {

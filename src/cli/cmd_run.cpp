@@ -13,12 +13,10 @@
 
 #include "command.hpp"
 #include "uavtrack/core/error.hpp"
-#include "uavtrack/eval/evaluation.hpp"
+#include "uavtrack/eval/trackable_recording.hpp"
 #include "uavtrack/io/atomic_file.hpp"
-#include "uavtrack/io/recording.hpp"
 #include "uavtrack/sim/preset.hpp"
 #include "uavtrack/track/profile.hpp"
-#include "uavtrack/track/tracker.hpp"
 
 namespace uavtrack::cli {
 namespace {
@@ -115,32 +113,29 @@ void write_outputs(const fs::path& output,
 
 int run(const RunOptions& o) {
   const TrackerConfig config = make_config(o);
-  const Recording rec = Recording::open(o.recording);
+  TrackableRecording tracked(Recording::open(o.recording));
+  tracked.set_position_known(!o.no_initial_position);
+  const Recording& rec = tracked.recording();
   if (rec.scan_count() == 0) throw InputError(o.recording, "scans", "the recording has no scans");
   if (rec.ground_truth().empty())
     throw InputError(o.recording, "ground truth",
                      "the recording has none (groundtruth.tum), so the run cannot be evaluated");
-  const RecordingMeta& meta = rec.meta();
-  const Eigen::Affine3d world_to_sensor = Eigen::Affine3d(meta.sensor_to_world).inverse();
-  TrackStart start{meta.initial_time_s, world_to_sensor * meta.initial_position_world};
-  start.target_radius_m = meta.target.bounding_radius_m;
-  start.position_known = !o.no_initial_position;
-
-  const ReturnScans returns(rec.scans());
-  const std::span<const ScanView> scans = returns.scans();
-  const std::vector<FrameResult> frames = track(scans, start, config);
-  if (frames.empty())
+  // Fewer scans than N give no frame in either integration mode.
+  const std::size_t scans = tracked.scans().size();
+  if (scans < static_cast<std::size_t>(config.integration.scans))
     throw InputError(o.recording, "scans",
-                     std::to_string(scans.size()) +
+                     std::to_string(scans) +
                          " scans are fewer than N = " + std::to_string(config.integration.scans));
   ApeOptions ape_options;
   ape_options.t_max_diff = o.t_max_diff;
-  RunEvaluation e;
+  TrackedRun run;
   try {
-    e = evaluate_run(frames, meta, rec.ground_truth(), ape_options);
+    run = std::move(tracked.run(std::span(&config, 1), ape_options).front());
   } catch (const std::invalid_argument& error) {
     throw InputError(o.recording, "ground truth", error.what());
   }
+  const std::vector<FrameResult>& frames = run.frames;
+  const RunEvaluation& e = run.evaluation;
 
   nlohmann::json summary = to_json(e);
   summary["recording"] = fs::path(o.recording).filename().string();

@@ -17,13 +17,6 @@ nlohmann::json percentiles(const Percentiles& p) {
 
 }  // namespace
 
-TrackStart track_start(const RecordingMeta& meta) {
-  const Eigen::Affine3d sensor_to_world(meta.sensor_to_world);
-  TrackStart start{meta.initial_time_s, sensor_to_world.inverse() * meta.initial_position_world};
-  start.target_radius_m = meta.target.bounding_radius_m;
-  return start;
-}
-
 nlohmann::json run_record(const Combination& c, const RecordingInfo& recording,
                           const std::vector<FrameResult>& frames, const RunEvaluation& ev,
                           const std::string& code, const FrameSource& source) {

@@ -2,30 +2,16 @@
 #include "uavtrack/track/profile.hpp"
 
 #include <algorithm>
-#include <fstream>
 
 #include "uavtrack/core/error.hpp"
+#include "uavtrack/io/json_reader.hpp"
 
 namespace uavtrack {
 
 namespace fs = std::filesystem;
 
 TrackerConfig read_tracker_config(const fs::path& path, TrackerConfig base) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "open", "cannot read the tracker config");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path, at_byte(e.byte), "not valid JSON");
-  }
-  try {
-    return config_from_json(j, std::move(base));
-  } catch (const UsageError& e) {
-    std::string what = e.what();
-    if (what.rfind("config: ", 0) == 0) what.erase(0, 8);
-    throw InputError(path, "config", what);
-  }
+  return config_from_json(json_io::read_file(path), path, std::move(base));
 }
 
 std::vector<std::string> list_tracker_profiles(const fs::path& datasets_dir) {

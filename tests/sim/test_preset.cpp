@@ -170,7 +170,7 @@ TEST(Preset, ErrorsNameTheFileAndTheKey) {
   text = kGoodPreset;
   text.replace(text.find("\"sensor\""), 8, "\"sensr\"");
   const std::string sensor = error_of([&] { prepare_simulation(repo.preset("s", text)); });
-  EXPECT_NE(sensor.find("missing \"sensor\""), std::string::npos) << sensor;
+  EXPECT_NE(sensor.find("s.json: sensor: missing"), std::string::npos) << sensor;
 
   PresetOverrides o;
   o.duration_s = -1.0;

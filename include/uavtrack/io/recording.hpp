@@ -7,6 +7,7 @@
 // end, so a recording that exists is complete; a writer that dies leaves only the staging
 // directory, whose scans.utr has no footer and is rejected by the reader.
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "uavtrack/io/json_reader.hpp"
 #include "uavtrack/io/scan.hpp"
 #include "uavtrack/io/trajectory.hpp"
 
@@ -21,8 +23,10 @@ namespace uavtrack {
 
 inline constexpr int kRecordingFormatVersion = 1;
 
+inline constexpr const char* kHorizonModel = "livox-horizon";
+
 struct SensorInfo {
-  std::string model = "livox-horizon";
+  std::string model = kHorizonModel;
   double fov_horizontal_deg = 81.7;
   double fov_vertical_deg = 25.1;
   double point_rate_hz = 240000.0;
@@ -36,10 +40,37 @@ struct TargetInfo {
   double bounding_radius_m = 0.35;  // sphere around the centre holding the whole target
 };
 
-enum class NoReturnPolicy {
-  dropped,
-  flagged
-};  // flagged: kept as (0,0,0), as the Livox recorder does
+// flagged: kept as (0,0,0), as the Livox recorder does.
+enum class NoReturnPolicy { dropped, flagged };
+inline constexpr json_io::Name<NoReturnPolicy> kNoReturnNames[] = {
+    {NoReturnPolicy::dropped, "dropped"}, {NoReturnPolicy::flagged, "flagged"}};
+constexpr std::span<const json_io::Name<NoReturnPolicy>> names(NoReturnPolicy) {
+  return kNoReturnNames;
+}
+
+/// sensor.parameters of a "livox-horizon" recording: the simulated Horizon's return model (the
+/// simulator writes them from this list; imports of a real Horizon carry none). They are read
+/// strictly, so a corrupted key is an error rather than a silently missing noise figure. Other
+/// sensor models' parameters are model-specific and free-form (this reader cannot know them).
+struct HorizonParameters {
+  double range_noise_m = 0;
+  double angular_noise_deg = 0;
+  std::array<double, 2> divergence_deg{};  // vertical, horizontal
+  int footprint_samples = 0;
+  double min_range_m = 0;
+  double false_alarm_rate = 0;
+};
+
+template <class V, json_io::Either<HorizonParameters> S>
+void fields(V& v, S& p) {
+  const json_io::Bound non_negative = json_io::at_least(0);
+  v("range_noise_m", p.range_noise_m, non_negative);
+  v("angular_noise_deg", p.angular_noise_deg, non_negative);
+  v("divergence_deg", p.divergence_deg, non_negative);
+  v("footprint_samples", p.footprint_samples, non_negative);
+  v("min_range_m", p.min_range_m, non_negative);
+  v("false_alarm_rate", p.false_alarm_rate, json_io::within(0, 1));
+}
 
 struct RecordingMeta {
   int format_version = kRecordingFormatVersion;
@@ -56,6 +87,8 @@ struct RecordingMeta {
 };
 
 nlohmann::json to_json(const RecordingMeta& meta);
+/// Keys are the field names, nested as the structs are; absent keys take their defaults (hand-
+/// written recordings stay short), format_version is required, unknown keys are an InputError.
 RecordingMeta meta_from_json(const nlohmann::json& j, const std::filesystem::path& source);
 
 enum class Verify { all, lazy };  // all: every block's checksum and coordinates checked on open

@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include "uavtrack/io/recording.hpp"
 #include "uavtrack/io/scan.hpp"
 #include "uavtrack/track/config.hpp"
 
@@ -29,6 +30,9 @@ struct TrackStart {
   bool position_known = true;     // false: the robust tracker acquires the target itself
   double target_radius_m = 0.35;  // bounding sphere of the target (the recording's metadata)
 };
+
+/// Where the tracker starts on a recording: its known initial position, in the sensor frame.
+TrackStart track_start(const RecordingMeta& meta);
 
 /// Runs the tracker over `scans` (time order). Throws UsageError on a bad config
 /// (N < 1, unknown backend, see validate()) and std::invalid_argument on no scans.

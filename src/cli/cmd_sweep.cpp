@@ -19,7 +19,7 @@ namespace {
 
 struct SweepCliOptions {
   std::string config, output, shard = "1/1", progress = "auto", verify_frames = "100";
-  std::vector<std::string> recordings, filters, modes, backends;
+  std::vector<std::string> recordings, filters, trackers, modes, backends;
   std::vector<int> scans;
   std::vector<double> radii;
   bool sliding = false, quiet = false, no_timing = false, reuse_other_code = false;
@@ -44,6 +44,7 @@ engine::SweepSpec build_spec(const SweepCliOptions& o, const CLI::App& sub) {
   if (!o.config.empty())
     spec = engine::spec_from_json(json_io::read_file(o.config), o.config, spec);
   if (!o.recordings.empty()) spec.recordings.assign(o.recordings.begin(), o.recordings.end());
+  if (sub.count("--trackers")) spec.trackers = engine::load_profiles(o.trackers);
   if (sub.count("--filters")) {
     spec.filters.clear();
     for (const auto& f : o.filters) spec.filters.push_back(parse_filter(f));
@@ -153,6 +154,10 @@ CommandRegistration reg{
       sub->add_option("--config", o->config, "JSON sweep config (axes and tracker parameters)")
           ->check(CLI::ExistingFile);
       sub->add_option("--filters", o->filters, "Filters: kf,ekf,cv")->delimiter(',');
+      sub->add_option("--trackers", o->trackers,
+                      "Tracker profiles swept side by side (datasets/trackers: paper,robust); "
+                      "robust runs on the exact backends only")
+          ->delimiter(',');
       sub->add_option("--scans", o->scans, "Integration rates N, e.g. 2,5,10,20,50")
           ->delimiter(',');
       sub->add_option("--modes", o->modes, "Integration modes: tumbling,sliding")

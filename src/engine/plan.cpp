@@ -7,6 +7,8 @@
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/engine/sweep.hpp"
 #include "uavtrack/search/neighbor_search.hpp"
+#include "uavtrack/sim/preset.hpp"
+#include "uavtrack/track/profile.hpp"
 
 namespace uavtrack::engine {
 
@@ -73,6 +75,23 @@ nlohmann::json combination_key(const RecordingInfo& recording, const TrackerConf
           {"quality", {{"distance_m", quality.distance_m}, {"loss_min_s", quality.loss_min_s}}}};
 }
 
+namespace {
+
+// Without --trackers the base config is the one profile, unnamed.
+std::vector<SweepSpec::Profile> profiles(const SweepSpec& spec) {
+  if (spec.trackers.empty()) return {{"", spec.base}};
+  return spec.trackers;
+}
+
+}  // namespace
+
+std::vector<SweepSpec::Profile> load_profiles(const std::vector<std::string>& names) {
+  std::vector<SweepSpec::Profile> out;
+  for (const std::string& name : names)
+    out.push_back({name, tracker_profile(name, sim::default_datasets_dir())});
+  return out;
+}
+
 Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordings,
                const std::string& code) {
   Plan plan;
@@ -89,20 +108,23 @@ Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordin
                                   {"sliding", sliding},
                                   {"backend", backend},
                                   {"search", to_json(spec.base)["search"]}});
-          for (FilterKind filter : spec.filters)
-            for (double radius : spec.radii) {
-              TrackerConfig config = spec.base;
-              config.filter = filter;
-              config.integration = {n, sliding};
-              config.backend = backend;
-              config.radius_m = radius;
-              nlohmann::json key =
-                  combination_key(recordings[r], config, spec.ape, spec.quality, code);
-              const std::string hash = hash_json(key);
-              key.erase("code");
-              group.members.push_back(plan.combinations.size());
-              plan.combinations.push_back({r, config, hash, hash_json(key)});
-            }
+          const bool exact = make_search(backend, spec.base.search)->exact();
+          for (const SweepSpec::Profile& profile : profiles(spec))
+            for (FilterKind filter : spec.filters)
+              for (double radius : spec.radii) {
+                TrackerConfig config = profile.config;
+                config.filter = filter;
+                config.integration = {n, sliding};
+                config.backend = backend;
+                config.radius_m = radius;
+                if (config.robust() && !exact) continue;  // it needs the points themselves
+                nlohmann::json key =
+                    combination_key(recordings[r], config, spec.ape, spec.quality, code);
+                const std::string hash = hash_json(key);
+                key.erase("code");
+                group.members.push_back(plan.combinations.size());
+                plan.combinations.push_back({r, config, profile.name, hash, hash_json(key)});
+              }
           plan.groups.push_back(std::move(group));
         }
   return plan;
@@ -155,6 +177,9 @@ void validate(const SweepSpec& spec) {
   require_unique(modes, "modes");
   require_unique(spec.backends, "backends");
   require_unique(spec.radii, "radii");
+  std::vector<std::string> trackers;
+  for (const SweepSpec::Profile& p : spec.trackers) trackers.push_back(p.name);
+  if (!trackers.empty()) require_unique(trackers, "trackers");
   for (int n : spec.scans)
     if (n < 1) throw SettingError("scans", "N must be >= 1, got " + std::to_string(n));
   for (double r : spec.radii)
@@ -166,6 +191,7 @@ void validate(const SweepSpec& spec) {
   probe.radius_m = spec.radii.front();
   probe.backend = spec.backends.front();
   uavtrack::validate(probe);
+  for (const SweepSpec::Profile& p : spec.trackers) uavtrack::validate(p.config);
 }
 
 nlohmann::json manifest(const SweepSpec& spec, const Plan& plan) {
@@ -181,20 +207,27 @@ nlohmann::json manifest(const SweepSpec& spec, const Plan& plan) {
                           {"duration_s", r.duration_s}});
   nlohmann::json runs = nlohmann::json::array();
   for (const Combination& c : plan.combinations) runs.push_back(c.hash);
-  return {{"format", 2},
-          {"code", plan.code},
-          {"filters", filters},
-          {"scans", spec.scans},
-          {"modes", modes},
-          {"backends", spec.backends},
-          {"radii", spec.radii},
-          {"base", to_json(spec.base)},
-          {"ape", combination_key(plan.recordings.empty() ? RecordingInfo{} : plan.recordings[0],
-                                  spec.base, spec.ape, spec.quality, plan.code)["ape"]},
-          {"quality",
-           {{"distance_m", spec.quality.distance_m}, {"loss_min_s", spec.quality.loss_min_s}}},
-          {"recordings", recordings},
-          {"runs", runs}};
+  nlohmann::json out = {
+      {"format", 2},
+      {"code", plan.code},
+      {"filters", filters},
+      {"scans", spec.scans},
+      {"modes", modes},
+      {"backends", spec.backends},
+      {"radii", spec.radii},
+      {"base", to_json(spec.base)},
+      {"ape", combination_key(plan.recordings.empty() ? RecordingInfo{} : plan.recordings[0],
+                              spec.base, spec.ape, spec.quality, plan.code)["ape"]},
+      {"quality",
+       {{"distance_m", spec.quality.distance_m}, {"loss_min_s", spec.quality.loss_min_s}}},
+      {"recordings", recordings},
+      {"runs", runs}};
+  if (!spec.trackers.empty()) {
+    nlohmann::json trackers = nlohmann::json::object();
+    for (const SweepSpec::Profile& p : spec.trackers) trackers[p.name] = to_json(p.config);
+    out["trackers"] = trackers;
+  }
+  return out;
 }
 
 }  // namespace uavtrack::engine

@@ -84,8 +84,8 @@ void run_group(const Context& ctx, std::size_t g) {
   for (std::size_t c : ctx.todo[g]) configs.push_back(ctx.plan.combinations[c].config);
   const auto runs = ctx.run(rec, configs);
   for (std::size_t k = 0; k < ctx.todo[g].size(); ++k)
-    ctx.store_run(ctx.plan.combinations[ctx.todo[g][k]], rec, runs[k].frames,
-                  runs[k].evaluation, {runs[k].frames.size(), 0});
+    ctx.store_run(ctx.plan.combinations[ctx.todo[g][k]], rec, runs[k].frames, runs[k].evaluation,
+                  {runs[k].frames.size(), 0});
 }
 
 // The scans covering the first `frames` frames of a window stream.
@@ -122,9 +122,8 @@ void run_shared(const Context& ctx, std::optional<std::size_t> brute_group,
     for (std::size_t k = 0; k < group.members.size(); ++k) {
       const std::size_t c = group.members[k];
       if (std::find(ctx.todo[g].begin(), ctx.todo[g].end(), c) == ctx.todo[g].end()) continue;
-      const FrameSource source = verified.empty()
-                                     ? FrameSource{reference[k].frames.size(), 0}
-                                     : FrameSource{verified[k], verified[k]};
+      const FrameSource source = verified.empty() ? FrameSource{reference[k].frames.size(), 0}
+                                                  : FrameSource{verified[k], verified[k]};
       ctx.store_run(ctx.plan.combinations[c], rec, reference[k].frames, reference[k].evaluation,
                     source);
     }

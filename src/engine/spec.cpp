@@ -34,6 +34,7 @@ constexpr std::span<const json_io::Name<Mode>> names(Mode) {
 struct SpecFile {
   std::optional<std::vector<std::string>> recordings;  // relative to the file's folder
   std::optional<std::vector<FilterKind>> filters;
+  std::optional<std::vector<std::string>> trackers;  // profile names or config files
   std::optional<std::vector<int>> scans;
   std::optional<std::vector<Mode>> modes;
   std::optional<std::vector<std::string>> backends;  // "all" allowed
@@ -47,6 +48,7 @@ template <class V, json_io::Either<SpecFile> S>
 void fields(V& v, S& f) {
   v("recordings", f.recordings);
   v("filters", f.filters);
+  v("trackers", f.trackers);
   v("scans", f.scans);
   v("modes", f.modes);
   v("backends", f.backends);
@@ -71,6 +73,7 @@ SweepSpec spec_from_json(const nlohmann::json& j, const std::filesystem::path& s
       spec.recordings.push_back(source.parent_path() / r);
   }
   if (file.filters) spec.filters = *file.filters;
+  if (file.trackers) spec.trackers = load_profiles(*file.trackers);
   if (file.scans) spec.scans = *file.scans;
   if (file.modes) {
     spec.sliding.clear();

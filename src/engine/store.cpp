@@ -4,7 +4,6 @@
 
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/io/atomic_file.hpp"
-#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/json_reader.hpp"
 
 namespace uavtrack::engine {

@@ -42,7 +42,8 @@ std::string upper(std::string s) {
   return s;
 }
 
-std::string paper_mean(const std::string& filter, int n) {
+std::string paper_mean(const std::string& label, int n) {
+  const std::string filter = label.substr(label.rfind(' ') + 1);  // "robust kf": kf
   if (filter == "cv") return fixed(kPaperCv, 4) + " †";
   const auto f = kPaperMean.find(filter);
   if (f == kPaperMean.end()) return "—";

@@ -34,7 +34,9 @@ RunData parse_run(const nlohmann::json& j) {
   RunData r;
   r.hash = j.at("hash");
   r.recording = j.at("recording");
+  // A profile swept (--trackers) labels its runs: "robust kf" beside "paper kf".
   r.filter = j.at("filter");
+  if (j.contains("tracker")) r.filter = j.at("tracker").get<std::string>() + " " + r.filter;
   r.mode = j.at("mode");
   r.backend = j.at("backend");
   r.scans = j.at("scans");
@@ -96,6 +98,12 @@ SweepData load_sweep(const fs::path& dir) {
   const ResultStore store(dir);
   try {
     data.filters = data.manifest.at("filters").get<std::vector<std::string>>();
+    if (const auto t = data.manifest.find("trackers"); t != data.manifest.end()) {
+      std::vector<std::string> labels;  // each profile's filters side by side, as parse_run labels
+      for (const auto& [name, config] : t->items())
+        for (const std::string& f : data.filters) labels.push_back(name + " " + f);
+      data.filters = labels;
+    }
     data.modes = data.manifest.at("modes").get<std::vector<std::string>>();
     data.backends = data.manifest.at("backends").get<std::vector<std::string>>();
     data.scans = data.manifest.at("scans").get<std::vector<int>>();

@@ -341,6 +341,37 @@ TEST_F(SweepTest, VerifyingEveryFrameComparesTheWholeRecording) {
   }
 }
 
+TEST_F(SweepTest, TrackerProfilesAreAnAxisAndRobustSkipsApproximateBackends) {
+  SweepSpec s = spec();
+  s.backends = {"brute", "pcl-voxelgrid"};  // exact and approximate
+  s.trackers = load_profiles({"paper", "robust"});
+  const Plan plan = make_plan(s, {{"rec-00000000", "rec", 10, 100, 0.1}}, "code-a");
+  std::size_t paper = 0, robust = 0;
+  for (const Combination& c : plan.combinations) {
+    if (c.tracker == "paper") ++paper;
+    if (c.tracker == "robust") {
+      ++robust;
+      EXPECT_TRUE(c.config.robust());
+      EXPECT_EQ(c.config.backend, "brute") << "the robust lane needs the points themselves";
+    }
+  }
+  EXPECT_EQ(paper, 3u * 2 * 2 * 2);   // filters x N x modes x backends
+  EXPECT_EQ(robust, 3u * 2 * 2 * 1);  // the exact backend only
+  EXPECT_EQ(manifest(s, plan).at("trackers").size(), 2u);
+
+  s.backends = {"brute"};
+  s.filters = {FilterKind::kf};
+  SweepOptions o = options("profiles", 2);
+  const SweepOutcome out = run_sweep(s, o);
+  ASSERT_EQ(out.plan.combinations.size(), 2u * 2 * 2);
+  for (const Combination& c : out.plan.combinations) {
+    const auto run = ResultStore::read_json(ResultStore(o.out_dir).run_path(c.hash));
+    EXPECT_EQ(run.at("tracker"), c.tracker);
+  }
+  s.trackers.push_back(s.trackers.front());
+  EXPECT_THROW(validate(s), SettingError);  // a profile named twice
+}
+
 TEST_F(SweepTest, BadSpecsAreUsageErrors) {
   SweepSpec s = spec();
   s.scans = {0};

@@ -21,6 +21,14 @@ struct SweepSpec {
   std::vector<std::string> backends{"brute"};
   std::vector<double> radii{0.5};
   TrackerConfig base;  // every other tracker parameter
+  /// Tracker profiles (datasets/trackers) swept as one more axis: each replaces `base` for its
+  /// combinations, and its name labels them. Empty: `base` alone, unlabelled. The robust
+  /// profile's parts need the points found, so it runs on the exact backends only.
+  struct Profile {
+    std::string name;
+    TrackerConfig config;
+  };
+  std::vector<Profile> trackers;
   ApeOptions ape;
   QualityOptions quality;
 };
@@ -33,6 +41,8 @@ SweepSpec spec_from_json(const nlohmann::json& j, const std::filesystem::path& s
                          SweepSpec base = {});
 /// Throws UsageError for empty axes, duplicates, N < 1, radius <= 0 or an unknown backend.
 void validate(const SweepSpec& spec);
+/// The profiles named (datasets/trackers/<name>.json or config files), in order.
+std::vector<SweepSpec::Profile> load_profiles(const std::vector<std::string>& names);
 std::vector<std::string> expand_backends(const std::vector<std::string>& names);  // "all"
 
 /// What identifies a recording in results: its folder name and a hash of its content: the
@@ -52,6 +62,7 @@ std::string mode_name(bool sliding);  // "tumbling" | "sliding"
 struct Combination {
   std::size_t recording = 0;  // index into Plan::recordings
   TrackerConfig config;
+  std::string tracker;   // the profile's name ("" without --trackers)
   std::string hash;      // of the key: recording id, tracker config, evaluation options, code id
   std::string identity;  // of the same key without the code id: what was computed, not by what
 };

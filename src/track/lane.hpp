@@ -4,6 +4,7 @@
 //   paper_lane.cpp   the paper's Algorithm 1: predict, sum the points in the ball, update;
 //   robust_lane.cpp  the same loop on the points themselves, with the background model,
 //                    the adaptive gate, mode seeking, measurement time and loss handling.
+#include <chrono>
 #include <memory>
 #include <span>
 #include <vector>
@@ -12,6 +13,12 @@
 #include "uavtrack/track/tracker.hpp"
 
 namespace uavtrack::detail {
+
+using Clock = std::chrono::steady_clock;
+
+inline double seconds(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double>(to - from).count();
+}
 
 struct FrameInput {
   double stamp_s = 0;                 // the window's end

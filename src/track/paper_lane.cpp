@@ -8,12 +8,6 @@
 namespace uavtrack::detail {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds(Clock::time_point from, Clock::time_point to) {
-  return std::chrono::duration<double>(to - from).count();
-}
-
 class PaperLane final : public Lane {
  public:
   PaperLane(const TrackerConfig& config, const TrackStart& start, std::vector<FrameResult>& out)

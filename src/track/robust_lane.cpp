@@ -22,12 +22,6 @@
 namespace uavtrack::detail {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds(Clock::time_point from, Clock::time_point to) {
-  return std::chrono::duration<double>(to - from).count();
-}
-
 double point_time(const ScanView& scan, std::size_t i) {
   return scan.start_s() + static_cast<double>(scan.offset_ns[i]) * 1e-9;
 }
@@ -253,11 +247,10 @@ class RobustLane final : public Lane {
     r.tracked = false;
     r.estimate = last_position_;
     r.search_centre = last_position_;
-    if (!c_.loss.enabled && acquired_) return;  // cannot happen: loss is what ends a track
     if (!acquired_ && background_ && frame.stamp_s < start_.stamp_s + kAcquireAfterS) return;
     DetectorOptions o;
     o.target_radius_m = target_radius_;
-    o.min_points = static_cast<std::size_t>(std::max(1, c_.loss.min_points));
+    o.min_points = static_cast<std::size_t>(c_.loss.min_points);  // validated >= 1
     o.centre = last_position_;
     const double since = frame.stamp_s - last_detection_s_;
     if (acquired_ && since < c_.loss.search_all_after_s)

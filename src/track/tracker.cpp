@@ -16,11 +16,8 @@
 namespace uavtrack {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds(Clock::time_point from, Clock::time_point to) {
-  return std::chrono::duration<double>(to - from).count();
-}
+using detail::Clock;
+using detail::seconds;
 
 bool same_search(const SearchParams& a, const SearchParams& b) {
   return json_io::write(a) == json_io::write(b);  // every field, as config.hpp lists them

@@ -2,7 +2,10 @@
 //   Filter/<kf|ekf|cv>          one predict + update step
 //   TrackGroup/<backend>/N:<n>/configs:<c>  c configurations over ONE shared window stream
 //   TrackSeparate/<backend>/N:<n>/configs:<c>  the same c configurations as c track() calls
+//   TrackProfile/<paper|robust>/N:<n>  one configuration of that profile (KF, brute force)
 // Group vs separate shows what sharing the window saves the sweep (the build is paid once).
+// Counter sensor_s_per_s: seconds of sensor data tracked per second of wall time (the robust
+// profile's goal: a 90 s recording in under 1 s on one core, i.e. >= 90).
 // Counter frames_per_s: tracker frames per second of wall time, all configurations together.
 // Stream: 1 s of synthetic Horizon-density scans (2,400 points per 10 ms, a 0.5 m target at
 // ~10 m taking ~20 of them), so the benchmark needs no recording.
@@ -12,7 +15,9 @@
 #include <random>
 #include <vector>
 
+#include "uavtrack/sim/preset.hpp"
 #include "uavtrack/track/filter.hpp"
+#include "uavtrack/track/profile.hpp"
 #include "uavtrack/track/tracker.hpp"
 
 namespace uavtrack {
@@ -97,6 +102,22 @@ void track_group_bench(benchmark::State& state, const std::string& backend, bool
   state.counters["frames_per_s"] =
       benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
 }
+
+// One profile's tracking of the stream: every option of `robust` on, against `paper`.
+void track_profile(benchmark::State& state, const std::string& profile) {
+  const auto scans = views();
+  TrackerConfig config = tracker_profile(profile, sim::default_datasets_dir());
+  config.integration.scans = static_cast<int>(state.range(0));
+  TrackStart start{0.0, target_at(0)};
+  start.target_radius_m = 0.35;
+  for (auto _ : state) benchmark::DoNotOptimize(track(scans, start, config).size());
+  const double sensor_s = static_cast<double>(scans.size()) * 0.01;
+  state.counters["sensor_s_per_s"] = benchmark::Counter(
+      sensor_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK_CAPTURE(track_profile, paper, "paper")->ArgName("N")->Arg(2)->Arg(10)->Arg(50);
+BENCHMARK_CAPTURE(track_profile, robust, "robust")->ArgName("N")->Arg(2)->Arg(10)->Arg(50);
 
 BENCHMARK_CAPTURE(filter_step, kf, FilterKind::kf);
 BENCHMARK_CAPTURE(filter_step, ekf, FilterKind::ekf);

@@ -11,8 +11,15 @@ namespace {
 constexpr std::int64_t kAxisBias = std::int64_t{1} << 20;
 constexpr std::uint64_t kAxisMask = (std::uint64_t{1} << 21) - 1;
 
+// MurmurHash3's finaliser: voxel keys of a surface differ in a few low bits of each axis
+// field, which a plain multiplicative hash leaves in long runs of neighbouring slots.
 std::size_t slot_of(std::uint64_t key, std::size_t mask) {
-  return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask;
+  key ^= key >> 33;
+  key *= 0xff51afd7ed558ccdull;
+  key ^= key >> 33;
+  key *= 0xc4ceb9fe1a85ec53ull;
+  key ^= key >> 33;
+  return static_cast<std::size_t>(key) & mask;
 }
 
 }  // namespace
@@ -91,7 +98,13 @@ std::uint64_t BackgroundModel::key(float x, float y, float z) const {
 }
 
 void BackgroundModel::observe(float x, float y, float z, float t) {
-  VoxelTimes::Entry& e = voxels_.touch(key(x, y, z), t);
+  // Consecutive returns of a scan mostly fall in one voxel (neighbouring shots of the pattern):
+  // seeing it again at the same time changes nothing, so the table is not touched.
+  const std::uint64_t k = key(x, y, z);
+  if (k == last_key_ && t == last_t_) return;
+  last_key_ = k;
+  last_t_ = t;
+  VoxelTimes::Entry& e = voxels_.touch(k, t);
   if (!e.scene && t - e.first_s >= persist_s_) {
     e.scene = true;
     ++scene_voxels_;
@@ -99,6 +112,7 @@ void BackgroundModel::observe(float x, float y, float z, float t) {
 }
 
 void BackgroundModel::mark_scene(float x, float y, float z, float t) {
+  last_key_ = VoxelTimes::kEmpty;  // the voxel may change state: observe() must look again
   VoxelTimes::Entry& e = voxels_.touch(key(x, y, z), t);
   if (!e.scene) {
     e.scene = true;

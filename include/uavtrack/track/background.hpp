@@ -85,6 +85,8 @@ class BackgroundModel {
   float persist_s_;
   VoxelTimes voxels_;
   std::size_t scene_voxels_ = 0;
+  std::uint64_t last_key_ = VoxelTimes::kEmpty;  // the voxel observe() saw last, and when
+  float last_t_ = 0;
   std::optional<Plane> support_;
   Eigen::Vector3d support_centre_ = Eigen::Vector3d::Zero();
   double support_radius_ = 0;

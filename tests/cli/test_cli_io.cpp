@@ -135,7 +135,8 @@ TEST(CliImportMocap, BadCsvExitsTwoAndWritesNothing) {
 // A recording whose ground truth crosses the field of view 10 m ahead (y from -20 to 20 m).
 fs::path crossing_recording(const fs::path& dir) {
   const fs::path rec = dir / "crossing";
-  RecordingWriter writer(rec, RecordingMeta{});
+  const RecordingMeta meta;
+  RecordingWriter writer(rec, meta);
   ScanBuffer scan;
   scan.start_ns = 0;
   scan.push_back({10, 0, 0, 7, 0, 0, 0});

@@ -34,6 +34,7 @@ std::string fixed(double v, int decimals) {
 }
 
 std::string percent(double v) {
+  if (!std::isfinite(v)) return "—";
   return fixed(v * 100, 1) + " %";
 }
 
@@ -55,12 +56,13 @@ std::string paper_mean(const std::string& label, int n) {
 struct Pooled {
   double mean = NAN, median = NAN, rmse = NAN, coverage = NAN;
   std::size_t frames = 0, losses = 0;
+  double in_view = NAN;  // coverage while observable
 };
 
 Pooled pool(const std::vector<const RunData*>& runs, const SweepData& data) {
   Pooled p;
   std::vector<double> errors;
-  double covered = 0, duration = 0;
+  double covered = 0, covered_in_view = 0, duration = 0;
   for (const RunData* r : runs) {
     for (double e : r->error)
       if (std::isfinite(e)) errors.push_back(e);
@@ -68,12 +70,14 @@ Pooled pool(const std::vector<const RunData*>& runs, const SweepData& data) {
     for (const RecordingData& rec : data.recordings)
       if (rec.id == r->recording) d = rec.duration_s;
     covered += r->coverage * d;
+    covered_in_view += r->coverage_in_view * d;
     duration += d;
     p.losses += r->loss_events;
   }
   if (runs.size() == 1) {
     const RunData& r = *runs.front();
-    return {r.ape_mean, r.ape_median, r.ape_rmse, r.coverage, r.matched, r.loss_events};
+    return {r.ape_mean, r.ape_median,  r.ape_rmse,        r.coverage,
+            r.matched,  r.loss_events, r.coverage_in_view};
   }
   if (errors.empty()) return p;
   std::sort(errors.begin(), errors.end());
@@ -83,6 +87,7 @@ Pooled pool(const std::vector<const RunData*>& runs, const SweepData& data) {
   p.rmse = std::sqrt(std::inner_product(errors.begin(), errors.end(), errors.begin(), 0.0) /
                      errors.size());
   p.coverage = duration > 0 ? covered / duration : NAN;
+  p.in_view = duration > 0 ? covered_in_view / duration : NAN;
   return p;
 }
 
@@ -107,17 +112,17 @@ void accuracy_tables(Document& doc, const SweepData& data) {
             for (const std::string& id : ids)
               if (const RunData* r = data.find(id, f, n, mode, backend, radius)) runs.push_back(r);
             if (runs.empty()) {
-              rows.push_back({upper(f), std::to_string(n), "not run", "", "", "", "", "", ""});
+              rows.push_back({upper(f), std::to_string(n), "not run", "", "", "", "", "", "", ""});
               continue;
             }
             const Pooled p = pool(runs, data);
             rows.push_back({upper(f), std::to_string(n), fixed(p.mean, 4),
                             mode == "tumbling" ? paper_mean(f, n) : "—", fixed(p.median, 4),
-                            fixed(p.rmse, 4), percent(p.coverage), std::to_string(p.losses),
-                            std::to_string(p.frames)});
+                            fixed(p.rmse, 4), percent(p.coverage), percent(p.in_view),
+                            std::to_string(p.losses), std::to_string(p.frames)});
           }
         doc.table({"Filter", "N", "APE mean [m]", "paper mean [m]", "APE median [m]",
-                   "APE RMSE [m]", "coverage", "loss events", "frames"},
+                   "APE RMSE [m]", "coverage", "in view", "loss events", "frames"},
                   rows);
       }
   doc.paragraph(
@@ -222,7 +227,8 @@ std::string csv_field(const std::string& s) {
 void results_files(const SweepData& data, const fs::path& dir) {
   std::ostringstream csv;
   csv << "recording,filter,scans,mode,backend,radius_m,ape_mean_m,ape_median_m,ape_rmse_m,"
-         "ape_std_m,ape_max_m,matched,coverage,loss_events,time_to_first_loss_s,detection_rate,"
+         "ape_std_m,ape_max_m,matched,coverage,coverage_in_view,reacquisitions,max_reacquire_s,"
+         "loss_events,time_to_first_loss_s,detection_rate,"
          "points_per_detection,latency_p50_ms,latency_p95_ms,latency_p99_ms,frames,"
          "frames_computed_by_backend,frames_compared_with_brute,hash\n";
   nlohmann::json rows = nlohmann::json::array();
@@ -237,11 +243,12 @@ void results_files(const SweepData& data, const fs::path& dir) {
     csv << csv_field(name) << "," << r.filter << "," << r.scans << "," << r.mode << "," << r.backend
         << "," << num(r.radius_m) << "," << num(r.ape_mean) << "," << num(r.ape_median) << ","
         << num(r.ape_rmse) << "," << num(r.ape_std) << "," << num(r.ape_max) << "," << r.matched
-        << "," << num(r.coverage) << "," << r.loss_events << "," << num(r.time_to_first_loss_s)
-        << "," << num(r.detection_rate) << "," << num(r.points_per_detection) << ","
-        << (t ? num(p50) : "") << "," << (t ? num(p95) : "") << "," << (t ? num(p99) : "") << ","
-        << r.frames << "," << r.frames_computed << "," << r.frames_compared << "," << r.hash
-        << "\n";
+        << "," << num(r.coverage) << "," << num(r.coverage_in_view) << "," << r.reacquisitions
+        << "," << num(r.max_reacquire_s) << "," << r.loss_events << ","
+        << num(r.time_to_first_loss_s) << "," << num(r.detection_rate) << ","
+        << num(r.points_per_detection) << "," << (t ? num(p50) : "") << "," << (t ? num(p95) : "")
+        << "," << (t ? num(p99) : "") << "," << r.frames << "," << r.frames_computed << ","
+        << r.frames_compared << "," << r.hash << "\n";
     nlohmann::json row = {{"recording", name},
                           {"recording_id", r.recording},
                           {"filter", r.filter},
@@ -256,6 +263,9 @@ void results_files(const SweepData& data, const fs::path& dir) {
                           {"ape_max_m", r.ape_max},
                           {"matched", r.matched},
                           {"coverage", r.coverage},
+                          {"coverage_in_view", r.coverage_in_view},
+                          {"reacquisitions", r.reacquisitions},
+                          {"max_reacquire_s", r.max_reacquire_s},
                           {"loss_events", r.loss_events},
                           {"time_to_first_loss_s", r.time_to_first_loss_s},
                           {"detection_rate", r.detection_rate},

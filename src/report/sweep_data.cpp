@@ -54,6 +54,11 @@ RunData parse_run(const nlohmann::json& j) {
   r.time_to_first_loss_s = q.at("time_to_first_loss_s");
   r.detection_rate = q.at("detection_rate");
   r.points_per_detection = q.at("points_per_detection");
+  if (const auto o = q.find("observable"); o != q.end()) {
+    r.coverage_in_view = o->at("coverage");
+    r.reacquisitions = o->at("reacquisitions");
+    r.max_reacquire_s = o->at("max_reacquire_s");
+  }
   const auto& f = j.at("frames");
   r.estimate = series(f);
   r.error = numbers(f.at("error"));

@@ -77,6 +77,13 @@ TEST(Report, WritesEveryFileOfTheReport) {
   const auto json = engine::ResultStore::read_json(root / "report" / "results.json");
   EXPECT_EQ(json.at("runs").size(), outcome.plan.combinations.size());
   EXPECT_DOUBLE_EQ(json.at("paper_mean_ape_m").at("kf").at("2").get<double>(), 0.0567);
+  // Coverage while observable goes from each run's summary into the tables and the files.
+  EXPECT_NE(md.find("| in view |"), std::string::npos);
+  for (const auto& run : json.at("runs")) {
+    ASSERT_TRUE(run.at("coverage_in_view").is_number());
+    EXPECT_GE(run.at("coverage_in_view").get<double>(), 0.0);
+    EXPECT_LE(run.at("coverage_in_view").get<double>(), 1.0);
+  }
 
   EXPECT_THROW(write_report({root / "flight", root / "bad", true}), InputError);
   fs::remove_all(root);

@@ -13,6 +13,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "uavtrack/track/position_update.hpp"
+
 namespace uavtrack {
 namespace {
 
@@ -124,14 +126,8 @@ void ExtendedKalmanFilter::update(const Eigen::Vector3d& z) {
       has_heading_ = true;
     }
   }
-  const double r = params_.sigma_z * params_.sigma_z;
-  const Eigen::Matrix3d S = P_.topLeftCorner<3, 3>() + r * Eigen::Matrix3d::Identity();
-  const Eigen::Matrix<double, 7, 3> K = P_.leftCols<3>() * S.inverse();
-  x_ += K * (z - x_.head<3>());
+  position_update(x_, P_, z, params_.sigma_z);
   x_[kYaw] = wrap_angle(x_[kYaw]);
-  Matrix I_KH = Matrix::Identity();
-  I_KH.leftCols<3>() -= K;
-  P_ = I_KH * P_ * I_KH.transpose() + r * K * K.transpose();
 }
 
 Eigen::Vector3d ExtendedKalmanFilter::extrapolate(double stamp_s) const {

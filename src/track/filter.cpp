@@ -1,5 +1,6 @@
 // make_filter: the one place that maps FilterKind to a filter.
 #include "uavtrack/track/cv.hpp"
+#include "uavtrack/track/cv_ekf.hpp"
 #include "uavtrack/track/ekf.hpp"
 #include "uavtrack/track/kf.hpp"
 
@@ -28,6 +29,8 @@ std::unique_ptr<Filter> make_filter(const TrackerConfig& config, double stamp_s,
       return make_ekf(config.ekf, stamp_s, position);
     case FilterKind::cv:
       return make_cv(stamp_s, position);
+    case FilterKind::cv_ekf:
+      return std::make_unique<CvExtendedKalmanFilter>(config.kf, stamp_s, position);
   }
   return nullptr;
 }

@@ -1,8 +1,9 @@
 // Linear constant-velocity Kalman filter (see kf.hpp).
 #include "uavtrack/track/kf.hpp"
 
-#include <Eigen/LU>
 #include <stdexcept>
+
+#include "uavtrack/track/position_update.hpp"
 
 namespace uavtrack {
 
@@ -44,15 +45,7 @@ Eigen::Vector3d KalmanFilter::predict(double stamp_s) {
 }
 
 void KalmanFilter::update(const Eigen::Vector3d& z) {
-  // H = [I 0]: S and K are blocks of P, no products with H needed.
-  const double r = params_.sigma_z * params_.sigma_z;
-  const Eigen::Matrix3d S = P_.topLeftCorner<3, 3>() + r * Eigen::Matrix3d::Identity();
-  const Eigen::Matrix<double, 6, 3> K = P_.leftCols<3>() * S.inverse();
-  x_ += K * (z - x_.head<3>());
-  // Joseph form: stays symmetric positive definite under rounding.
-  Matrix I_KH = Matrix::Identity();
-  I_KH.leftCols<3>() -= K;
-  P_ = I_KH * P_ * I_KH.transpose() + r * K * K.transpose();
+  position_update(x_, P_, z, params_.sigma_z);
 }
 
 Eigen::Vector3d KalmanFilter::extrapolate(double stamp_s) const {

@@ -18,11 +18,15 @@
 
 namespace uavtrack {
 
-enum class FilterKind { kf, ekf, cv };
-FilterKind parse_filter(const std::string& name);  // "kf" | "ekf" | "cv", else UsageError
+// cv_ekf: the EKF's machinery with the KF's model (equals kf; see cv_ekf.hpp).
+enum class FilterKind { kf, ekf, cv, cv_ekf };
+FilterKind parse_filter(
+    const std::string& name);  // "kf" | "ekf" | "cv" | "cv-ekf", else UsageError
 std::string to_string(FilterKind kind);
-inline constexpr json_io::Name<FilterKind> kFilterNames[] = {
-    {FilterKind::kf, "kf"}, {FilterKind::ekf, "ekf"}, {FilterKind::cv, "cv"}};
+inline constexpr json_io::Name<FilterKind> kFilterNames[] = {{FilterKind::kf, "kf"},
+                                                             {FilterKind::ekf, "ekf"},
+                                                             {FilterKind::cv, "cv"},
+                                                             {FilterKind::cv_ekf, "cv-ekf"}};
 constexpr std::span<const json_io::Name<FilterKind>> names(FilterKind) {
   return kFilterNames;
 }

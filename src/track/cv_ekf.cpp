@@ -1,0 +1,61 @@
+// The EKF's machinery with the constant-velocity model (see cv_ekf.hpp).
+#include "uavtrack/track/cv_ekf.hpp"
+
+#include <stdexcept>
+
+#include "uavtrack/track/kf.hpp"
+#include "uavtrack/track/position_update.hpp"
+
+namespace uavtrack {
+
+CvExtendedKalmanFilter::CvExtendedKalmanFilter(const KfParams& params, double stamp_s,
+                                               const Eigen::Vector3d& position)
+    : params_(params), stamp_s_(stamp_s) {
+  x_ << position, Eigen::Vector3d::Zero();
+  x_before_predict_ = x_;
+  P_.setZero();
+  P_.diagonal() << Eigen::Vector3d::Constant(params.initial_pos_sigma * params.initial_pos_sigma),
+      Eigen::Vector3d::Constant(params.initial_vel_sigma * params.initial_vel_sigma);
+}
+
+CvExtendedKalmanFilter::State CvExtendedKalmanFilter::motion(const State& x, double dt) {
+  State out = x;
+  out.head<3>() += dt * x.tail<3>();
+  return out;
+}
+
+CvExtendedKalmanFilter::Matrix CvExtendedKalmanFilter::jacobian(double dt) {
+  return KalmanFilter::transition(dt);  // d motion / d x: the model is linear
+}
+
+Eigen::Vector3d CvExtendedKalmanFilter::predict(double stamp_s) {
+  const double dt = stamp_s - stamp_s_;
+  if (dt < 0) throw std::logic_error("CvExtendedKalmanFilter::predict: stamp goes back in time");
+  x_before_predict_ = x_;
+  const Matrix F = jacobian(dt);
+  P_ = F * P_ * F.transpose() + KalmanFilter::process_noise(params_.sigma_a, dt);
+  x_ = motion(x_, dt);
+  stamp_s_ = stamp_s;
+  return position();
+}
+
+void CvExtendedKalmanFilter::update(const Eigen::Vector3d& z) {
+  position_update(x_, P_, z, params_.sigma_z);
+}
+
+void CvExtendedKalmanFilter::miss(MissPolicy policy) {
+  if (policy == MissPolicy::hold) x_ = x_before_predict_;
+}
+
+Eigen::Vector3d CvExtendedKalmanFilter::extrapolate(double stamp_s) const {
+  return motion(x_, stamp_s - stamp_s_).head<3>();
+}
+
+Eigen::Matrix3d CvExtendedKalmanFilter::position_covariance(double stamp_s) const {
+  const double dt = stamp_s - stamp_s_;
+  const Matrix F = jacobian(dt);
+  return (F * P_ * F.transpose() + KalmanFilter::process_noise(params_.sigma_a, dt))
+      .topLeftCorner<3, 3>();
+}
+
+}  // namespace uavtrack

@@ -1,5 +1,7 @@
 // The performance history (one JSON record per line) and the two inputs a record is made of:
 // Google Benchmark's JSON report and callgrind's output files.
+#include "uavtrack/perf/history.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <fstream>
@@ -8,9 +10,7 @@
 
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/io/atomic_file.hpp"
-#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/json_reader.hpp"
-#include "uavtrack/perf/history.hpp"
 
 namespace uavtrack::perf {
 namespace {
@@ -136,10 +136,7 @@ std::string with_null_for_non_finite(const std::string& text) {
   return out;
 }
 
-}  // namespace
-
-void read_benchmark_json(const std::filesystem::path& path, Record& record) {
-  const json j = json_io::parse(with_null_for_non_finite(read_text(path)), path);
+void read_benchmark_report(const json& j, const std::filesystem::path& path, Record& record) {
   if (!j.contains("benchmarks") || !j["benchmarks"].is_array())
     throw InputError(path, "top level", "no \"benchmarks\" array (not a Google Benchmark report)");
   if (record.clock != "cpu" && record.clock != "real")
@@ -168,6 +165,18 @@ void read_benchmark_json(const std::filesystem::path& path, Record& record) {
                                     cache.value("type", "") + " " +
                                     std::to_string(cache.value("size", 0) / 1024) + " KiB");
     record.machine["benchmark"] = summary;
+  }
+}
+
+}  // namespace
+
+void read_benchmark_json(const std::filesystem::path& path, Record& record) {
+  const json j = json_io::parse(with_null_for_non_finite(read_text(path)), path);
+  // A benchmark or cache entry of the wrong JSON type makes nlohmann throw: still bad input.
+  try {
+    read_benchmark_report(j, path, record);
+  } catch (const json::exception& e) {
+    throw InputError(path, "benchmarks", std::string("bad report: ") + e.what());
   }
 }
 

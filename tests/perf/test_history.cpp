@@ -167,6 +167,10 @@ TEST_F(PerfHistory, ReadsGoogleBenchmarkReportsWithNonFiniteCounters) {
   EXPECT_DOUBLE_EQ(r.times.at("Search/x").median_ns, 7000);
   EXPECT_THROW(read_benchmark_json(write("nan-bad.json", R"({"benchmarks": [NaX]})"), r),
                InputError);
+  // Entries of the wrong JSON type are bad input too (found by fuzz_perf_history).
+  for (const char* report :
+       {R"({"benchmarks": [1]})", R"({"benchmarks": [], "context": {"caches": 5}})"})
+    EXPECT_THROW(read_benchmark_json(write("wrong-type.json", report), r), InputError) << report;
 }
 
 TEST_F(PerfHistory, ReadsCallgrindTotals) {

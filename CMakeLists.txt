@@ -184,8 +184,8 @@ endif()
 # ---------------------------------------------------------------------------------------------
 # Fuzzers (clang): every tests/fuzz/fuzz_*.cpp becomes a libFuzzer target with ASan + UBSan.
 # Each links the smallest library holding its parser (track for the tracker config, engine for
-# sweep configs and folders, sim for the simulator's JSON, perf for its history inputs, else io),
-# and `uavtrack_fuzzers` builds them all without the rest of the project.
+# sweep configs and folders, sim for the simulator's JSON, io_rosbag for bags, perf for its
+# history inputs, else io), and `uavtrack_fuzzers` builds them all without the rest of the project.
 file(GLOB fuzz_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_*.cpp)
 function(uavtrack_fuzz_link target name)
   if(name STREQUAL "fuzz_config")
@@ -194,6 +194,8 @@ function(uavtrack_fuzz_link target name)
     target_link_libraries(${target} PRIVATE uavtrack_engine)
   elseif(name MATCHES "^fuzz_sim_")
     target_link_libraries(${target} PRIVATE uavtrack_sim)
+  elseif(name STREQUAL "fuzz_bag")
+    target_link_libraries(${target} PRIVATE uavtrack_io_rosbag)
   elseif(name MATCHES "^fuzz_perf_")
     target_link_libraries(${target} PRIVATE uavtrack_perf)
   else()

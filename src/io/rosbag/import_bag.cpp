@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 
+#include "bag_records.hpp"
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/io/importers.hpp"
 #include "uavtrack/io/ros_messages.hpp"
@@ -76,6 +77,7 @@ std::string choose_topic(const std::map<std::string, std::string>& topics,
 
 ImportSummary import_bag(const fs::path& path, const fs::path& output,
                          const BagImportOptions& options) {
+  check_bag_records(path);
   rosbag::Bag bag;
   try {
     bag.open(path.string(), rosbag::bagmode::Read);

@@ -1,0 +1,15 @@
+#pragma once
+// rosbag trusts every record length in the file and allocates it before reading (a 7 KB bag
+// with one corrupt length asks for 4 GB, a header field's length is never checked), so the
+// framing is checked first.
+#include <filesystem>
+
+namespace uavtrack {
+
+/// InputError unless every top-level record of the ROS 1 bag, and every record inside an
+/// uncompressed chunk, lies within its container with a well-framed header, and every offset
+/// rosbag follows (index_pos, chunk_pos, index entries) points at such a record. Reads only
+/// headers and indexes. Records inside compressed chunks are left to rosbag.
+void check_bag_records(const std::filesystem::path& bag);
+
+}  // namespace uavtrack

@@ -1,0 +1,15 @@
+// ROS 1 bags (rosbag's container, topic selection, the message decoders) into the real import
+// back end. The input is the .bag file; its size's low bits pick the options (re-cut into 10 ms
+// scans, --lidar-topic, --gt-topic), so a mutation that changes the size reaches every choice.
+#include "fuzz_support.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace uavtrack;
+  const auto bag = fuzz::scratch_dir() / "input.bag";
+  fuzz::write_file(bag, fuzz::as_text(data, size));
+  BagImportOptions options;
+  options.settings.scan_period_s = size % 2 == 1 ? 0.01 : 0.0;
+  if (size % 4 >= 2) options.lidar_topic = "/livox/lidar";
+  if (size % 8 >= 4) options.gt_topic = "/mocap/pose";
+  return fuzz::guarded([&] { (void)import_bag(bag, fuzz::scratch_dir() / "imported", options); });
+}

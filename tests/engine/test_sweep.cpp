@@ -1,4 +1,4 @@
-// The sweep engine: byte-identical results across thread counts, resuming after an
+// The sweep engine: byte-identical results across thread counts and task orders, resuming after an
 // interruption, shards merged into the unsharded result set.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -185,6 +185,20 @@ TEST_F(SweepTest, ResultsAreByteIdenticalForOneTwoAndFiveThreads) {
       ResultStore(*root_ / "threads1").run_path(one.plan.combinations[0].hash));
   EXPECT_GT(run.at("ape").at("matched").get<int>(), 10);
   EXPECT_LT(run.at("ape").at("mean").get<double>(), 1.0);
+}
+
+TEST_F(SweepTest, ResultsAreByteIdenticalWhenGroupsRunInAnotherOrder) {
+  // One thread, shards run last first into one folder: every group starts in another order
+  // than plan order (and so every window is built after other groups' windows).
+  std::size_t ran = 0;
+  for (int k = 3; k >= 1; --k) {
+    SweepOptions o = options("reordered", 1);
+    o.shard = {k, 3};
+    ran += run_sweep(spec(), o).ran;
+  }
+  const SweepOutcome in_order = run_sweep(spec(), options("in_order", 1));
+  EXPECT_EQ(ran, in_order.plan.combinations.size());
+  EXPECT_EQ(result_files(*root_ / "reordered"), result_files(*root_ / "in_order"));
 }
 
 TEST_F(SweepTest, ARerunSkipsFinishedWork) {

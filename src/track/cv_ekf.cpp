@@ -13,9 +13,7 @@ CvExtendedKalmanFilter::CvExtendedKalmanFilter(const KfParams& params, double st
     : params_(params), stamp_s_(stamp_s) {
   x_ << position, Eigen::Vector3d::Zero();
   x_before_predict_ = x_;
-  P_.setZero();
-  P_.diagonal() << Eigen::Vector3d::Constant(params.initial_pos_sigma * params.initial_pos_sigma),
-      Eigen::Vector3d::Constant(params.initial_vel_sigma * params.initial_vel_sigma);
+  P_ = KalmanFilter::initial_covariance(params);
 }
 
 CvExtendedKalmanFilter::State CvExtendedKalmanFilter::motion(const State& x, double dt) {

@@ -11,9 +11,14 @@ KalmanFilter::KalmanFilter(const KfParams& params, double stamp_s, const Eigen::
     : params_(params), stamp_s_(stamp_s) {
   x_ << position, Eigen::Vector3d::Zero();
   x_before_predict_ = x_;
-  P_.setZero();
-  P_.diagonal() << Eigen::Vector3d::Constant(params.initial_pos_sigma * params.initial_pos_sigma),
+  P_ = initial_covariance(params);
+}
+
+KalmanFilter::Matrix KalmanFilter::initial_covariance(const KfParams& params) {
+  Matrix P = Matrix::Zero();
+  P.diagonal() << Eigen::Vector3d::Constant(params.initial_pos_sigma * params.initial_pos_sigma),
       Eigen::Vector3d::Constant(params.initial_vel_sigma * params.initial_vel_sigma);
+  return P;
 }
 
 KalmanFilter::Matrix KalmanFilter::transition(double dt) {

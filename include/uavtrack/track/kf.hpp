@@ -26,6 +26,8 @@ class KalmanFilter final : public Filter {
   const Matrix& covariance() const { return P_; }
 
   static Matrix transition(double dt);
+  /// At the known start: position sigma initial_pos_sigma, at rest within initial_vel_sigma.
+  static Matrix initial_covariance(const KfParams& params);
   /// sigma_a^2 [[dt^4/4, dt^3/2], [dt^3/2, dt^2]] per axis.
   static Matrix process_noise(double sigma_a, double dt);
 

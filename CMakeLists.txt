@@ -184,12 +184,15 @@ endif()
 # ---------------------------------------------------------------------------------------------
 # Fuzzers (clang): every tests/fuzz/fuzz_*.cpp becomes a libFuzzer target with ASan + UBSan.
 # Each links the smallest library holding its parser (track for the tracker config, engine for
-# sweep configs and folders, sim for the simulator's JSON, io_rosbag for bags, perf for its
+# sweep configs, report for sweep folders, sim for the simulator's JSON, io_rosbag for bags, perf for its
 # history inputs, else io), and `uavtrack_fuzzers` builds them all without the rest of the project.
 file(GLOB fuzz_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_*.cpp)
 function(uavtrack_fuzz_link target name)
   if(name STREQUAL "fuzz_config")
     target_link_libraries(${target} PRIVATE uavtrack_track)
+  elseif(name STREQUAL "fuzz_sweep_folder")
+    target_link_libraries(${target} PRIVATE uavtrack_report)
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src/report)
   elseif(name MATCHES "^fuzz_sweep_")
     target_link_libraries(${target} PRIVATE uavtrack_engine)
   elseif(name MATCHES "^fuzz_sim_")

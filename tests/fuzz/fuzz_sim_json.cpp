@@ -1,9 +1,11 @@
-// The simulator's JSON inputs: the first byte picks scene, UAV model or waypoint flight, the
-// rest is the file. Bad input must be an InputError or UsageError.
+// The simulator's JSON inputs: the first byte picks scene, UAV model, waypoint flight or preset
+// (which names the shipped scenes, UAVs and trajectories), the rest is the file. Bad input must
+// be an InputError or UsageError.
 #include <string>
 
 #include "fuzz_support.hpp"
 #include "uavtrack/sim/flight.hpp"
+#include "uavtrack/sim/preset.hpp"
 #include "uavtrack/sim/scene.hpp"
 #include "uavtrack/sim/uav_model.hpp"
 
@@ -12,15 +14,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size < 1) return 0;
   const std::string text(fuzz::as_text(data + 1, size - 1));
   return fuzz::guarded([&] {
-    switch (data[0] % 3) {
+    switch (data[0] % 4) {
       case 0:
         (void)sim::parse_scene(text, "fuzz-scene.json");
         break;
       case 1:
         (void)sim::parse_uav_model(text, "fuzz-uav.json");
         break;
-      default:
+      case 2:
         (void)sim::parse_waypoint_flight(text, "fuzz-flight.json");
+        break;
+      default: {
+        const auto preset = fuzz::scratch_dir() / "fuzz-preset.json";
+        fuzz::write_file(preset, text);
+        (void)sim::prepare_simulation(preset);
+      }
     }
   });
 }

@@ -1,10 +1,11 @@
 // A sweep result folder as `merge` and a resume read it: the input is split at NULs into
 // sweep.json, one runs/ file (named by its "hash" when that is a plain name) and one timing/
 // file; then the folder is merged and its runs looked up, as resuming with and without
-// --reuse-results-from-other-code does.
+// --reuse-results-from-other-code does; and the report's reader loads it.
 #include <nlohmann/json.hpp>
 
 #include "fuzz_support.hpp"
+#include "sweep_data.hpp"  // the report layer's reader (src/report)
 #include "uavtrack/engine/merge.hpp"
 #include "uavtrack/engine/reuse.hpp"
 #include "uavtrack/engine/store.hpp"
@@ -47,5 +48,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     plan.combinations.push_back(planned);
     (void)engine::reuse_other_code(store, plan, {0});
     (void)engine::merge_shards({shard}, merged);
+    (void)report::load_sweep(shard);  // what `uavtrack report` reads
   });
 }

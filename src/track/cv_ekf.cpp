@@ -27,8 +27,7 @@ CvExtendedKalmanFilter::Matrix CvExtendedKalmanFilter::jacobian(double dt) {
 }
 
 Eigen::Vector3d CvExtendedKalmanFilter::predict(double stamp_s) {
-  const double dt = stamp_s - stamp_s_;
-  if (dt < 0) throw std::logic_error("CvExtendedKalmanFilter::predict: stamp goes back in time");
+  const double dt = KalmanFilter::motion_step(params_, stamp_s_, stamp_s);
   x_before_predict_ = x_;
   const Matrix F = jacobian(dt);
   P_ = F * P_ * F.transpose() + KalmanFilter::process_noise(params_.sigma_a, dt);

@@ -1,4 +1,5 @@
 // make_filter: the one place that maps FilterKind to a filter.
+#include "uavtrack/track/covariance_only_ekf.hpp"
 #include "uavtrack/track/cv.hpp"
 #include "uavtrack/track/cv_ekf.hpp"
 #include "uavtrack/track/ekf.hpp"
@@ -26,6 +27,8 @@ std::unique_ptr<Filter> make_filter(const TrackerConfig& config, double stamp_s,
     case FilterKind::kf:
       return make_kf(config.kf, stamp_s, position);
     case FilterKind::ekf:
+      if (config.ekf.model == EkfModel::covariance_only)
+        return std::make_unique<CovarianceOnlyEkf>(config.kf, config.ekf, stamp_s, position);
       return make_ekf(config.ekf, stamp_s, position);
     case FilterKind::cv:
       return make_cv(stamp_s, position);

@@ -23,9 +23,13 @@ WindowStream::WindowStream(std::span<const ScanView> scans, const IntegrationCon
   if (config.scans < 1)
     throw UsageError("integration: N (scans per frame) must be at least 1, got " +
                      std::to_string(config.scans));
-  const auto n = static_cast<std::size_t>(config.scans);
+  if (config.extra_scans < 0)
+    throw UsageError("integration: extra_scans must not be negative, got " +
+                     std::to_string(config.extra_scans));
+  const auto n = static_cast<std::size_t>(config.window_scans());
   if (scans.size() < n) return;
-  const std::size_t frames = config.sliding ? scans.size() - n + 1 : scans.size() / n;
+  const std::size_t stride = config.sliding ? 1 : static_cast<std::size_t>(config.scans);
+  const std::size_t frames = (scans.size() - n) / stride + 1;
   stamps_ns_.reserve(frames);
   std::int64_t newest =
       std::numeric_limits<std::int64_t>::min();  // the running maximum over every scan so far
@@ -44,7 +48,7 @@ std::size_t WindowStream::first_scan(std::size_t frame) const {
 }
 
 void WindowStream::load(std::size_t frame, NeighborSearch& search) const {
-  const auto n = static_cast<std::size_t>(config_.scans);
+  const auto n = static_cast<std::size_t>(config_.window_scans());
   const std::size_t first = first_scan(frame);
   const bool slide_by_one = config_.sliding && frame > 0 && search.window_scans() == n;
   if (slide_by_one) {

@@ -15,9 +15,11 @@ KalmanFilter::KalmanFilter(const KfParams& params, double stamp_s, const Eigen::
 }
 
 KalmanFilter::Matrix KalmanFilter::initial_covariance(const KfParams& params) {
+  const double v = params.initial_vel_sigma;
+  const double vz = params.initial_vel_sigma_z > 0 ? params.initial_vel_sigma_z : v;
   Matrix P = Matrix::Zero();
   P.diagonal() << Eigen::Vector3d::Constant(params.initial_pos_sigma * params.initial_pos_sigma),
-      Eigen::Vector3d::Constant(params.initial_vel_sigma * params.initial_vel_sigma);
+      v * v, v * v, vz * vz;
   return P;
 }
 
@@ -38,9 +40,13 @@ KalmanFilter::Matrix KalmanFilter::process_noise(double sigma_a, double dt) {
   return Q;
 }
 
+double KalmanFilter::motion_step(const KfParams& params, double from_s, double to_s) {
+  if (to_s < from_s) throw std::logic_error("KalmanFilter::predict: stamp goes back in time");
+  return params.fixed_dt_s > 0 ? params.fixed_dt_s : to_s - from_s;
+}
+
 Eigen::Vector3d KalmanFilter::predict(double stamp_s) {
-  const double dt = stamp_s - stamp_s_;
-  if (dt < 0) throw std::logic_error("KalmanFilter::predict: stamp goes back in time");
+  const double dt = motion_step(params_, stamp_s_, stamp_s);
   x_before_predict_ = x_;
   const Matrix F = transition(dt);
   x_ = F * x_;

@@ -33,10 +33,14 @@ class Lane {
   virtual void step(const NeighborSearch& search, const FrameInput& frame) = 0;
 };
 
-/// Results go to `out` (reserved by the caller: one FrameResult per frame).
+/// Throws UsageError when `config` needs the points found (needs_points()) and `search` does
+/// not return them exactly.
+void require_points(const TrackerConfig& config, const NeighborSearch& search);
+
+/// Results go to `out` (reserved by the caller: one FrameResult per frame). Both throw as
+/// require_points does.
 std::unique_ptr<Lane> make_paper_lane(const TrackerConfig& config, const TrackStart& start,
-                                      std::vector<FrameResult>& out);
-/// Throws UsageError when the backend is not exact (the robust lane needs the points).
+                                      const NeighborSearch& search, std::vector<FrameResult>& out);
 std::unique_ptr<Lane> make_robust_lane(const TrackerConfig& config, const TrackStart& start,
                                        const NeighborSearch& search, std::vector<FrameResult>& out);
 

@@ -1,18 +1,54 @@
 // The paper's Algorithm 1, one frame at a time: predict to the window's end, take the mean of
-// the points within the radius as the measurement, update (or miss).
+// the points within the radius as the measurement, update (or miss). With recency_tau_s the
+// mean is weighted toward the newest points, as the authors' code does.
 #include <chrono>
+#include <cmath>
+#include <string>
 
 #include "lane.hpp"
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/track/filter.hpp"
 
 namespace uavtrack::detail {
 namespace {
+
+struct Measured {
+  bool found = false;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  std::uint64_t points = 0;
+};
+
+/// Each point weighted by exp((t - t_ref) / tau), t_ref the newest scan's start. The points
+/// come sorted, so the sum's order (and its bits) is the same on every exact backend.
+Measured recency_weighted_mean(const NeighborSearch& search, const FrameInput& frame,
+                               const Eigen::Vector3f& centre, float radius, double tau_s) {
+  const double ref_s = frame.window.back().start_s();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double weights = 0;
+  const std::vector<PointRef> found = search.radius_points(centre, radius);
+  for (const PointRef& p : found) {
+    const ScanView& scan = frame.window[p.scan];
+    const double t = scan.start_s() + static_cast<double>(scan.offset_ns[p.index]) * 1e-9;
+    const double w = std::exp((t - ref_s) / tau_s);
+    sum += w * Eigen::Vector3d(scan.x[p.index], scan.y[p.index], scan.z[p.index]);
+    weights += w;
+  }
+  if (found.empty()) return {};
+  return {true, sum / weights, found.size()};
+}
+
+Measured plain_mean(const NeighborSearch& search, const Eigen::Vector3f& centre, float radius) {
+  const PointSum sum = search.radius_sum(centre, radius);
+  if (sum.empty()) return {};
+  return {true, sum.mean(), sum.count};
+}
 
 class PaperLane final : public Lane {
  public:
   PaperLane(const TrackerConfig& config, const TrackStart& start, std::vector<FrameResult>& out)
       : filter_(make_filter(config, start.stamp_s, start.position_sensor)),
         radius_(static_cast<float>(config.radius_m)),
+        recency_tau_s_(config.measurement.recency_tau_s),
         miss_(config.miss),
         out_(out) {}
 
@@ -23,17 +59,20 @@ class PaperLane final : public Lane {
     const auto t0 = Clock::now();
     r.search_centre = filter_->predict(frame.stamp_s);
     const auto t1 = Clock::now();
-    const PointSum sum = search.radius_sum(r.search_centre.cast<float>(), radius_);
+    const Eigen::Vector3f centre = r.search_centre.cast<float>();
+    const Measured m = recency_tau_s_ > 0
+                           ? recency_weighted_mean(search, frame, centre, radius_, recency_tau_s_)
+                           : plain_mean(search, centre, radius_);
     const auto t2 = Clock::now();
-    if (sum.empty()) {
-      filter_->miss(miss_);
+    if (m.found) {
+      filter_->update(m.mean);
     } else {
-      filter_->update(sum.mean());
+      filter_->miss(miss_);
     }
     r.estimate = filter_->position();
     const auto t3 = Clock::now();
-    r.detected = !sum.empty();
-    r.points = sum.count;
+    r.detected = m.found;
+    r.points = m.points;
     r.search_s = seconds(t1, t2);
     r.filter_s = seconds(t0, t1) + seconds(t2, t3);
   }
@@ -41,14 +80,26 @@ class PaperLane final : public Lane {
  private:
   std::unique_ptr<Filter> filter_;
   float radius_;
+  double recency_tau_s_;
   MissPolicy miss_;
   std::vector<FrameResult>& out_;
 };
 
 }  // namespace
 
+void require_points(const TrackerConfig& config, const NeighborSearch& search) {
+  if (config.needs_points() && !search.exact())
+    throw UsageError(
+        "the robust tracker's parts and the recency-weighted mean work on the points found, "
+        "which backend '" +
+        std::string(search.name()) +
+        "' does not return exactly: use an exact backend (brute, pcl-kdtree, nanoflann, "
+        "pcl-octree, voxel-hash)");
+}
+
 std::unique_ptr<Lane> make_paper_lane(const TrackerConfig& config, const TrackStart& start,
-                                      std::vector<FrameResult>& out) {
+                                      const NeighborSearch& search, std::vector<FrameResult>& out) {
+  require_points(config, search);
   return std::make_unique<PaperLane>(config, start, out);
 }
 

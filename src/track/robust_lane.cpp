@@ -297,11 +297,7 @@ class RobustLane final : public Lane {
 std::unique_ptr<Lane> make_robust_lane(const TrackerConfig& config, const TrackStart& start,
                                        const NeighborSearch& search,
                                        std::vector<FrameResult>& out) {
-  if (!search.exact())
-    throw UsageError("the robust tracker's parts work on the points found, which backend '" +
-                     std::string(search.name()) +
-                     "' does not return exactly: use an exact backend (brute, pcl-kdtree, "
-                     "nanoflann, pcl-octree, voxel-hash)");
+  require_points(config, search);
   return std::make_unique<RobustLane>(config, start, out);
 }
 

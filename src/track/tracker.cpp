@@ -28,11 +28,12 @@ void check_group(std::span<const TrackerConfig> configs) {
   for (const TrackerConfig& c : configs) {
     validate(c);
     if (c.integration.scans != first.integration.scans ||
-        c.integration.sliding != first.integration.sliding || c.backend != first.backend ||
+        c.integration.sliding != first.integration.sliding ||
+        c.integration.extra_scans != first.integration.extra_scans || c.backend != first.backend ||
         !same_search(c.search, first.search))
       throw UsageError(
-          "track_group: every configuration must share integration (N, sliding), backend and "
-          "search parameters");
+          "track_group: every configuration must share integration (N, sliding, extra scans), "
+          "backend and search parameters");
   }
 }
 
@@ -74,10 +75,10 @@ std::vector<std::vector<FrameResult>> track_group(std::span<const ScanView> scan
     results[i].reserve(stream.frame_count());
     lanes.push_back(configs[i].robust()
                         ? detail::make_robust_lane(configs[i], lane_start, *search, results[i])
-                        : detail::make_paper_lane(configs[i], lane_start, results[i]));
+                        : detail::make_paper_lane(configs[i], lane_start, *search, results[i]));
   }
 
-  const auto n = static_cast<std::size_t>(shared.integration.scans);
+  const auto n = static_cast<std::size_t>(shared.integration.window_scans());
   std::size_t arrived_until = 0;  // scans before this one were in an earlier frame
   for (std::size_t k = 0; k < stream.frame_count(); ++k) {
     const auto t0 = Clock::now();

@@ -40,10 +40,25 @@ struct KfParams {
                                    // points of a 0.5 m target, smeared by the window's motion
   double initial_pos_sigma = 0.1;  // m (the start position is known)
   double initial_vel_sigma = 1.0;  // m/s (starts at rest)
+  double initial_vel_sigma_z = 0;  // m/s, vertical; 0: as initial_vel_sigma
+  /// > 0: every prediction moves the state by this step whatever the stamps say (the authors'
+  /// code predicts a fixed 10 ms per scan); 0: by the time between stamps.
+  double fixed_dt_s = 0;
 };
+
+/// ctrv: the EKF of ekf.hpp. covariance_only: the authors' public code's "EKF"
+/// (covariance_only_ekf.hpp): a CTRV Jacobian propagates the covariance of the KF's state, the
+/// state itself is never moved by the prediction.
+enum class EkfModel { ctrv, covariance_only };
+inline constexpr json_io::Name<EkfModel> kEkfModelNames[] = {
+    {EkfModel::ctrv, "ctrv"}, {EkfModel::covariance_only, "covariance-only"}};
+constexpr std::span<const json_io::Name<EkfModel>> names(EkfModel) {
+  return kEkfModelNames;
+}
 
 /// EKF over a CTRV-type state [px, py, pz, v, yaw, yaw_rate, vz] (v: horizontal speed along yaw).
 struct EkfParams {
+  EkfModel model = EkfModel::ctrv;
   double sigma_a = 5.0;                 // m/s^2, longitudinal acceleration noise (as KfParams)
   double sigma_yaw_acc = 1.0;           // rad/s^2
   double sigma_vz_acc = 1.0;            // m/s^2
@@ -58,6 +73,11 @@ struct EkfParams {
 struct IntegrationConfig {
   int scans = 2;         // N consecutive scans per frame
   bool sliding = false;  // false: tumbling (paper), true: a frame at every scan over the last N
+  /// The window holds N + extra_scans scans (frames still start every N, or every scan when
+  /// sliding). The authors' code keeps one scan more than N (its deque loop runs to <= N).
+  int extra_scans = 0;
+
+  int window_scans() const { return scans + extra_scans; }
 };
 
 enum class MissPolicy {
@@ -98,6 +118,10 @@ struct MeasurementConfig {
   /// The filter updates at the found points' mean time and the output is extrapolated to the
   /// window's end: N scans integrated no longer lag the estimate by half the window.
   bool point_time = false;
+  /// > 0: the measurement is the points' mean weighted by exp((t - t_newest_scan) / tau), so
+  /// recent points count more (the authors' code: gamma = 5e-9 per ns, tau = 0.2 s); 0: the
+  /// plain mean. Needs an exact backend (the points' times).
+  double recency_tau_s = 0;
 };
 
 /// Declaring the track lost, outputting nothing while it is, and re-acquiring it.
@@ -129,6 +153,8 @@ struct TrackerConfig {
     return background.enabled || gate.adaptive || measurement.mode_seeking ||
            measurement.point_time || loss.enabled;
   }
+  /// The loop needs the points found, not only their sum: only exact backends give them.
+  bool needs_points() const { return robust() || measurement.recency_tau_s > 0; }
 };
 
 template <class V, json_io::Either<KfParams> S>
@@ -138,11 +164,14 @@ void fields(V& v, S& kf) {
   v("sigma_z", kf.sigma_z, positive);
   v("initial_pos_sigma", kf.initial_pos_sigma, positive);
   v("initial_vel_sigma", kf.initial_vel_sigma, positive);
+  v("initial_vel_sigma_z", kf.initial_vel_sigma_z, json_io::at_least(0));
+  v("fixed_dt_s", kf.fixed_dt_s, json_io::at_least(0));
 }
 
 template <class V, json_io::Either<EkfParams> S>
 void fields(V& v, S& ekf) {
   using json_io::positive;
+  v("model", ekf.model);
   v("sigma_a", ekf.sigma_a, positive);
   v("sigma_yaw_acc", ekf.sigma_yaw_acc, positive);
   v("sigma_vz_acc", ekf.sigma_vz_acc, positive);
@@ -158,6 +187,7 @@ template <class V, json_io::Either<IntegrationConfig> S>
 void fields(V& v, S& integration) {
   v("scans", integration.scans, json_io::at_least(1));
   v("sliding", integration.sliding);
+  v("extra_scans", integration.extra_scans, json_io::at_least(0));
 }
 
 // The backends' parameters are read here, beside the tracker's, until each backend owns its own.
@@ -190,6 +220,7 @@ template <class V, json_io::Either<MeasurementConfig> S>
 void fields(V& v, S& m) {
   v("mode_seeking", m.mode_seeking);
   v("point_time", m.point_time);
+  v("recency_tau_s", m.recency_tau_s, json_io::at_least(0));
 }
 
 template <class V, json_io::Either<LossConfig> S>

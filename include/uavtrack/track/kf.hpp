@@ -26,8 +26,12 @@ class KalmanFilter final : public Filter {
   const Matrix& covariance() const { return P_; }
 
   static Matrix transition(double dt);
-  /// At the known start: position sigma initial_pos_sigma, at rest within initial_vel_sigma.
+  /// At the known start: position sigma initial_pos_sigma, at rest within initial_vel_sigma
+  /// (initial_vel_sigma_z vertically when set).
   static Matrix initial_covariance(const KfParams& params);
+  /// The time one prediction from `from_s` to `to_s` moves the state: fixed_dt_s when set.
+  /// Throws std::logic_error when `to_s` is before `from_s`.
+  static double motion_step(const KfParams& params, double from_s, double to_s);
   /// sigma_a^2 [[dt^4/4, dt^3/2], [dt^3/2, dt^2]] per axis.
   static Matrix process_noise(double sigma_a, double dt);
 

@@ -38,7 +38,8 @@ void print(const TrajectoryEvaluation& e) {
             << "loss events           " << e.quality.loss_events << "\n"
             << "re-acquisitions       " << o.reacquisitions << " (longest " << o.max_reacquire_s
             << " s)\n"
-            << "no output (s)         " << o.lost_output_s << "\n";
+            << "no output (s)         " << o.lost_output_s << "\n"
+            << "false track (s)       " << o.false_track_s << "\n";
 }
 
 int run_eval(const EvalOptions& o) {

@@ -83,7 +83,8 @@ nlohmann::json to_json(const ObservableCoverage& o) {
           {"observable_s", o.observable_s},
           {"reacquisitions", o.reacquisitions},
           {"max_reacquire_s", o.max_reacquire_s},
-          {"lost_output_s", o.lost_output_s}};
+          {"lost_output_s", o.lost_output_s},
+          {"false_track_s", o.false_track_s}};
 }
 
 nlohmann::json to_json(const TrackQuality& q) {

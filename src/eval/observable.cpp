@@ -44,11 +44,13 @@ ObservableCoverage observable_coverage(const Trajectory& est, const Trajectory& 
     const auto after = std::upper_bound(est.stamps.begin(), est.stamps.end(), t[i]);
     const auto j = static_cast<std::size_t>(after - est.stamps.begin()) - 1;
     const bool fresh = t[i] - est.stamps[j] <= o.max_age_s;
+    const bool near = (est.positions[j] - gt.positions[i]).norm() <= o.distance_m;
     if (!fresh) out.lost_output_s += weight;
+    if (fresh && !near) out.false_track_s += weight;
     if (!in_field_of_view(meta, gt.positions[i])) continue;
     ++seen;
     out.observable_s += weight;
-    const bool ok = fresh && (est.positions[j] - gt.positions[i]).norm() <= o.distance_m;
+    const bool ok = fresh && near;
     if (ok) {
       ++covered;
       if (uncovered) {

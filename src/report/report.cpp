@@ -7,6 +7,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "claims.hpp"
 #include "document.hpp"
 #include "figures.hpp"
 #include "sweep_data.hpp"
@@ -228,7 +229,7 @@ void results_files(const SweepData& data, const fs::path& dir) {
   std::ostringstream csv;
   csv << "recording,filter,scans,mode,backend,radius_m,ape_mean_m,ape_median_m,ape_rmse_m,"
          "ape_std_m,ape_max_m,matched,coverage,coverage_in_view,reacquisitions,max_reacquire_s,"
-         "loss_events,time_to_first_loss_s,detection_rate,"
+         "false_track_s,loss_events,time_to_first_loss_s,detection_rate,"
          "points_per_detection,latency_p50_ms,latency_p95_ms,latency_p99_ms,frames,"
          "frames_computed_by_backend,frames_compared_with_brute,hash\n";
   nlohmann::json rows = nlohmann::json::array();
@@ -244,7 +245,8 @@ void results_files(const SweepData& data, const fs::path& dir) {
         << "," << num(r.radius_m) << "," << num(r.ape_mean) << "," << num(r.ape_median) << ","
         << num(r.ape_rmse) << "," << num(r.ape_std) << "," << num(r.ape_max) << "," << r.matched
         << "," << num(r.coverage) << "," << num(r.coverage_in_view) << "," << r.reacquisitions
-        << "," << num(r.max_reacquire_s) << "," << r.loss_events << ","
+        << "," << num(r.max_reacquire_s) << "," << num(r.false_track_s) << "," << r.loss_events
+        << ","
         << num(r.time_to_first_loss_s) << "," << num(r.detection_rate) << ","
         << num(r.points_per_detection) << "," << (t ? num(p50) : "") << "," << (t ? num(p95) : "")
         << "," << (t ? num(p99) : "") << "," << r.frames << "," << r.frames_computed << ","
@@ -266,6 +268,7 @@ void results_files(const SweepData& data, const fs::path& dir) {
                           {"coverage_in_view", r.coverage_in_view},
                           {"reacquisitions", r.reacquisitions},
                           {"max_reacquire_s", r.max_reacquire_s},
+                          {"false_track_s", r.false_track_s},
                           {"loss_events", r.loss_events},
                           {"time_to_first_loss_s", r.time_to_first_loss_s},
                           {"detection_rate", r.detection_rate},
@@ -371,6 +374,8 @@ ReportOutcome write_report(const ReportOptions& options) {
   summary(doc, data, options);
   doc.heading(2, "Accuracy (the paper's Table 1)");
   accuracy_tables(doc, data);
+  doc.heading(2, "The paper's claims, one by one");
+  claims_table(doc, data);
 
   doc.heading(2, "APE boxplots");
   for (const RecordingData& rec : data.recordings)

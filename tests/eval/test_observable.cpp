@@ -65,6 +65,7 @@ TEST(ObservableCoverage, ALossInViewAndItsReacquisition) {
   EXPECT_EQ(o.reacquisitions, 1u);
   EXPECT_NEAR(o.max_reacquire_s, 1.0, 0.02);
   EXPECT_DOUBLE_EQ(o.lost_output_s, 0.0);
+  EXPECT_NEAR(o.false_track_s, 1.0, 0.02);  // the 2 m offset was output all along
 }
 
 TEST(ObservableCoverage, NoOutputWhileLostIsChargedAsUncovered) {
@@ -78,6 +79,8 @@ TEST(ObservableCoverage, NoOutputWhileLostIsChargedAsUncovered) {
   EXPECT_LT(o.coverage, 1 - 0.9 / 4.32);
   EXPECT_NEAR(o.lost_output_s, 1.1 - 0.6, 0.02);
   EXPECT_EQ(o.reacquisitions, 1u);
+  // The stale estimate is output, off target, from ~4.02 s until it ages out at 4.5 s.
+  EXPECT_NEAR(o.false_track_s, 0.5, 0.05);
 }
 
 }  // namespace

@@ -31,6 +31,9 @@ struct ObservableCoverage {
   double max_reacquire_s = 0;      // the longest such run (time to re-acquire), seconds
   double lost_output_s = 0;        // time (observable or not) with no estimate younger than
                                    // max_age_s: what a lost track did not output
+  double false_track_s = 0;        // time (observable or not) with an estimate younger than
+                                   // max_age_s farther than D from the target: locked on
+                                   // something that is not the UAV, or coasting away from it
 };
 
 /// Track quality is measured at the ground-truth stamps from the first frame's stamp on (before

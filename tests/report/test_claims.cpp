@@ -1,0 +1,82 @@
+// The claims table on hand-made sweeps: each claim holds or fails for the reason its figures say.
+#include <gtest/gtest.h>
+
+#include "claims.hpp"
+
+namespace uavtrack::report {
+namespace {
+
+struct Sweep {
+  SweepData data;
+  Sweep(std::vector<std::string> filters) {
+    data.recordings = {{"r1", "flight", 10, 1000, 0, {}}};
+    data.filters = std::move(filters);
+    data.scans = {2, 10};
+    data.modes = {"tumbling"};
+    data.backends = {"brute"};
+    data.radii = {0.5};
+  }
+  void run(const std::string& filter, int n, double ape, double in_view) {
+    RunData r;
+    r.recording = "r1";
+    r.filter = filter;
+    r.scans = n;
+    r.mode = "tumbling";
+    r.backend = "brute";
+    r.radius_m = 0.5;
+    r.ape_mean = ape;
+    r.coverage_in_view = in_view;
+    data.runs.push_back(r);
+  }
+  std::string markdown() const {
+    Document doc;
+    claims_table(doc, data);
+    return doc.markdown();
+  }
+};
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(Claims, AllThreeReproduce) {
+  Sweep s({"kf", "ekf", "cv"});
+  s.run("kf", 2, 0.05, 0.99);
+  s.run("kf", 10, 0.8, 0.60);
+  s.run("ekf", 2, 1.5, 0.50);
+  s.run("ekf", 10, 3.3, 0.30);
+  s.run("cv", 2, 0.08, 0.97);
+  s.run("cv", 10, 0.09, 0.96);
+  const std::string md = s.markdown();
+  EXPECT_TRUE(has(md, "| flight | — | tumbling | KF with 2 scans has the lowest error | yes |"));
+  EXPECT_TRUE(has(md, "| EKF is worse than KF | yes | EKF worse at 2 of 2 N")) << md;
+  EXPECT_TRUE(has(md, "| only CV keeps the target all along | yes |"));
+}
+
+TEST(Claims, EachFailsWithItsFigures) {
+  Sweep s({"robust kf", "robust ekf", "robust cv"});
+  s.run("robust kf", 2, 0.10, 1.0);
+  s.run("robust kf", 10, 0.07, 1.0);  // N = 10 beats N = 2
+  s.run("robust ekf", 2, 0.09, 1.0);  // EKF better at N = 2
+  s.run("robust ekf", 10, 0.2, 1.0);
+  s.run("robust cv", 2, 0.3, 0.5);
+  s.run("robust cv", 10, 0.3, 0.99);
+  const std::string md = s.markdown();
+  EXPECT_TRUE(has(md, "| flight | robust | tumbling | KF with 2 scans has the lowest error | no | "
+                      "KF N = 2: 0.1000 m; lowest: kf N = 10 0.0700 m |"))
+      << md;
+  EXPECT_TRUE(has(md, "| EKF is worse than KF | no | EKF worse at 1 of 2 N"));
+  EXPECT_TRUE(has(md, "| only CV keeps the target all along | no | lowest coverage in view over "
+                      "N: CV 0.500, KF 1.000, EKF 1.000 |"));
+}
+
+TEST(Claims, MissingRunsSayNotRun) {
+  Sweep s({"kf"});
+  s.run("kf", 2, 0.05, 1.0);
+  const std::string md = s.markdown();
+  EXPECT_TRUE(has(md, "| EKF is worse than KF | not run |"));
+  EXPECT_TRUE(has(md, "| only CV keeps the target all along | not run |"));
+}
+
+}  // namespace
+}  // namespace uavtrack::report

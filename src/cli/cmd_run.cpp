@@ -160,8 +160,9 @@ CommandRegistration reg{
       sub->add_option("REC", o->recording, "Recording directory")->required();
       sub->add_option("-o,--output", o->output, "Output directory")->required();
       sub->add_option("--tracker", o->tracker,
-                      "Tracker profile (datasets/trackers: paper, robust) or a config file; the "
-                      "options below override it")
+                      "Tracker profile (datasets/trackers: " +
+                          tracker_profile_names(sim::default_datasets_dir()) +
+                          ") or a config file; the options below override it")
           ->capture_default_str();
       sub->add_flag("--no-initial-position", o->no_initial_position,
                     "Ignore the recording's start position: the tracker acquires the target "

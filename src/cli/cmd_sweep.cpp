@@ -13,6 +13,8 @@
 #include "uavtrack/engine/runner.hpp"
 #include "uavtrack/engine/store.hpp"
 #include "uavtrack/io/json_reader.hpp"
+#include "uavtrack/sim/preset.hpp"
+#include "uavtrack/track/profile.hpp"
 
 namespace uavtrack::cli {
 namespace {
@@ -155,8 +157,10 @@ CommandRegistration reg{
           ->check(CLI::ExistingFile);
       sub->add_option("--filters", o->filters, "Filters: kf,ekf,cv,cv-ekf")->delimiter(',');
       sub->add_option("--trackers", o->trackers,
-                      "Tracker profiles swept side by side (datasets/trackers: paper,robust); "
-                      "robust runs on the exact backends only")
+                      "Tracker profiles swept side by side (datasets/trackers: " +
+                          tracker_profile_names(sim::default_datasets_dir()) +
+                          "); "
+                          "robust runs on the exact backends only")
           ->delimiter(',');
       sub->add_option("--scans", o->scans, "Integration rates N, e.g. 2,5,10,20,50")
           ->delimiter(',');

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <set>
 
 #include "uavtrack/core/error.hpp"
@@ -92,6 +93,17 @@ std::vector<SweepSpec::Profile> load_profiles(const std::vector<std::string>& na
   return out;
 }
 
+Group make_group(const SweepSpec& spec, const std::string& recording_id, const std::string& code,
+                 std::size_t r, int n, bool sliding, int extra_scans, const std::string& backend) {
+  Group group{r, n, sliding, extra_scans, backend, {}, {}};
+  nlohmann::json key = {{"code", code},       {"recording", recording_id},
+                        {"scans", n},         {"sliding", sliding},
+                        {"backend", backend}, {"search", to_json(spec.base)["search"]}};
+  if (extra_scans != 0) key["extra_scans"] = extra_scans;  // older groups keep their hash
+  group.hash = hash_json(key);
+  return group;
+}
+
 Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordings,
                const std::string& code) {
   Plan plan;
@@ -101,31 +113,33 @@ Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordin
     for (bool sliding : spec.sliding)
       for (int n : spec.scans)
         for (const std::string& backend : spec.backends) {
-          Group group{r, n, sliding, backend, {}, {}};
-          group.hash = hash_json({{"code", code},
-                                  {"recording", recordings[r].id},
-                                  {"scans", n},
-                                  {"sliding", sliding},
-                                  {"backend", backend},
-                                  {"search", to_json(spec.base)["search"]}});
+          // One group per window: profiles whose window holds extra scans get their own.
+          std::map<int, Group> by_window;
           const bool exact = make_search(backend, spec.base.search)->exact();
           for (const SweepSpec::Profile& profile : profiles(spec))
             for (FilterKind filter : spec.filters)
               for (double radius : spec.radii) {
                 TrackerConfig config = profile.config;
                 config.filter = filter;
-                config.integration = {n, sliding};
+                config.integration.scans = n;
+                config.integration.sliding = sliding;
                 config.backend = backend;
                 config.radius_m = radius;
-                if (config.robust() && !exact) continue;  // it needs the points themselves
+                if (config.needs_points() && !exact) continue;  // it needs the points themselves
                 nlohmann::json key =
                     combination_key(recordings[r], config, spec.ape, spec.quality, code);
                 const std::string hash = hash_json(key);
                 key.erase("code");
-                group.members.push_back(plan.combinations.size());
+                const int extra = config.integration.extra_scans;
+                if (!by_window.count(extra))
+                  by_window[extra] =
+                      make_group(spec, recordings[r].id, code, r, n, sliding, extra, backend);
+                by_window[extra].members.push_back(plan.combinations.size());
                 plan.combinations.push_back({r, config, profile.name, hash, hash_json(key)});
               }
-          plan.groups.push_back(std::move(group));
+          if (by_window.empty())  // every combination skipped: the group still names the window
+            by_window[0] = make_group(spec, recordings[r].id, code, r, n, sliding, 0, backend);
+          for (auto& [extra, group] : by_window) plan.groups.push_back(std::move(group));
         }
   return plan;
 }

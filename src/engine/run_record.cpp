@@ -109,23 +109,26 @@ nlohmann::json recording_record(const RecordingInfo& info, const Recording& reco
 nlohmann::json timing_record(const Group& g, const RecordingInfo& recording,
                              const TrackerConfig& config, std::size_t frames,
                              const LatencyStats& latency, const std::string& code) {
-  return {{"group", g.hash},
-          {"code", code},
-          {"recording", recording.id},
-          {"scans", g.scans},
-          {"mode", mode_name(g.sliding)},
-          {"backend", g.backend},
-          {"filter", to_string(config.filter)},
-          {"radius_m", config.radius_m},
-          {"frames_timed", frames},
-          {"method",
-           "single-threaded timing pass after the parallel accuracy pass; steady-clock wall time "
-           "per frame over a prefix of the recording"},
-          {"latency_s",
-           {{"integrate", percentiles(latency.integrate)},
-            {"search", percentiles(latency.search)},
-            {"filter", percentiles(latency.filter)},
-            {"total", percentiles(latency.total)}}}};
+  nlohmann::json record = {
+      {"group", g.hash},
+      {"code", code},
+      {"recording", recording.id},
+      {"scans", g.scans},
+      {"mode", mode_name(g.sliding)},
+      {"backend", g.backend},
+      {"filter", to_string(config.filter)},
+      {"radius_m", config.radius_m},
+      {"frames_timed", frames},
+      {"method",
+       "single-threaded timing pass after the parallel accuracy pass; steady-clock wall time "
+       "per frame over a prefix of the recording"},
+      {"latency_s",
+       {{"integrate", percentiles(latency.integrate)},
+        {"search", percentiles(latency.search)},
+        {"filter", percentiles(latency.filter)},
+        {"total", percentiles(latency.total)}}}};
+  if (g.extra_scans != 0) record["extra_scans"] = g.extra_scans;
+  return record;
 }
 
 }  // namespace uavtrack::engine

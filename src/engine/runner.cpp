@@ -91,10 +91,11 @@ void run_group(const Context& ctx, std::size_t g) {
 // The scans covering the first `frames` frames of a window stream.
 std::span<const ScanView> prefix(std::span<const ScanView> scans, const Group& g,
                                  std::size_t frames) {
-  const WindowStream stream(scans, {g.scans, g.sliding});
+  const WindowStream stream(scans, g.integration());
   if (frames >= stream.frame_count()) return scans;  // every frame (kVerifyAllFrames too)
   if (frames == 0) return scans.first(0);
-  return scans.first(stream.first_scan(frames - 1) + static_cast<std::size_t>(g.scans));
+  return scans.first(stream.first_scan(frames - 1) +
+                     static_cast<std::size_t>(g.integration().window_scans()));
 }
 
 bool same_frame(const FrameResult& a, const FrameResult& b) {
@@ -182,7 +183,7 @@ std::vector<Task> make_tasks(const Plan& plan, const std::vector<std::size_t>& g
                              const std::vector<std::vector<std::size_t>>& todo,
                              const SweepOptions& options) {
   std::vector<Task> tasks;
-  std::map<std::tuple<std::size_t, int, bool>, std::size_t> shared;  // stream -> task
+  std::map<std::tuple<std::size_t, int, bool, int>, std::size_t> shared;  // stream -> task
   auto exact = [](const std::string& backend) { return make_search(backend)->exact(); };
   for (std::size_t g : groups) {
     const Group& group = plan.groups[g];
@@ -190,7 +191,8 @@ std::vector<Task> make_tasks(const Plan& plan, const std::vector<std::size_t>& g
                        exact(group.backend);
     if (!share) continue;
     if (todo[g].empty()) continue;
-    const auto key = std::make_tuple(group.recording, group.scans, group.sliding);
+    const auto key =
+        std::make_tuple(group.recording, group.scans, group.sliding, group.extra_scans);
     if (!shared.count(key)) {
       shared[key] = tasks.size();
       tasks.push_back({std::nullopt, std::nullopt, {}, task_cost(group, true)});
@@ -200,7 +202,8 @@ std::vector<Task> make_tasks(const Plan& plan, const std::vector<std::size_t>& g
   for (std::size_t g : groups) {
     const Group& group = plan.groups[g];
     if (todo[g].empty()) continue;
-    const auto key = std::make_tuple(group.recording, group.scans, group.sliding);
+    const auto key =
+        std::make_tuple(group.recording, group.scans, group.sliding, group.extra_scans);
     if (group.backend == "brute" && shared.count(key)) {
       tasks[shared[key]].brute = g;
       continue;

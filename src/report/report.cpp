@@ -246,8 +246,7 @@ void results_files(const SweepData& data, const fs::path& dir) {
         << num(r.ape_rmse) << "," << num(r.ape_std) << "," << num(r.ape_max) << "," << r.matched
         << "," << num(r.coverage) << "," << num(r.coverage_in_view) << "," << r.reacquisitions
         << "," << num(r.max_reacquire_s) << "," << num(r.false_track_s) << "," << r.loss_events
-        << ","
-        << num(r.time_to_first_loss_s) << "," << num(r.detection_rate) << ","
+        << "," << num(r.time_to_first_loss_s) << "," << num(r.detection_rate) << ","
         << num(r.points_per_detection) << "," << (t ? num(p50) : "") << "," << (t ? num(p95) : "")
         << "," << (t ? num(p99) : "") << "," << r.frames << "," << r.frames_computed << ","
         << r.frames_compared << "," << r.hash << "\n";

@@ -155,6 +155,8 @@ SweepData load_sweep(const fs::path& dir) {
         const nlohmann::json j = ResultStore::read_json(path);
         // Timings of other code (a folder resumed after a rebuild) are not this sweep's.
         if (j.value("code", "") != data.manifest.value("code", "")) continue;
+        // A profile's longer window (the authors' N + 1) is not the latency of N.
+        if (j.value("extra_scans", 0) != 0) continue;
         TimingData t;
         t.recording = j.at("recording");
         t.mode = j.at("mode");

@@ -29,8 +29,9 @@ struct RunData {
   double ape_mean = 0, ape_median = 0, ape_rmse = 0, ape_std = 0, ape_max = 0;
   std::size_t matched = 0;
   double coverage = 0, time_to_first_loss_s = -1, detection_rate = 0, points_per_detection = 0;
-  double coverage_in_view = NAN, max_reacquire_s = NAN, false_track_s = NAN;  // NaN: a run file from before they were
-  std::size_t reacquisitions = 0;                        // recorded
+  double coverage_in_view = NAN, max_reacquire_s = NAN,
+         false_track_s = NAN;      // NaN: a run file from before they were
+  std::size_t reacquisitions = 0;  // recorded
   std::size_t loss_events = 0;
   Series estimate;
   std::vector<double> error;  // per frame; NaN without a ground-truth match

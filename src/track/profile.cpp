@@ -23,16 +23,20 @@ std::vector<std::string> list_tracker_profiles(const fs::path& datasets_dir) {
   return names;
 }
 
+std::string tracker_profile_names(const fs::path& datasets_dir) {
+  std::string known;
+  for (const std::string& n : list_tracker_profiles(datasets_dir))
+    known += (known.empty() ? "" : ", ") + n;
+  return known;
+}
+
 TrackerConfig tracker_profile(const std::string& name, const fs::path& datasets_dir) {
   if (name.find('/') != std::string::npos || name.ends_with(".json"))
     return read_tracker_config(name);
   const fs::path path = datasets_dir / "trackers" / (name + ".json");
-  if (!fs::exists(path)) {
-    std::string known;
-    for (const std::string& n : list_tracker_profiles(datasets_dir))
-      known += (known.empty() ? "" : ", ") + n;
-    throw UsageError("unknown tracker profile '" + name + "' (known: " + known + ")");
-  }
+  if (!fs::exists(path))
+    throw UsageError("unknown tracker profile '" + name +
+                     "' (known: " + tracker_profile_names(datasets_dir) + ")");
   return read_tracker_config(path);
 }
 

@@ -386,6 +386,28 @@ TEST_F(SweepTest, TrackerProfilesAreAnAxisAndRobustSkipsApproximateBackends) {
   EXPECT_THROW(validate(s), SettingError);  // a profile named twice
 }
 
+TEST_F(SweepTest, AProfilesLongerWindowRunsInAGroupOfItsOwn) {
+  SweepSpec s = spec();
+  s.backends = {"brute"};
+  s.filters = {FilterKind::kf};
+  s.trackers = load_profiles({"paper", "authors"});
+  const SweepOptions o = options("authors_window", 2);
+  const SweepOutcome out = run_sweep(s, o);
+  std::map<std::tuple<std::string, int, bool>, int> frames;
+  for (const Group& g : out.plan.groups)
+    for (std::size_t m : g.members) {
+      const Combination& c = out.plan.combinations[m];
+      EXPECT_EQ(g.extra_scans, c.tracker == "authors" ? 1 : 0);
+      const auto run = ResultStore::read_json(ResultStore(o.out_dir).run_path(c.hash));
+      frames[{c.tracker, g.scans, g.sliding}] = run.at("frames").at("count");
+    }
+  ASSERT_EQ(frames.size(), 2u * 2 * 2);
+  for (int n : s.scans) {  // a sliding window of N + 1 scans has one frame fewer
+    const int authors = frames[{"authors", n, true}], paper = frames[{"paper", n, true}];
+    EXPECT_EQ(authors + 1, paper) << n;
+  }
+}
+
 TEST_F(SweepTest, BadSpecsAreUsageErrors) {
   SweepSpec s = spec();
   s.scans = {0};

@@ -62,12 +62,14 @@ TEST(Claims, EachFailsWithItsFigures) {
   s.run("robust cv", 2, 0.3, 0.5);
   s.run("robust cv", 10, 0.3, 0.99);
   const std::string md = s.markdown();
-  EXPECT_TRUE(has(md, "| flight | robust | tumbling | KF with 2 scans has the lowest error | no | "
-                      "KF N = 2: 0.1000 m; lowest: kf N = 10 0.0700 m |"))
+  EXPECT_TRUE(has(md,
+                  "| flight | robust | tumbling | KF with 2 scans has the lowest error | no | "
+                  "KF N = 2: 0.1000 m; lowest: kf N = 10 0.0700 m |"))
       << md;
   EXPECT_TRUE(has(md, "| EKF is worse than KF | no | EKF worse at 1 of 2 N"));
-  EXPECT_TRUE(has(md, "| only CV keeps the target all along | no | lowest coverage in view over "
-                      "N: CV 0.500, KF 1.000, EKF 1.000 |"));
+  EXPECT_TRUE(has(md,
+                  "| only CV keeps the target all along | no | lowest coverage in view over "
+                  "N: CV 0.500, KF 1.000, EKF 1.000 |"));
 }
 
 TEST(Claims, MissingRunsSayNotRun) {

@@ -48,7 +48,7 @@ TEST(AuthorsWindow, FramesSeeTheExtraScan) {
     test::SyntheticTarget::push(buffers[k], {static_cast<double>(k), 0, 0}, 0);
   TrackerConfig c;
   c.integration = {2, true, 1};
-  c.radius_m = 100;  // every point
+  c.radius_m = 100;     // every point
   c.kf.sigma_z = 1e-6;  // the estimate is the measurement
   const auto frames = track(test::views(buffers), {0.0, {2, 0, 0}}, c);
   ASSERT_EQ(frames.size(), 4u);

@@ -67,14 +67,17 @@ struct Combination {
   std::string identity;  // of the same key without the code id: what was computed, not by what
 };
 
-/// Combinations sharing recording, N, mode and backend: one window stream serves them all.
+/// Combinations sharing recording, N, mode, window and backend: one window stream serves them.
 struct Group {
   std::size_t recording = 0;
   int scans = 0;
   bool sliding = false;
+  int extra_scans = 0;  // the profile's window beyond N (the authors' code: one scan more)
   std::string backend;
   std::vector<std::size_t> members;  // indices into Plan::combinations
   std::string hash;                  // of the group's key (names its timing file)
+
+  IntegrationConfig integration() const { return {scans, sliding, extra_scans}; }
 };
 
 struct Plan {

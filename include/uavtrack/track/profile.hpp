@@ -20,5 +20,7 @@ TrackerConfig tracker_profile(const std::string& name, const std::filesystem::pa
 TrackerConfig read_tracker_config(const std::filesystem::path& path, TrackerConfig base = {});
 
 std::vector<std::string> list_tracker_profiles(const std::filesystem::path& datasets_dir);
+/// The profiles' names joined by ", " (for help texts and errors).
+std::string tracker_profile_names(const std::filesystem::path& datasets_dir);
 
 }  // namespace uavtrack

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -24,7 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RunOptions {
-  std::string recording, output, tracker = "paper", config_file, filter, backend, miss;
+  std::string recording, output, tracker = "paper", config_file, filter, backend, miss, background;
   int scans = 0;
   bool sliding = false;
   bool no_initial_position = false;
@@ -115,6 +116,15 @@ int run(const RunOptions& o) {
   const TrackerConfig config = make_config(o);
   TrackableRecording tracked(Recording::open(o.recording));
   tracked.set_position_known(!o.no_initial_position);
+  std::optional<TrackableRecording> scene;
+  if (!o.background.empty()) {
+    if (!config.background.enabled)
+      throw UsageError(
+          "run: --background needs a profile with the background model "
+          "(background.enabled, as robust has)");
+    scene.emplace(Recording::open(o.background));
+    tracked.set_background(*scene);
+  }
   const Recording& rec = tracked.recording();
   if (rec.scan_count() == 0) throw InputError(o.recording, "scans", "the recording has no scans");
   if (rec.ground_truth().empty())
@@ -164,6 +174,9 @@ CommandRegistration reg{
                           tracker_profile_names(sim::default_datasets_dir()) +
                           ") or a config file; the options below override it")
           ->capture_default_str();
+      sub->add_option("--background", o->background,
+                      "A recording of the empty scene from the same sensor pose (simulate "
+                      "--background-only): every return in it is scene from the start");
       sub->add_flag("--no-initial-position", o->no_initial_position,
                     "Ignore the recording's start position: the tracker acquires the target "
                     "itself (needs a profile with loss handling, e.g. robust)");

@@ -28,7 +28,7 @@ struct SimulateOptions {
   std::optional<std::uint64_t> seed;
   std::optional<double> duration;
   int threads = 0;
-  bool reuse = false, list = false, quiet = false;
+  bool reuse = false, list = false, quiet = false, background_only = false;
 };
 
 // What produced the recording at `dir` (its input hash and code id), if it is a readable
@@ -59,6 +59,7 @@ int run_simulate(const SimulateOptions& o) {
   if (!o.uav.empty()) overrides.uav = o.uav;
   overrides.seed = o.seed;
   overrides.duration_s = o.duration;
+  overrides.background_only = o.background_only;
   const fs::path preset = sim::find_preset(o.preset);
   sim::PreparedSimulation prepared =
       naming_flags({{"trajectory", "--trajectory"}, {"uav", "--uav"}},
@@ -124,6 +125,9 @@ CommandRegistration reg{
       sub->add_flag("--reuse", o->reuse,
                     "Do nothing when REC was generated from the very same inputs");
       sub->add_flag("--list", o->list, "List the presets and exit");
+      sub->add_flag("--background-only", o->background_only,
+                    "The scene alone, without the UAV (a background recording for run "
+                    "--background)");
       sub->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
       on_run(sub, [o] { return run_simulate(*o); });
     }};

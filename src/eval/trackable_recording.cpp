@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "uavtrack/core/error.hpp"
+
 namespace uavtrack {
 namespace {
 
@@ -17,6 +19,14 @@ TrackableRecording::TrackableRecording(Recording recording, std::size_t max_scan
     : recording_(std::move(recording)),
       returns_(first_scans(recording_, max_scans)),
       start_(track_start(recording_.meta())) {}
+
+void TrackableRecording::set_background(const TrackableRecording& scene) {
+  if (!scene.recording().meta().sensor_to_world.isApprox(recording_.meta().sensor_to_world, 1e-9))
+    throw InputError(scene.recording().path(), "sensor_to_world",
+                     "the background recording's sensor pose is not the one of " +
+                         recording_.path().string() + ": its scene would not line up");
+  start_.background = scene.scans();
+}
 
 std::vector<TrackedRun> TrackableRecording::run(std::span<const TrackerConfig> configs,
                                                 const ApeOptions& ape,

@@ -241,8 +241,7 @@ PreparedSimulation prepare_simulation(const fs::path& preset_file,
                                                  ? fs::path(*overrides.uav)
                                                  : datasets / "uavs" / (*overrides.uav + ".json"))
                                           : resolve(*root.uav, datasets, "uavs", base);
-  const Source uav_file =
-      read_source(uav_path, overrides.uav ? kOverride : preset_file, "uav");
+  const Source uav_file = read_source(uav_path, overrides.uav ? kOverride : preset_file, "uav");
 
   // The flight.
   const TrajectoryFile& t = root.trajectory;
@@ -306,6 +305,7 @@ PreparedSimulation prepare_simulation(const fs::path& preset_file,
   std::string all = std::string(kSimulatorVersion) + '\0' + preset.text + '\0' + scene_file.text +
                     '\0' + uav_file.text + '\0' + flight.file.text + '\0' + seed_text + '\0' +
                     duration_text;
+  if (overrides.background_only) all += std::string("\0background-only", 16);
 
   RecordingMeta meta;
   meta.notes = root.description;
@@ -322,6 +322,10 @@ PreparedSimulation prepare_simulation(const fs::path& preset_file,
       {"input_hash", content_hash(all)},
   };
   for (const auto& [key, value] : flight.report.items()) meta.provenance["trajectory"][key] = value;
+  if (overrides.background_only) {
+    meta.provenance["background_only"] = true;
+    world.uav.reset();  // the same scene, sensor and clock; nothing flies
+  }
   const ReturnModelConfig& r = config.returns;
   meta.sensor.parameters =
       json_io::write(HorizonParameters{r.range_noise_m,

@@ -47,7 +47,12 @@ class RobustLane final : public Lane {
  public:
   RobustLane(const TrackerConfig& config, const TrackStart& start, std::vector<FrameResult>& out)
       : c_(config), start_(start), out_(out), target_radius_(start.target_radius_m) {
-    if (c_.background.enabled) background_.emplace(c_.background.voxel_m, c_.background.persist_s);
+    if (c_.background.enabled) {
+      background_.emplace(c_.background.voxel_m, c_.background.persist_s);
+      for (const ScanView& scan : start.background)
+        for (std::size_t i = 0; i < scan.x.size(); ++i)
+          background_->mark_scene(scan.x[i], scan.y[i], scan.z[i], 0.0f);
+    }
     if (start.position_known) {
       filter_ = make_filter(c_, start.stamp_s, start.position_sensor);
       last_detection_s_ = start.stamp_s;

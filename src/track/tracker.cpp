@@ -41,7 +41,9 @@ void check_group(std::span<const TrackerConfig> configs) {
 
 TrackStart track_start(const RecordingMeta& meta) {
   const Eigen::Affine3d sensor_to_world(meta.sensor_to_world);
-  TrackStart start{meta.initial_time_s, sensor_to_world.inverse() * meta.initial_position_world};
+  TrackStart start;
+  start.stamp_s = meta.initial_time_s;
+  start.position_sensor = sensor_to_world.inverse() * meta.initial_position_world;
   start.target_radius_m = meta.target.bounding_radius_m;
   return start;
 }

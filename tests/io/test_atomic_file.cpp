@@ -88,9 +88,12 @@ TEST(AtomicFile, ReplaceDirectoryNeverLeavesTheTargetMissing) {
   replace_directory(stage(0), dir / "target");
   std::atomic<bool> done{false};
   std::atomic<int> missing{0}, looks{0};
+  // The name `target` always names a folder. (A reader that resolved it to the previous
+  // folder just before the swap may find that one's file gone once it is removed: a path walk
+  // is not atomic, so only the name itself is checked here.)
   std::thread reader([&] {
     while (!done) {
-      if (!fs::exists(dir / "target" / "version")) ++missing;
+      if (!fs::is_directory(dir / "target")) ++missing;
       ++looks;
     }
   });

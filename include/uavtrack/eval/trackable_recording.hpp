@@ -27,6 +27,9 @@ class TrackableRecording {
   const TrackStart& start() const { return start_; }
   /// false: the tracker is not told where the target starts (it must acquire it).
   void set_position_known(bool known) { start_.position_known = known; }
+  /// The scene recorded without the target (see TrackStart::background); `scene` must outlive
+  /// this object's runs. Throws InputError when its sensor pose is not this recording's.
+  void set_background(const TrackableRecording& scene);
 
   /// Every configuration over one window stream (track_group's rules), each run evaluated
   /// against the recording's ground truth (evaluate_run's exceptions).

@@ -32,6 +32,7 @@ struct PresetOverrides {
   std::optional<std::string> uav;  // a model name or a file
   std::optional<std::uint64_t> seed;
   std::optional<double> duration_s;
+  bool background_only = false;  // the scene alone, the UAV left out: a background recording
 };
 
 struct PreparedSimulation {

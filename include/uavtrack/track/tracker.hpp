@@ -29,6 +29,10 @@ struct TrackStart {
   Eigen::Vector3d position_sensor = Eigen::Vector3d::Zero();
   bool position_known = true;     // false: the robust tracker acquires the target itself
   double target_radius_m = 0.35;  // bounding sphere of the target (the recording's metadata)
+  /// An empty-scene recording's scans, in this recording's sensor frame (`run --background`):
+  /// with background.enabled every return in them is scene from the first frame on. The
+  /// caller keeps them alive while tracking.
+  std::span<const ScanView> background = {};
 };
 
 /// Where the tracker starts on a recording: its known initial position, in the sensor frame.

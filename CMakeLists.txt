@@ -205,6 +205,9 @@ function(uavtrack_fuzz_link target name)
     target_link_libraries(${target} PRIVATE uavtrack_io)
   endif()
 endfunction()
+# The fuzzers and the corpus replays can share one sanitizer tree (`make test-asan` and `make fuzz`
+# both use build-san): its libraries are compiled once, with coverage hooks that the replays and
+# the tests leave to the sanitizer runtime's no-op defaults.
 if(UAVTRACK_FUZZ)
   add_custom_target(uavtrack_fuzzers)
   foreach(source ${fuzz_sources})
@@ -215,7 +218,8 @@ if(UAVTRACK_FUZZ)
     uavtrack_fuzz_link(${name} ${name})
     add_dependencies(uavtrack_fuzzers ${name})
   endforeach()
-elseif(UAVTRACK_TESTS)
+endif()
+if(UAVTRACK_TESTS)
   # The kept corpus of every fuzz target, replayed by ctest through the same entry point (and so
   # under ASan + UBSan in the sanitizer build).
   foreach(source ${fuzz_sources})

@@ -1,15 +1,16 @@
 # uavtrack: the two commands a user needs are `make bench` and `make test`; both set up the
 # machine (scripts/install-deps), configure and build first.
 BUILD      ?= build
-BUILD_ASAN ?= build-asan
-BUILD_FUZZ ?= build-fuzz
+# One clang sanitizer tree for the tests under ASan + UBSan and the libFuzzer targets: the
+# project's sources are compiled once for both (docs/perf.md, "Build time").
+BUILD_SAN  ?= build-san
 JOBS       ?= $(shell nproc)
 CMAKE_FLAGS ?=
 ifdef CI
 CMAKE_FLAGS += -DUAVTRACK_WERROR=ON
 endif
 
-.PHONY: all deps build test test-asan bench perf fuzz fuzz-long format clean
+.PHONY: all deps build test test-asan test-slurm bench perf fuzz fuzz-long format clean
 
 all: build
 
@@ -25,12 +26,25 @@ build: deps $(BUILD)/CMakeCache.txt
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
-# The same tests under AddressSanitizer + UndefinedBehaviorSanitizer.
+# The same tests under AddressSanitizer + UndefinedBehaviorSanitizer (clang, -O1, line tables
+# only: a third of the RelWithDebInfo build's compile time, same checks), in the tree the fuzzers
+# share.
+SAN_CONFIGURE = CC=clang CXX=clang++ cmake -S . -B $(BUILD_SAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" \
+  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" \
+  -DUAVTRACK_SANITIZE=ON -DUAVTRACK_FUZZ=ON -DUAVTRACK_BENCH=OFF
+
 test-asan: deps
-	cmake -S . -B $(BUILD_ASAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DUAVTRACK_SANITIZE=ON -DUAVTRACK_BENCH=OFF $(CMAKE_FLAGS)
-	cmake --build $(BUILD_ASAN) -j $(JOBS)
+	$(SAN_CONFIGURE)
+	cmake --build $(BUILD_SAN) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 UAVTRACK_SANITIZED=1 \
-	  ctest --test-dir $(BUILD_ASAN) --output-on-failure -j $(JOBS)
+	  ctest --test-dir $(BUILD_SAN) --output-on-failure -j $(JOBS)
+
+# The sweep as a Slurm job array + merge job on a single-node cluster started (and stopped) here;
+# installs Debian's slurm-wlm and munge when missing.
+test-slurm: build
+	@scripts/install-deps --slurm
+	@scripts/test-slurm $(BUILD)
 
 # Default recording -> full sweep -> report -> Google Benchmark JSON, into reports/latest/.
 bench: build
@@ -39,12 +53,13 @@ bench: build
 perf: build
 	@scripts/perf $(BUILD)
 
-# libFuzzer targets (clang, ASan + UBSan). FUZZ_SECONDS per target; `make fuzz-long` runs longer.
+# libFuzzer targets (clang, ASan + UBSan) in the sanitizer tree. FUZZ_SECONDS per target,
+# FUZZ_JOBS targets at a time (default: one per core); `make fuzz-long` runs longer.
 FUZZ_SECONDS ?= 30
 fuzz: deps
-	CC=clang CXX=clang++ cmake -S . -B $(BUILD_FUZZ) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DUAVTRACK_FUZZ=ON -DUAVTRACK_TESTS=OFF -DUAVTRACK_BENCH=OFF
-	cmake --build $(BUILD_FUZZ) -j $(JOBS) --target uavtrack_fuzzers
-	@scripts/fuzz $(BUILD_FUZZ) $(FUZZ_SECONDS)
+	$(SAN_CONFIGURE)
+	cmake --build $(BUILD_SAN) -j $(JOBS) --target uavtrack_fuzzers
+	@scripts/fuzz $(BUILD_SAN) $(FUZZ_SECONDS)
 
 fuzz-long:
 	$(MAKE) fuzz FUZZ_SECONDS=1800
@@ -53,4 +68,4 @@ format:
 	find include src tests bench -name '*.hpp' -o -name '*.cpp' | xargs clang-format -i
 
 clean:
-	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_FUZZ)
+	rm -rf $(BUILD) $(BUILD_SAN)

@@ -38,7 +38,38 @@ void Progress::set_label(std::string label, std::size_t total) {
   done_ = 0;
   drawn_ = static_cast<std::size_t>(-1);
   finished_ = false;
+  tasks_.reset();
   start_ = last_draw_ = Clock::now();
+}
+
+void Progress::plan_tasks(std::vector<EtaTask> tasks, int threads) {
+  std::lock_guard lock(mutex_);
+  tasks_ = std::make_unique<TaskEta>(std::move(tasks), threads);
+}
+
+void Progress::task_started(std::size_t task) {
+  std::lock_guard lock(mutex_);
+  if (tasks_) tasks_->started(task, seconds_since_start());
+}
+
+void Progress::task_finished(std::size_t task) {
+  std::lock_guard lock(mutex_);
+  if (tasks_) tasks_->finished(task, seconds_since_start());
+}
+
+double Progress::seconds_since_start() const {
+  return std::chrono::duration<double>(Clock::now() - start_).count();
+}
+
+std::string Progress::eta(double elapsed_s) const {
+  if (done_ >= total_) return "done";
+  if (tasks_) {
+    const auto remaining = tasks_->remaining_s(elapsed_s);
+    return remaining ? format_duration(*remaining) : "--";
+  }
+  if (done_ == 0) return "--";
+  const double share = static_cast<double>(done_) / static_cast<double>(total_);
+  return format_duration(elapsed_s * (1 - share) / share);
 }
 
 std::string Progress::format_duration(double s) {
@@ -80,12 +111,9 @@ void Progress::draw(bool force) {
   last_draw_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double share = total_ ? static_cast<double>(done_) / static_cast<double>(total_) : 1.0;
-  std::string eta = "--";
-  if (done_ > 0 && done_ < total_) eta = format_duration(elapsed * (1 - share) / share);
-  if (done_ >= total_) eta = "done";
   char counts[96];
   std::snprintf(counts, sizeof counts, "%zu/%zu %3.0f%%  %s elapsed, ETA %s", done_, total_,
-                share * 100, format_duration(elapsed).c_str(), eta.c_str());
+                share * 100, format_duration(elapsed).c_str(), eta(elapsed).c_str());
   if (mode_ == ProgressMode::bar) {
     constexpr int kWidth = 30;
     const int filled = static_cast<int>(share * kWidth);

@@ -214,6 +214,16 @@ std::vector<Task> make_tasks(const Plan& plan, const std::vector<std::size_t>& g
   return tasks;
 }
 
+// What the ETA needs of each task: its kind and the scheduler's cost guess.
+std::vector<EtaTask> eta_tasks(const Plan& plan, const std::vector<Task>& tasks) {
+  std::vector<EtaTask> out;
+  for (const Task& t : tasks) {
+    const Group& g = plan.groups[t.group ? *t.group : t.exact.front()];
+    out.push_back({t.group ? g.backend : "brute+exact", g.scans, g.sliding, t.cost});
+  }
+  return out;
+}
+
 void time_group(const Plan& plan, const Group& group, const Loaded& rec, const ResultStore& store,
                 const SweepOptions& options) {
   const TrackerConfig& config = plan.combinations[group.members.front()].config;
@@ -323,6 +333,7 @@ SweepOutcome run_sweep(const SweepSpec& spec, const SweepOptions& options) {
   {
     Progress progress(log, options.progress, "accuracy", pending);
     const std::vector<Task> tasks = make_tasks(plan, groups, todo, options);
+    progress.plan_tasks(eta_tasks(plan, tasks), threads);
     std::mutex log_mutex;
     const Context ctx{plan,     spec, recordings, store,    options,   todo,
                       progress, ran,  shared,     diverged, log_mutex, log};
@@ -332,12 +343,15 @@ SweepOutcome run_sweep(const SweepSpec& spec, const SweepOptions& options) {
       // Each TBB task takes the next entry of the cost-ordered queue (whatever index TBB hands
       // it), so the heavy tasks start first.
       tbb::parallel_for(std::size_t{0}, tasks.size(), [&](std::size_t) {
-        const Task& task = tasks[next.fetch_add(1)];
+        const std::size_t i = next.fetch_add(1);
+        const Task& task = tasks[i];
         if (stop_requested(options)) return;
+        progress.task_started(i);
         if (task.group)
           run_group(ctx, *task.group);
         else
           run_shared(ctx, task.brute, task.exact);
+        progress.task_finished(i);
       });
     });
     progress.finish();

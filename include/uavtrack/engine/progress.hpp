@@ -4,8 +4,12 @@
 #include <chrono>
 #include <cstddef>
 #include <iosfwd>
+#include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
+
+#include "uavtrack/engine/eta.hpp"
 
 namespace uavtrack::engine {
 
@@ -20,6 +24,11 @@ class Progress {
 
   void set_label(std::string label, std::size_t total);  // a new phase
   void advance(std::size_t done = 1);
+  /// The phase's tasks, in queue order: the ETA then comes from their measured durations
+  /// (TaskEta) instead of the share of units done. Until then, and without it, from the share.
+  void plan_tasks(std::vector<EtaTask> tasks, int threads);
+  void task_started(std::size_t task);
+  void task_finished(std::size_t task);
   void finish();  // final line (a bar ends with a newline)
 
   ProgressMode mode() const { return mode_; }
@@ -28,7 +37,9 @@ class Progress {
 
  private:
   void draw(bool force);
+  std::string eta(double elapsed_s) const;
   using Clock = std::chrono::steady_clock;
+  double seconds_since_start() const;
 
   std::ostream& out_;
   ProgressMode mode_;
@@ -37,6 +48,7 @@ class Progress {
   double line_period_s_;
   Clock::time_point start_, last_draw_;
   bool finished_ = false;
+  std::unique_ptr<TaskEta> tasks_;
   std::mutex mutex_;
 };
 

@@ -15,7 +15,9 @@
 // Windows come from the default simulator recording datasets/generated/open-field-paper when
 // it exists (its returns: no-return shots dropped, as the tracker integrates them), else from
 // synthetic Horizon-density scans: 2,400 points per 10 ms in a thin 60 x 10 deg band at 2-30 m,
-// with a 0.5 m target at ~10 m taking ~20 of them.
+// with a 0.5 m target at ~10 m taking ~20 of them. Every benchmark's label names which: the
+// recording id (name + content hash, as the sweep keys results) or "synthetic ...", and
+// `make perf` keeps it per benchmark so times are only compared on the same data.
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 
@@ -27,6 +29,7 @@
 #include <random>
 #include <string>
 
+#include "uavtrack/engine/sweep.hpp"
 #include "uavtrack/io/recording.hpp"
 #include "uavtrack/search/neighbor_search.hpp"
 #include "uavtrack/track/tracker.hpp"
@@ -79,7 +82,7 @@ void synthesise(Stream& s, int scans) {
     }
   }
   for (const ScanBuffer& b : s.owned) s.scans.push_back(b.view());
-  s.source = "synthetic Horizon-density scans";
+  s.source = "synthetic Horizon-density scans (" + std::to_string(scans) + ", seed 42)";
 }
 
 const Stream& stream() {
@@ -104,7 +107,7 @@ const Stream& stream() {
           }
           s.target.push_back((world_to_sensor * p.homogeneous()).head<3>().cast<float>());
         }
-        s.source = dir.string();
+        s.source = engine::describe(*s.recording).id + " (returns only)";
       } catch (const std::exception& e) {
         std::fprintf(stderr, "search_bench: %s; using synthetic scans\n", e.what());
         s = Stream{};
@@ -203,6 +206,7 @@ void bench_track(benchmark::State& state, const std::string& backend, bool slidi
   state.counters["frame_us"] = 1e6 * total_s / static_cast<double>(frames);
   state.counters["integrate_us"] = 1e6 * integrate_s / static_cast<double>(frames);
   state.counters["search_us"] = 1e6 * search_s / static_cast<double>(frames);
+  state.SetLabel(s.source + ", first " + std::to_string(scans.size()) + " scans");
 }
 
 const int kRegistered = [] {

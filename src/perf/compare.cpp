@@ -19,6 +19,12 @@ std::vector<double> scaled(const std::vector<double>& samples, double factor) {
   return out;
 }
 
+// What a benchmark ran on; "" when its record does not say.
+std::string data_of(const Record& run, const std::string& name) {
+  const auto it = run.data.find(name);
+  return it == run.data.end() ? std::string() : it->second;
+}
+
 double ratio(double now, double before) {
   if (before == 0) return now == 0 ? 1.0 : std::numeric_limits<double>::infinity();
   return now / before;
@@ -68,6 +74,10 @@ Comparison compare(const Record& old_run, const Record& new_run, const Threshold
   for (const auto& [name, new_stat] : c.same_clock ? new_run.times : decltype(new_run.times){}) {
     const auto old_stat = old_run.times.find(name);
     if (old_stat == old_run.times.end()) continue;
+    if (data_of(old_run, name) != data_of(new_run, name)) {
+      c.other_data.push_back(name);
+      continue;
+    }
     deltas[name].time = time_delta(old_stat->second, new_stat, old_scale, new_scale,
                                    c.normalised && name == new_run.reference, thresholds);
   }

@@ -44,10 +44,12 @@ json to_json(const Record& record) {
         {"median_ns", stat.median_ns}, {"mad_ns", stat.mad_ns}, {"samples_ns", stat.samples_ns}};
   json instructions = json::object();
   for (const auto& [name, count] : record.instructions) instructions[name] = count;
+  json data = json::object();
+  for (const auto& [name, what] : record.data) data[name] = what;
   return {{"schema", kHistorySchema},      {"commit", record.commit}, {"dirty", record.dirty},
           {"subject", record.subject},     {"date", record.date},     {"machine", record.machine},
           {"reference", record.reference}, {"clock", record.clock},   {"times", times},
-          {"instructions", instructions}};
+          {"data", data},                  {"instructions", instructions}};
 }
 
 Record record_from_json(const json& j, const std::filesystem::path& source, int line) {
@@ -74,6 +76,10 @@ Record record_from_json(const json& j, const std::filesystem::path& source, int 
       stat.samples_ns = t.value("samples_ns", std::vector<double>{});
       record.times.emplace(name, std::move(stat));
     }
+    // Records before the data were kept have none: their times match no labelled run.
+    const json data = j.value("data", json::object());  // kept alive: items() only refers to it
+    for (const auto& [name, what] : data.items())
+      record.data.emplace(name, what.get<std::string>());
     for (const auto& [name, count] : j.at("instructions").items())
       record.instructions.emplace(name, count.get<std::uint64_t>());
     return record;
@@ -150,6 +156,8 @@ void read_benchmark_report(const json& j, const std::filesystem::path& path, Rec
     if (!b.contains(field) || !b[field].is_number())
       throw InputError(path, "benchmark " + name, "no " + field);
     samples[name].push_back(to_ns(b[field].get<double>(), b.value("time_unit", "ns"), path, name));
+    if (b.contains("label") && !b["label"].get<std::string>().empty())
+      record.data[name] = b["label"].get<std::string>();
   }
   for (auto& [name, values] : samples) record.times[name] = time_stat(std::move(values));
   if (record.times.count(kReferenceKernel)) record.reference = kReferenceKernel;

@@ -115,6 +115,7 @@ void write_comparison(std::ostream& out, const std::vector<Record>& history, con
   };
   list("Only in the new run:", c.added);
   list("Only in the old run:", c.removed);
+  list("Not compared, timed on other data (see each record's `data`):", c.other_data);
 }
 
 }  // namespace

@@ -132,6 +132,22 @@ TEST(PerfCompare, DifferentClocksAreNotCompared) {
   EXPECT_TRUE(delta(c, "Replay/brute").instructions->regression);  // counts still are
 }
 
+TEST(PerfCompare, TimesOnOtherDataAreNotCompared) {
+  // Twice as slow, but on another recording (or none recorded): no verdict either way.
+  Record old_run = run(1000, 500, 1'000'000), new_run = run(2000, 500, 1'000'000);
+  const std::string name = "Search/brute/tumbling/N:10/Q:1";
+  old_run.data[name] = "synthetic";
+  new_run.data[name] = "open-field-paper-0123abcd";
+  const Comparison c = compare(old_run, new_run);
+  EXPECT_FALSE(c.regression());
+  EXPECT_EQ(c.other_data, std::vector<std::string>{name});
+  EXPECT_FALSE(delta(c, "Replay/brute").time);  // instructions still compared
+  EXPECT_TRUE(delta(c, "Replay/brute").instructions);
+  EXPECT_NE(format_markdown({old_run, new_run}, {c}, {}).find("other data"), std::string::npos);
+  new_run.data[name] = "synthetic";
+  EXPECT_TRUE(compare(old_run, new_run).regression());
+}
+
 TEST(PerfCompare, MarkdownNamesTheRegression) {
   std::vector<Record> history{run(1000, 500, 1'000'000), run(1000, 500, 1'030'000)};
   Comparison c = compare(history[0], history[1]);

@@ -43,6 +43,7 @@ Record sample_record(const std::string& commit) {
   r.clock = "real";
   r.times[kReferenceKernel] = time_stat({501234.5, 499876.25, 500000});
   r.times["Search/brute/sliding/N:10/Q:1"] = time_stat({12.345678, 12.5, 12.25});
+  r.data["Search/brute/sliding/N:10/Q:1"] = "open-field-paper-0123abcd";
   r.instructions["Replay/brute"] = 123'456'789'012ULL;
   return r;
 }
@@ -56,6 +57,7 @@ void expect_same(const Record& a, const Record& b) {
   EXPECT_EQ(a.reference, b.reference);
   EXPECT_EQ(a.clock, b.clock);
   EXPECT_EQ(a.instructions, b.instructions);
+  EXPECT_EQ(a.data, b.data);
   ASSERT_EQ(a.times.size(), b.times.size());
   for (const auto& [name, stat] : a.times) {
     const TimeStat& other = b.times.at(name);
@@ -129,7 +131,7 @@ TEST_F(PerfHistory, ReadsGoogleBenchmarkIterationsOnly) {
        "run_type": "aggregate", "aggregate_name": "median", "real_time": 3.0, "cpu_time": 3.0,
        "time_unit": "ms"},
       {"name": "Search/x", "run_name": "Search/x", "run_type": "iteration",
-       "real_time": 7.5, "cpu_time": 7.0, "time_unit": "us"},
+       "real_time": 7.5, "cpu_time": 7.0, "time_unit": "us", "label": "rec-0123abcd"},
       {"name": "Search/broken", "run_name": "Search/broken", "run_type": "iteration",
        "error_occurred": true, "error_message": "no data"}
     ]})");
@@ -140,6 +142,7 @@ TEST_F(PerfHistory, ReadsGoogleBenchmarkIterationsOnly) {
   EXPECT_DOUBLE_EQ(r.times.at(kReferenceKernel).median_ns, 3e6);
   EXPECT_EQ(r.times.at(kReferenceKernel).samples_ns, (std::vector<double>{2e6, 4e6}));
   EXPECT_DOUBLE_EQ(r.times.at("Search/x").median_ns, 7000);  // cpu_time by default
+  EXPECT_EQ(r.data, (std::map<std::string, std::string>{{"Search/x", "rec-0123abcd"}}));
   Record real;
   real.clock = "real";
   read_benchmark_json(json, real);

@@ -52,6 +52,8 @@ struct Comparison {
   double reference_ratio = 1;  // new / old reference kernel medians (the machine's speed)
   std::vector<Delta> deltas;   // benchmarks present in both runs, by name
   std::vector<std::string> added, removed;  // present in only the new / the old run
+  // Timed in both runs but on different data (Record::data): their times are not compared.
+  std::vector<std::string> other_data;
   bool regression() const;
 };
 

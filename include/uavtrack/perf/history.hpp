@@ -25,6 +25,9 @@ struct Record {
   std::string reference;                  // the benchmark that normalises time ("" when none ran)
   std::string clock = "cpu";              // "cpu" (cpu_time: the thread's own CPU time) or "real"
   std::map<std::string, TimeStat> times;  // Google Benchmark name -> time
+  // Google Benchmark name -> the data it ran on (its label, e.g. the recording id of the windows
+  // searched); times are compared only between runs on the same data.
+  std::map<std::string, std::string> data;
   std::map<std::string, std::uint64_t> instructions;  // replay name -> instructions (Ir)
 };
 
@@ -41,8 +44,9 @@ std::vector<Record> read_history(const std::filesystem::path& path);
 void append_history(const std::filesystem::path& path, const Record& record);
 
 /// A record's times from a Google Benchmark JSON report (--benchmark_format=json): iterations
-/// only (aggregates are recomputed from them), record.clock's time, converted to ns. Its
-/// "context" becomes the machine summary's "benchmark" part.
+/// only (aggregates are recomputed from them), record.clock's time, converted to ns; a
+/// benchmark's "label" becomes its record.data. The "context" becomes the machine summary's
+/// "benchmark" part.
 void read_benchmark_json(const std::filesystem::path& path, Record& record);
 
 /// The total of the first event (Ir) in a callgrind output file.

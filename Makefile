@@ -27,8 +27,8 @@ test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 # The same tests under AddressSanitizer + UndefinedBehaviorSanitizer (clang, -O1, line tables
-# only: a third of the RelWithDebInfo build's compile time, same checks), in the tree the fuzzers
-# share.
+# only: 40 % of the CPU time of GCC's RelWithDebInfo sanitizer build per TU, docs/perf.md), in
+# the tree the fuzzers share. Without -Werror: GCC's Release build is the warnings gate.
 SAN_CONFIGURE = CC=clang CXX=clang++ cmake -S . -B $(BUILD_SAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" \
   "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" \

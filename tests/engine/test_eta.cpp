@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 
 #include "uavtrack/engine/eta.hpp"
@@ -60,6 +61,19 @@ std::vector<Event> schedule(const std::vector<EtaTask>& tasks, int threads,
   return events;
 }
 
+// Feeds the events to `eta`; `on_finish(event)` after each finish, until it returns false.
+void replay(const std::vector<Event>& events, TaskEta& eta,
+            const std::function<bool(const Event&)>& on_finish) {
+  for (const Event& e : events) {
+    if (!e.finish) {
+      eta.started(e.task, e.at);
+      continue;
+    }
+    eta.finished(e.task, e.at);
+    if (!on_finish(e)) return;
+  }
+}
+
 TEST(TaskEta, NothingFinishedMeansNoEstimate) {
   TaskEta eta(grid(), 2);
   EXPECT_FALSE(eta.remaining_s(0));
@@ -74,16 +88,11 @@ TEST(TaskEta, FarCloserThanARateOverFinishedTasks) {
   TaskEta eta(tasks, 2);
   std::map<std::string, bool> measured;  // backends with a finished task
   std::size_t done = 0, checked = 0;
-  for (const Event& e : events) {
-    if (!e.finish) {
-      eta.started(e.task, e.at);
-      continue;
-    }
-    eta.finished(e.task, e.at);
+  replay(events, eta, [&](const Event& e) {
     measured[tasks[e.task].backend] = true;
     ++done;
     const double left = end - e.at;
-    if (left < 0.1 * end) break;  // the tail: a few seconds either way
+    if (left < 0.1 * end) return false;  // the tail: a few seconds either way
     const double rate = e.at * static_cast<double>(tasks.size() - done) / static_cast<double>(done);
     const double ratio = *eta.remaining_s(e.at) / left;
     EXPECT_GT(rate / left, 5.0) << "after " << done << " tasks the plain rate overshoots";
@@ -94,7 +103,8 @@ TEST(TaskEta, FarCloserThanARateOverFinishedTasks) {
       EXPECT_NEAR(ratio, 1, 0.25) << "after " << done << " tasks";
     }
     ++checked;
-  }
+    return true;
+  });
   EXPECT_GE(checked, 5u);
 }
 
@@ -107,17 +117,13 @@ TEST(TaskEta, ExactOnceEveryBackendHasBeenMeasured) {
   const double end = events.back().at;
   std::map<std::string, bool> seen;
   std::size_t compared = 0;
-  for (const Event& e : events) {
-    if (!e.finish) {
-      eta.started(e.task, e.at);
-      continue;
-    }
-    eta.finished(e.task, e.at);
+  replay(events, eta, [&](const Event& e) {
     seen[tasks[e.task].backend] = true;
-    if (seen.size() < 3) continue;
+    if (seen.size() < 3) return true;
     EXPECT_NEAR(*eta.remaining_s(e.at), end - e.at, 1e-9 * end);
     ++compared;
-  }
+    return true;
+  });
   EXPECT_GT(compared, tasks.size() / 2);
 }
 

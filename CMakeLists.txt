@@ -125,6 +125,15 @@ if(rosbag_sources)
   target_link_libraries(uavtrack_io_rosbag PUBLIC uavtrack_io PRIVATE uavtrack_rosbag_deps)
 endif()
 
+# ROS 2 bag importer and MCAP export: the project's own MCAP / SQLite / CDR readers, with Debian's
+# libzstd and liblz4 for MCAP chunks and libsqlite3 for .db3 files.
+pkg_check_modules(ROSBAG2_DEPS REQUIRED IMPORTED_TARGET libzstd liblz4 sqlite3)
+file(GLOB rosbag2_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/rosbag2/*.cpp)
+add_library(uavtrack_io_rosbag2 STATIC ${rosbag2_sources})
+target_include_directories(uavtrack_io_rosbag2 PRIVATE ${PROJECT_SOURCE_DIR}/src/io/rosbag2
+                                                       ${PROJECT_SOURCE_DIR}/src/io)
+target_link_libraries(uavtrack_io_rosbag2 PUBLIC uavtrack_io PRIVATE PkgConfig::ROSBAG2_DEPS)
+
 # ---------------------------------------------------------------------------------------------
 # CLI: subcommands register themselves, so they are compiled straight into the executable.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
@@ -133,6 +142,7 @@ target_link_libraries(uavtrack PRIVATE uavtrack_report uavtrack_perf CLI11::CLI1
 if(TARGET uavtrack_io_rosbag)
   target_link_libraries(uavtrack PRIVATE uavtrack_io_rosbag)
 endif()
+target_link_libraries(uavtrack PRIVATE uavtrack_io_rosbag2)
 target_compile_definitions(uavtrack PRIVATE ${UAVTRACK_SOURCE_DIR_DEFINE})
 
 # ---------------------------------------------------------------------------------------------
@@ -175,6 +185,10 @@ if(UAVTRACK_TESTS)
       target_link_libraries(${target} PRIVATE uavtrack_io_rosbag uavtrack_rosbag_deps)
       add_dependencies(${target} uavtrack)
     endif()
+    if(layer STREQUAL "io")  # the tests' own MCAP / SQLite writers compress and write with these
+      target_link_libraries(${target} PRIVATE uavtrack_io_rosbag2 PkgConfig::ROSBAG2_DEPS)
+      target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src/io/rosbag2)
+    endif()
     target_link_libraries(${target} PRIVATE GTest::gtest GTest::gmock GTest::gtest_main)
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
                          PROPERTIES ENVIRONMENT "UAVTRACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
@@ -199,6 +213,10 @@ function(uavtrack_fuzz_link target name)
     target_link_libraries(${target} PRIVATE uavtrack_sim)
   elseif(name STREQUAL "fuzz_bag")
     target_link_libraries(${target} PRIVATE uavtrack_io_rosbag)
+  elseif(name MATCHES "^fuzz_(mcap|cdr)$")
+    target_link_libraries(${target} PRIVATE uavtrack_io_rosbag2)
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src/io/rosbag2
+                                                 ${PROJECT_SOURCE_DIR}/src/io)
   elseif(name MATCHES "^fuzz_perf_")
     target_link_libraries(${target} PRIVATE uavtrack_perf)
   else()

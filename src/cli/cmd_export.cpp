@@ -1,4 +1,4 @@
-// `uavtrack export pcd|tum`: a recording's scans (or integrated windows) and ground truth out.
+// `uavtrack export pcd|tum|bag`: a recording's scans (or integrated windows) and ground truth out.
 #include <iostream>
 #include <memory>
 
@@ -49,6 +49,24 @@ CommandRegistration reg{
             throw InputError(o->recording, "ground truth", "the recording has none");
           write_tum(o->output, rec.ground_truth());
           std::cout << o->output << ": " << rec.ground_truth().size() << " poses\n";
+          return 0;
+        });
+      }
+      {
+        auto* sub = group->add_subcommand(
+            "bag", "A ROS 2 MCAP bag: livox_ros_driver2 CustomMsg scans, PoseStamped ground truth");
+        auto o = std::make_shared<ExportOptions>();
+        auto topics = std::make_shared<McapExportOptions>();
+        sub->add_option("REC", o->recording, "Recording directory")->required();
+        sub->add_option("-o,--output", o->output, "MCAP file to write")->required();
+        sub->add_option("--lidar-topic", topics->lidar_topic, "Scan topic")->capture_default_str();
+        sub->add_option("--gt-topic", topics->gt_topic, "Ground-truth topic")
+            ->capture_default_str();
+        on_run(sub, [o, topics] {
+          const Recording rec = Recording::open(o->recording);
+          const std::size_t messages = export_mcap(rec, o->output, *topics);
+          std::cout << o->output << ": " << messages << " messages (" << rec.scan_count()
+                    << " scans)\n";
           return 0;
         });
       }

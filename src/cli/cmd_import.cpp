@@ -58,16 +58,20 @@ CommandRegistration reg{
 
       {
         auto* sub = group->add_subcommand("bag",
-                                          "A ROS 1 bag (Livox CustomMsg or PointCloud2, "
+                                          "A ROS 1 or ROS 2 bag (Livox CustomMsg or PointCloud2, "
                                           "PoseStamped or Odometry ground truth)");
         auto o = std::make_shared<CommonOptions>();
         auto topics = std::make_shared<std::pair<std::string, std::string>>();
-        add_common(sub, *o, "BAG", "The .bag file");
+        add_common(sub, *o, "BAG",
+                   "The .bag file (ROS 1), or a ROS 2 bag directory, .mcap or .db3 file");
         sub->add_option("--lidar-topic", topics->first, "Point cloud topic (default: by type)");
         sub->add_option("--gt-topic", topics->second, "Ground-truth pose topic (default: by type)");
         on_run(sub, [o, topics] {
           BagImportOptions options{topics->first, topics->second, settings_of(*o)};
-          return run_import(*o, [&] { return import_bag(o->input, o->output, options); });
+          return run_import(*o, [&] {
+            return is_rosbag2(o->input) ? import_rosbag2(o->input, o->output, options)
+                                        : import_bag(o->input, o->output, options);
+          });
         });
       }
       {

@@ -1,8 +1,9 @@
 #pragma once
 // Recordings out, for tools outside the suite: scans or integrated windows as PCD files (PCL,
-// CloudCompare), ground truth as TUM (evo).
+// CloudCompare), ground truth as TUM (evo), both as a ROS 2 MCAP bag (replay into ROS 2).
 #include <cstddef>
 #include <filesystem>
+#include <string>
 
 #include "uavtrack/io/pcd.hpp"
 #include "uavtrack/io/recording.hpp"
@@ -19,5 +20,18 @@ struct PcdExportOptions {
 /// `import pcd` reads the stamps back from the names. Returns the number of files.
 std::size_t export_pcd(const Recording& recording, const std::filesystem::path& dir,
                        const PcdExportOptions& options);
+
+struct McapExportOptions {
+  std::string lidar_topic = "/livox/lidar";
+  std::string gt_topic = "/ground_truth/pose";
+  std::string sensor_frame = "livox_frame";
+  std::string world_frame = "world";
+};
+
+/// Writes an MCAP file (atomically): every scan as a livox_ros_driver2/msg/CustomMsg in the sensor
+/// frame, every ground-truth pose as a geometry_msgs/msg/PoseStamped, in time order. Returns the
+/// number of messages. Defined in uavtrack_io_rosbag2.
+std::size_t export_mcap(const Recording& recording, const std::filesystem::path& file,
+                        const McapExportOptions& options);
 
 }  // namespace uavtrack

@@ -1,6 +1,6 @@
 #pragma once
-// Importers turn real data into a recording (recording.hpp): ROS 1 bags, Livox LVX files and
-// PCD sequences. They share ImportSettings and RecordingImport, which orders frames, re-cuts
+// Importers turn real data into a recording (recording.hpp): ROS 1 and ROS 2 bags, Livox LVX
+// files and PCD sequences. They share ImportSettings and RecordingImport, which orders frames, re-cuts
 // them to a scan period if asked, and writes the recording atomically (nothing on error).
 #include <Eigen/Core>
 #include <cstddef>
@@ -74,6 +74,12 @@ struct BagImportOptions {
 /// Defined in uavtrack_io_rosbag (link it to use this).
 ImportSummary import_bag(const std::filesystem::path& bag, const std::filesystem::path& output,
                          const BagImportOptions& options);
+
+/// ROS 2 bags (docs/importers.md), defined in uavtrack_io_rosbag2: a bag directory (metadata.yaml
+/// and its .mcap / .db3 files), an .mcap or a .db3 file, or a file with either's magic.
+bool is_rosbag2(const std::filesystem::path& bag);
+ImportSummary import_rosbag2(const std::filesystem::path& bag, const std::filesystem::path& output,
+                             const BagImportOptions& options);
 
 struct LvxImportOptions {
   ImportSettings settings;  // scan_period_s 0 means 0.01 here: LVX frames are storage units

@@ -1,0 +1,59 @@
+#pragma once
+// What the ROS 1 and ROS 2 bag importers share: choosing the topics by type and mapping each
+// message, in ROS 1 wire format, to the import back end. The ROS 2 importer transcodes CDR to
+// that format first, so both map messages through the same decoders (ros_messages.hpp).
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "uavtrack/io/importers.hpp"
+
+namespace uavtrack {
+
+/// ROS 1 type names ("pkg/Type"): the ROS 2 importer drops the "/msg/" of its names.
+bool is_custom_msg_type(const std::string& type);
+bool is_cloud_type(const std::string& type);
+bool is_pose_type(const std::string& type);
+
+struct BagTopics {
+  std::string lidar, gt;  // gt empty: no ground truth
+};
+
+/// `types`: topic -> ROS 1 type. The requested topics (checked), else the only one of each
+/// kind (a Livox CustomMsg over other clouds, PoseStamped over Odometry).
+BagTopics choose_bag_topics(const std::map<std::string, std::string>& types,
+                            const BagImportOptions& options, const std::filesystem::path& bag);
+
+/// Maps messages of the chosen topics into a RecordingImport.
+class BagMessageSink {
+ public:
+  BagMessageSink(RecordingImport& import, const std::filesystem::path& source, BagTopics topics);
+  ~BagMessageSink();
+
+  const BagTopics& topics() const { return topics_; }
+  bool wants(const std::string& topic) const;
+
+  /// One message in ROS 1 wire format. `definition` (ROS 1 text) is read for CustomMsg only;
+  /// its decoder is compiled once per `layout_key`. `where` names the message in errors.
+  void add(const std::string& topic, const std::string& type, const std::string& layout_key,
+           std::string_view definition, std::span<const std::uint8_t> bytes,
+           const std::string& where);
+
+  /// The importer's provenance fields; `types` as the bag names them.
+  nlohmann::json provenance(const char* importer,
+                            const std::map<std::string, std::string>& types) const;
+
+ private:
+  struct Decoders;
+  RecordingImport& import_;
+  std::filesystem::path source_;
+  BagTopics topics_;
+  std::unique_ptr<Decoders> decoders_;
+};
+
+}  // namespace uavtrack

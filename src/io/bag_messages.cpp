@@ -1,0 +1,132 @@
+// Topic choice and message mapping shared by the ROS 1 and ROS 2 bag importers.
+#include "uavtrack/io/bag_messages.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <vector>
+
+#include "uavtrack/core/error.hpp"
+#include "uavtrack/io/ros_messages.hpp"
+
+namespace uavtrack {
+namespace fs = std::filesystem;
+namespace {
+
+std::string join(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+/// The requested topic (checked), else the only one of the accepted types; a preferred type
+/// breaks ties. Empty when none and not required.
+std::string choose_topic(const std::map<std::string, std::string>& topics,
+                         const std::string& wanted, bool (*accept)(const std::string&),
+                         bool (*prefer)(const std::string&), const fs::path& bag, const char* what,
+                         const char* option, bool required) {
+  if (!wanted.empty()) {
+    const auto it = topics.find(wanted);
+    if (it == topics.end()) throw InputError(bag, option, "no topic " + wanted + " in the bag");
+    if (!accept(it->second))
+      throw InputError(bag, option, wanted + " is a " + it->second + ", not a " + what);
+    return wanted;
+  }
+  std::vector<std::string> all, preferred;
+  for (const auto& [topic, type] : topics) {
+    if (!accept(type)) continue;
+    all.push_back(topic);
+    if (prefer(type)) preferred.push_back(topic);
+  }
+  if (all.size() == 1) return all.front();
+  if (preferred.size() == 1) return preferred.front();
+  if (all.empty()) {
+    if (required) throw InputError(bag, "topics", std::string("no ") + what + " topic");
+    return {};
+  }
+  throw InputError(
+      bag, "topics",
+      std::string("several ") + what + " topics (" + join(all) + "): choose with " + option);
+}
+
+bool is_pose_stamped(const std::string& type) {
+  return type == "geometry_msgs/PoseStamped";
+}
+
+}  // namespace
+
+bool is_custom_msg_type(const std::string& type) {
+  return type == "livox_ros_driver/CustomMsg" || type == "livox_ros_driver2/CustomMsg";
+}
+bool is_cloud_type(const std::string& type) {
+  return is_custom_msg_type(type) || type == "sensor_msgs/PointCloud2";
+}
+bool is_pose_type(const std::string& type) {
+  return is_pose_stamped(type) || type == "nav_msgs/Odometry";
+}
+
+BagTopics choose_bag_topics(const std::map<std::string, std::string>& types,
+                            const BagImportOptions& options, const fs::path& bag) {
+  BagTopics t;
+  t.lidar = choose_topic(types, options.lidar_topic, is_cloud_type, is_custom_msg_type, bag,
+                         "point cloud", "--lidar-topic", true);
+  t.gt = choose_topic(types, options.gt_topic, is_pose_type, is_pose_stamped, bag,
+                      "ground-truth pose", "--gt-topic", false);
+  return t;
+}
+
+struct BagMessageSink::Decoders {
+  std::map<std::string, CustomMsgDecoder> by_layout;
+};
+
+BagMessageSink::BagMessageSink(RecordingImport& import, const fs::path& source, BagTopics topics)
+    : import_(import),
+      source_(source),
+      topics_(std::move(topics)),
+      decoders_(std::make_unique<Decoders>()) {}
+
+BagMessageSink::~BagMessageSink() = default;
+
+bool BagMessageSink::wants(const std::string& topic) const {
+  return topic == topics_.lidar || (!topics_.gt.empty() && topic == topics_.gt);
+}
+
+void BagMessageSink::add(const std::string& topic, const std::string& type,
+                         const std::string& layout_key, std::string_view definition,
+                         std::span<const std::uint8_t> bytes, const std::string& where) {
+  if (topic == topics_.lidar) {
+    CloudMessage cloud;
+    if (is_custom_msg_type(type)) {
+      auto it = decoders_->by_layout.find(layout_key);
+      if (it == decoders_->by_layout.end())
+        it = decoders_->by_layout.emplace(layout_key, CustomMsgDecoder(definition, type, source_))
+                 .first;
+      cloud = it->second.decode(bytes, where);
+    } else {
+      cloud = decode_pointcloud2(bytes, source_, where);
+    }
+    import_.add_frame(std::move(cloud.scan), cloud.dropped_non_finite, where);
+    return;
+  }
+  const StampedPose pose = type == "nav_msgs/Odometry" ? decode_odometry(bytes, source_, where)
+                                                       : decode_pose_stamped(bytes, source_, where);
+  const Eigen::Quaterniond q(pose.orientation[3], pose.orientation[0], pose.orientation[1],
+                             pose.orientation[2]);
+  if (!std::isfinite(pose.position[0]) || !std::isfinite(pose.position[1]) ||
+      !std::isfinite(pose.position[2]))
+    throw InputError(source_, where, "position is not finite");
+  if (!(std::abs(q.norm() - 1.0) < 1e-3))
+    throw InputError(source_, where, "orientation is not a unit quaternion");
+  import_.add_pose(static_cast<double>(pose.stamp_ns) * 1e-9,
+                   {pose.position[0], pose.position[1], pose.position[2]}, q);
+}
+
+nlohmann::json BagMessageSink::provenance(const char* importer,
+                                          const std::map<std::string, std::string>& types) const {
+  return {{"importer", importer},
+          {"lidar_topic", topics_.lidar},
+          {"lidar_type", types.at(topics_.lidar)},
+          {"gt_topic", topics_.gt},
+          {"gt_type", topics_.gt.empty() ? "" : types.at(topics_.gt)}};
+}
+
+}  // namespace uavtrack

@@ -1,0 +1,80 @@
+// Which files make up a rosbag2 bag: a directory's metadata.yaml lists them (read for
+// relative_file_paths only: the rest is summary the files carry themselves), a single file is
+// the bag. Each file's format is told by its magic, else its extension.
+#include "bag_files.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+
+#include "mcap_records.hpp"
+#include "text_file.hpp"
+#include "uavtrack/core/error.hpp"
+
+namespace uavtrack::detail {
+namespace fs = std::filesystem;
+namespace {
+
+std::string magic_of(const fs::path& path) {
+  char bytes[16] = {};
+  std::ifstream(path, std::ios::binary).read(bytes, sizeof bytes);
+  if (std::memcmp(bytes, kMcapMagic, 8) == 0) return "mcap";
+  if (std::memcmp(bytes, "SQLite format 3", 16) == 0) return "sqlite3";
+  return {};
+}
+
+std::string_view trim(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t\"'");
+  if (b == std::string_view::npos) return {};
+  return s.substr(b, s.find_last_not_of(" \t\"'") - b + 1);
+}
+
+/// The relative_file_paths list of metadata.yaml (block style, as rosbag2 writes it).
+std::vector<fs::path> listed_files(const fs::path& dir) {
+  std::vector<fs::path> files;
+  bool in_list = false;
+  for_each_line(read_text(dir / "metadata.yaml"), [&](std::string_view line, std::size_t) {
+    const std::string_view t = trim(line);
+    if (t == "relative_file_paths:") {
+      in_list = true;
+    } else if (in_list && t.starts_with("- ")) {
+      files.push_back(dir / std::string(trim(t.substr(2))));
+    } else if (in_list) {
+      in_list = false;
+    }
+  });
+  return files;
+}
+
+}  // namespace
+
+bool is_rosbag2_path(const fs::path& path) {
+  if (fs::is_directory(path)) return true;
+  const std::string ext = path.extension().string();
+  return ext == ".mcap" || ext == ".db3" || !magic_of(path).empty();
+}
+
+std::vector<fs::path> rosbag2_files(const fs::path& bag) {
+  if (!fs::is_directory(bag)) return {bag};
+  std::vector<fs::path> files;
+  if (fs::exists(bag / "metadata.yaml")) files = listed_files(bag);
+  if (files.empty()) {
+    for (const auto& entry : fs::directory_iterator(bag)) {
+      const std::string ext = entry.path().extension().string();
+      if (ext == ".mcap" || ext == ".db3") files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+  }
+  if (files.empty())
+    throw InputError(bag, "bag directory", "no .mcap or .db3 file (and no metadata.yaml listing one)");
+  return files;
+}
+
+std::unique_ptr<Ros2Storage> open_storage(const fs::path& file) {
+  if (!fs::is_regular_file(file)) throw InputError(file, "open", "no such file");
+  std::string format = magic_of(file);
+  if (format.empty()) format = file.extension() == ".db3" ? "sqlite3" : "mcap";
+  return format == "mcap" ? open_mcap(file) : open_sqlite(file);
+}
+
+}  // namespace uavtrack::detail

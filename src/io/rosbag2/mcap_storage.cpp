@@ -1,0 +1,210 @@
+// An MCAP file as rosbag2 storage: with a summary that indexes its chunks, channels come from the
+// summary and each chunk is read once, in time order, skipped when none of its messages is
+// wanted; without one (a recording cut short, or written without), a linear scan of the records
+// finds the channels and a second one the messages.
+#include <algorithm>
+#include <cstring>
+#include <tuple>
+
+#include "mapped_file.hpp"
+#include "mcap_records.hpp"
+#include "storage.hpp"
+#include "uavtrack/core/error.hpp"
+
+namespace uavtrack::detail {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr std::uint64_t kFooterRecordSize = 1 + 8 + 20;
+
+template <class F>  // f(record) -> false to stop; returns whether it stopped
+bool walk(std::span<const std::uint8_t> data, std::uint64_t from, const McapPlace& place, F&& f) {
+  for (std::uint64_t at = from; at < data.size();) {
+    const McapRecord r = mcap_record(data, at, place);
+    if (!f(r)) return true;
+    at = r.end();
+  }
+  return false;
+}
+
+struct Pending {
+  std::uint64_t log_time, at;
+  std::uint16_t channel;
+  std::span<const std::uint8_t> data;
+};
+
+class McapStorage final : public Ros2Storage {
+ public:
+  explicit McapStorage(const fs::path& path)
+      : path_(path), file_(path), data_(reinterpret_cast<const std::uint8_t*>(file_.bytes().data()),
+                                        file_.size()) {
+    const McapPlace top{path_};
+    if (data_.size() < 8 + 9 || std::memcmp(data_.data(), kMcapMagic, 8) != 0)
+      throw InputError(path_, "magic", "not an MCAP file");
+    if (mcap_record(data_, 8, top).op != kOpHeader)
+      throw InputError(path_, top.at(8), "the first record is not a header");
+    if (!read_summary()) scan_definitions();
+    build_topics();
+  }
+
+  const fs::path& path() const override { return path_; }
+  const char* format() const override { return "mcap"; }
+  const std::map<std::string, Ros2Topic>& topics() const override { return topics_; }
+
+  void for_each_message(const std::set<std::string>& wanted,
+                        const Ros2MessageFn& f) const override {
+    std::set<std::uint16_t> ids;
+    for (const auto& [id, c] : channels_)
+      if (wanted.count(c.topic)) ids.insert(id);
+    if (chunk_indexes_.empty()) return linear_messages(ids, f);
+    for (const McapChunkIndexRecord& index : chunk_indexes_) {
+      if (!index.channels.empty() &&
+          std::none_of(ids.begin(), ids.end(), [&](auto id) { return index.channels.count(id); }))
+        continue;
+      const McapPlace top{path_};
+      const std::uint64_t at = index.chunk_start_offset;
+      if (at < 8 || at >= data_end_)
+        throw InputError(path_, "chunk index", "chunk_start_offset " + std::to_string(at) +
+                                                   " is outside the data section");
+      const McapRecord r = mcap_record(data_.first(data_end_), at, top);
+      if (r.op != kOpChunk)
+        throw InputError(path_, "chunk index",
+                         "chunk_start_offset " + std::to_string(at) + " is not at a chunk");
+      chunk_messages(r, ids, f);
+    }
+  }
+
+ private:
+  fs::path path_;
+  MappedFile file_;
+  std::span<const std::uint8_t> data_;
+  std::map<std::uint16_t, McapSchemaRecord> schemas_;
+  std::map<std::uint16_t, McapChannelRecord> channels_;
+  std::vector<McapChunkIndexRecord> chunk_indexes_;  // non-empty: read by them
+  std::uint64_t data_end_ = 0;
+  std::map<std::string, Ros2Topic> topics_;
+
+  void definition(const McapRecord& r, const McapPlace& place) {
+    if (r.op == kOpSchema) {
+      McapSchemaRecord s = mcap_schema(r, place);
+      schemas_.emplace(s.id, std::move(s));
+    } else if (r.op == kOpChannel) {
+      McapChannelRecord c = mcap_channel(r, place);
+      channels_.emplace(c.id, std::move(c));
+    }
+  }
+
+  /// The footer's summary, when there is one with chunk indexes and channels.
+  bool read_summary() {
+    const std::uint64_t size = data_.size();
+    if (size < 8 + kFooterRecordSize + 8 || std::memcmp(data_.data() + size - 8, kMcapMagic, 8))
+      return false;  // cut short: the linear scan reports where
+    const std::uint64_t footer_at = size - 8 - kFooterRecordSize;
+    const McapPlace top{path_};
+    const McapRecord footer = mcap_record(data_.first(size - 8), footer_at, top);
+    if (footer.op != kOpFooter) return false;
+    const McapFooterRecord f = mcap_footer(footer, top);
+    if (f.summary_start == 0) return false;
+    const std::uint64_t end = f.summary_offset_start != 0 ? f.summary_offset_start : footer_at;
+    if (f.summary_start < 8 || f.summary_start > end || end > footer_at)
+      throw InputError(path_, top.at(footer_at, "footer"), "summary offsets are out of range");
+    walk(data_.first(end), f.summary_start, top, [&](const McapRecord& r) {
+      definition(r, top);
+      if (r.op == kOpChunkIndex) chunk_indexes_.push_back(mcap_chunk_index(r, top));
+      return true;
+    });
+    if (chunk_indexes_.empty() || channels_.empty()) {
+      chunk_indexes_.clear();
+      schemas_.clear();
+      channels_.clear();
+      return false;
+    }
+    std::stable_sort(chunk_indexes_.begin(), chunk_indexes_.end(), [](const auto& a, const auto& b) {
+      return std::tie(a.message_start_time, a.chunk_start_offset) <
+             std::tie(b.message_start_time, b.chunk_start_offset);
+    });
+    data_end_ = f.summary_start;
+    return true;
+  }
+
+  /// Every top-level record up to the footer, `f` called on each (a chunk's records too when
+  /// `into_chunks`). InputError when the footer is missing.
+  template <class F>
+  void linear(F&& f) const {
+    const McapPlace top{path_};
+    const bool footer = walk(data_, 8, top, [&](const McapRecord& r) {
+      if (r.op == kOpFooter) return false;
+      f(r, top);
+      return true;
+    });
+    if (!footer)
+      throw InputError(path_, at_byte(data_.size()), "no footer: the file is truncated");
+  }
+
+  void scan_definitions() {
+    std::vector<std::uint8_t> buffer;
+    linear([&](const McapRecord& r, const McapPlace& top) {
+      definition(r, top);
+      if (r.op != kOpChunk) return;
+      const McapPlace inner{path_, r.at, true};
+      const auto records = mcap_chunk_records(mcap_chunk(r, top), buffer, top, r.at);
+      walk(records, 0, inner, [&](const McapRecord& c) {
+        definition(c, inner);
+        return true;
+      });
+    });
+  }
+
+  void build_topics() {
+    for (const auto& [id, c] : channels_) {
+      Ros2Topic t;
+      t.message_encoding = c.message_encoding;
+      if (const auto s = schemas_.find(c.schema_id); s != schemas_.end()) {
+        t.type = s->second.name;
+        t.definition = s->second.data;
+        t.definition_encoding = s->second.encoding;
+      }
+      topics_.emplace(c.topic, std::move(t));
+    }
+  }
+
+  void deliver(const Pending& m, const McapPlace& place, const Ros2MessageFn& f) const {
+    f(channels_.at(m.channel).topic, m.data,
+      place.at(m.at, "message") + " on " + channels_.at(m.channel).topic);
+  }
+
+  void linear_messages(const std::set<std::uint16_t>& ids, const Ros2MessageFn& f) const {
+    linear([&](const McapRecord& r, const McapPlace& top) {
+      if (r.op == kOpChunk) return chunk_messages(r, ids, f);
+      if (r.op != kOpMessage) return;
+      const McapMessageRecord m = mcap_message(r, top);
+      if (ids.count(m.channel)) deliver({m.log_time, r.at, m.channel, m.data}, top, f);
+    });
+  }
+
+  /// A chunk's wanted messages by log time (stable: equal times keep their order).
+  void chunk_messages(const McapRecord& r, const std::set<std::uint16_t>& ids,
+                      const Ros2MessageFn& f) const {
+    const McapPlace top{path_}, inner{path_, r.at, true};
+    std::vector<std::uint8_t> buffer;
+    const auto records = mcap_chunk_records(mcap_chunk(r, top), buffer, top, r.at);
+    std::vector<Pending> pending;
+    walk(records, 0, inner, [&](const McapRecord& c) {
+      if (c.op != kOpMessage) return true;
+      const McapMessageRecord m = mcap_message(c, inner);
+      if (ids.count(m.channel)) pending.push_back({m.log_time, c.at, m.channel, m.data});
+      return true;
+    });
+    std::stable_sort(pending.begin(), pending.end(),
+                     [](const Pending& a, const Pending& b) { return a.log_time < b.log_time; });
+    for (const Pending& m : pending) deliver(m, inner, f);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Ros2Storage> open_mcap(const fs::path& path) {
+  return std::make_unique<McapStorage>(path);
+}
+
+}  // namespace uavtrack::detail

@@ -1,0 +1,15 @@
+// ROS 2 MCAP bags (the MCAP reader: records, chunks with zstd / lz4, summary and chunk indexes
+// or the linear scan; then CDR transcoding and the shared message mapping) into the real import
+// back end. As fuzz_bag: the input's size picks the options (re-cut, --lidar-topic, --gt-topic).
+#include "fuzz_support.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace uavtrack;
+  const auto bag = fuzz::scratch_dir() / "input.mcap";
+  fuzz::write_file(bag, fuzz::as_text(data, size));
+  BagImportOptions options;
+  options.settings.scan_period_s = size % 2 == 1 ? 0.01 : 0.0;
+  if (size % 4 >= 2) options.lidar_topic = "/livox/lidar";
+  if (size % 8 >= 4) options.gt_topic = "/mocap/pose";
+  return fuzz::guarded([&] { (void)import_rosbag2(bag, fuzz::scratch_dir() / "imported", options); });
+}

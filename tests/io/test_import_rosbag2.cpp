@@ -1,0 +1,279 @@
+// ROS 2 bags (MCAP with zstd / lz4 / uncompressed chunks or none, with or without a summary;
+// SQLite; little- and big-endian CDR) written by the tests' own writers, imported, and compared
+// byte for byte with the recording the ROS 1 importer makes from the same data.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "import_test_support.hpp"
+#include "ros1_bag_writer.hpp"
+#include "rosbag2_writer.hpp"
+#include "uavtrack/core/error.hpp"
+#include "uavtrack/io/export.hpp"
+#include "uavtrack/io/importers.hpp"
+#include "uavtrack/io/recording.hpp"
+
+namespace uavtrack {
+namespace {
+namespace fs = std::filesystem;
+namespace r1 = testing_support::ros1;
+namespace r2 = testing_support::ros2;
+using testing_support::fresh_dir;
+
+const std::string kLidar = "/livox/lidar", kPose = "/mocap/pose";
+
+std::string file_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+/// Every file of the two recordings is identical, recording.json but for its provenance.
+void expect_same_recording(const fs::path& got, const fs::path& want) {
+  for (const char* name : {"scans.utr", "groundtruth.tum"}) {
+    ASSERT_EQ(fs::exists(got / name), fs::exists(want / name)) << name;
+    if (fs::exists(want / name)) {
+      EXPECT_TRUE(file_bytes(got / name) == file_bytes(want / name)) << name;
+    }
+  }
+  auto meta = [](const fs::path& dir) {
+    nlohmann::json j = nlohmann::json::parse(file_bytes(dir / "recording.json"));
+    j.erase("provenance");
+    return j;
+  };
+  EXPECT_EQ(meta(got), meta(want));
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(got)) ++files;
+  EXPECT_EQ(files, static_cast<std::size_t>(std::distance(fs::directory_iterator(want), {})));
+}
+
+struct Data {
+  std::vector<ScanBuffer> frames = r1::frames(4);
+  Trajectory gt = r1::ground_truth(40);
+};
+
+/// The same messages in ROS 1 receive order: frames received 5 ms after their start.
+template <class Lidar, class Pose>
+void interleave(const Data& d, Lidar lidar, Pose pose) {
+  std::size_t k = 0;
+  for (const ScanBuffer& f : d.frames) {
+    const std::int64_t received = f.start_ns + 5'000'000;
+    for (; k < d.gt.size() && r1::pose_ns(k) < received; ++k) pose(k, r1::pose_ns(k));
+    lidar(f, received);
+  }
+  for (; k < d.gt.size(); ++k) pose(k, r1::pose_ns(k));
+}
+
+std::vector<r2::Message> custom_and_pose(const Data& d, bool big) {
+  std::vector<r2::Message> out;
+  interleave(
+      d, [&](const ScanBuffer& f, std::int64_t t) { out.push_back({kLidar, t, r2::custom_msg(f, big)}); },
+      [&](std::size_t k, std::int64_t t) {
+        out.push_back({kPose, t, r2::pose_stamped(t, d.gt.positions[k], d.gt.orientations[k], big)});
+      });
+  return out;
+}
+
+const std::vector<r2::Topic> kCustomTopics = {
+    {kLidar, "livox_ros_driver2/msg/CustomMsg", r2::custom_msg_text()},
+    {kPose, "geometry_msgs/msg/PoseStamped", r2::pose_stamped_text()}};
+
+/// The ROS 1 importer's recording of the same data (CustomMsg + PoseStamped).
+fs::path ros1_recording(const Data& d, const BagImportOptions& options = {}) {
+  const fs::path bag = fresh_dir("ros1") / "same.bag";
+  r1::write_bag(bag, d.frames, r1::custom_msg, d.gt, rosbag::compression::Uncompressed);
+  const fs::path out = fresh_dir("ros1_rec");
+  import_bag(bag, out, options);
+  return out;
+}
+
+struct McapCase {
+  const char* name;
+  r2::McapLayout layout;
+  bool big_endian;
+};
+
+class Mcap : public ::testing::TestWithParam<McapCase> {};
+
+TEST_P(Mcap, ImportsToTheRecordingTheRos1ImporterMakes) {
+  const Data d;
+  const fs::path file = fresh_dir("mcap") / "bag.mcap";
+  testing_support::write_bytes(
+      file, r2::mcap_file(kCustomTopics, custom_and_pose(d, GetParam().big_endian), GetParam().layout));
+  const fs::path out = fresh_dir("rec");
+  ASSERT_TRUE(is_rosbag2(file));
+  const ImportSummary s = import_rosbag2(file, out, {});
+  EXPECT_EQ(s.frames, 4u);
+  EXPECT_EQ(s.ground_truth_poses, 40u);
+  expect_same_recording(out, ros1_recording(d));
+  const Recording rec = Recording::open(out);
+  EXPECT_EQ(rec.meta().provenance.at("importer"), "rosbag2");
+  EXPECT_EQ(rec.meta().provenance.at("storage"), "mcap");
+  EXPECT_EQ(rec.meta().provenance.at("lidar_type"), "livox_ros_driver2/msg/CustomMsg");
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Layouts, Mcap,
+    ::testing::Values(McapCase{"zstd", {r2::Chunks::zstd, true, 3}, false},
+                      McapCase{"lz4_big_endian", {r2::Chunks::lz4, true, 5}, true},
+                      McapCase{"uncompressed", {r2::Chunks::plain, true, 4}, false},
+                      McapCase{"chunkless_big_endian", {r2::Chunks::none, true, 3}, true},
+                      McapCase{"zstd_no_summary", {r2::Chunks::zstd, false, 3}, false},
+                      McapCase{"chunkless_no_summary", {r2::Chunks::none, false, 3}, false},
+                      McapCase{"one_chunk_lz4", {r2::Chunks::lz4, true, 1000}, false}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+class Sqlite : public ::testing::TestWithParam<bool> {};
+
+TEST_P(Sqlite, ImportsToTheRecordingTheRos1ImporterMakes) {
+  const Data d;
+  const fs::path file = fresh_dir("db3") / "bag_0.db3";
+  r2::write_db3(file, kCustomTopics, custom_and_pose(d, GetParam()));
+  const fs::path out = fresh_dir("rec");
+  import_rosbag2(file, out, {});
+  expect_same_recording(out, ros1_recording(d));
+  EXPECT_EQ(Recording::open(out).meta().provenance.at("storage"), "sqlite3");
+}
+
+INSTANTIATE_TEST_SUITE_P(Endianness, Sqlite, ::testing::Bool(),
+                         [](const auto& info) { return info.param ? "big" : "little"; });
+
+TEST(ImportRosbag2, PointCloud2AndOdometryMatchRos1) {
+  const Data d;
+  std::vector<r2::Message> msgs;
+  const fs::path ros1_bag = fresh_dir("ros1") / "pc2.bag";
+  fs::create_directories(ros1_bag.parent_path());
+  {
+    rosbag::Bag b(ros1_bag.string(), rosbag::bagmode::Write);
+    for (std::size_t k = 0; k < d.frames.size(); ++k) {
+      const ScanBuffer& f = d.frames[k];
+      const double x = 1.5 + static_cast<double>(k);
+      b.write("/points", r1::to_ros(f.start_ns), r1::pointcloud2(f));
+      b.write("/odom", r1::to_ros(f.start_ns), r1::odometry(f.start_ns, x));
+      msgs.push_back({"/points", f.start_ns, r2::pointcloud2(f, k % 2 == 1)});
+      msgs.push_back({"/odom", f.start_ns, r2::odometry(f.start_ns, x, k % 2 == 0)});
+    }
+  }
+  const fs::path want = fresh_dir("ros1_rec");
+  import_bag(ros1_bag, want, {});
+  // SQLite: by the built-in definitions.
+  const fs::path db3 = fresh_dir("db3") / "pc2.db3";
+  r2::write_db3(db3, {{"/points", "sensor_msgs/msg/PointCloud2", ""}, {"/odom", "nav_msgs/msg/Odometry", ""}},
+                msgs);
+  const fs::path out = fresh_dir("rec");
+  import_rosbag2(db3, out, {});
+  expect_same_recording(out, want);
+  EXPECT_EQ(Recording::open(out).meta().provenance.at("gt_type"), "nav_msgs/msg/Odometry");
+}
+
+TEST(ImportRosbag2, BagDirectoryWithSplitFilesAndRecut) {
+  const Data d;
+  const auto msgs = custom_and_pose(d, false);
+  const fs::path dir = fresh_dir("bagdir");
+  const std::vector<r2::Message> first(msgs.begin(), msgs.begin() + 20), second(msgs.begin() + 20, msgs.end());
+  testing_support::write_bytes(dir / "rec_0.mcap", r2::mcap_file(kCustomTopics, first));
+  testing_support::write_bytes(dir / "rec_1.mcap", r2::mcap_file(kCustomTopics, second));
+  std::ofstream(dir / "metadata.yaml") << "rosbag2_bagfile_information:\n  version: 5\n"
+                                          "  storage_identifier: mcap\n  relative_file_paths:\n"
+                                          "    - rec_0.mcap\n    - rec_1.mcap\n  duration:\n"
+                                          "    nanoseconds: 400000000\n";
+  BagImportOptions options;
+  options.settings.scan_period_s = 0.01;
+  const fs::path out = fresh_dir("rec");
+  import_rosbag2(dir, out, options);
+  expect_same_recording(out, ros1_recording(d, options));
+  EXPECT_EQ(Recording::open(out).meta().scan_period_s, 0.01);
+}
+
+TEST(ImportRosbag2, ChunkIndexesSkipChunksWithoutWantedTopics) {
+  // The last chunk holds only another topic and is unreadable (an unknown compression): read by
+  // the chunk indexes it is never opened; without the summary the linear scan must and fails.
+  const Data d;
+  auto msgs = custom_and_pose(d, false);
+  ASSERT_EQ(msgs.size() % 4, 0u);
+  std::vector<r2::Topic> topics = kCustomTopics;
+  topics.push_back({"/other", "std_msgs/msg/String", "string data\n"});
+  for (int i = 0; i < 4; ++i) msgs.push_back({"/other", r1::kStart + 1'000'000'000, r2::Cdr(false).str("x").b});
+  const fs::path file = fresh_dir("skip") / "skip.mcap";
+  testing_support::write_bytes(file, r2::mcap_file(topics, msgs, {r2::Chunks::zstd, true, 4, true}));
+  const fs::path out = fresh_dir("rec");
+  import_rosbag2(file, out, {});
+  expect_same_recording(out, ros1_recording(d));
+
+  testing_support::write_bytes(file, r2::mcap_file(topics, msgs, {r2::Chunks::zstd, false, 4, true}));
+  const fs::path out2 = fresh_dir("rec2");
+  try {
+    import_rosbag2(file, out2, {});
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("compression 'brotli' is not supported"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(out2));
+}
+
+TEST(ImportRosbag2, UnmappableDefinitionsNameTheField) {
+  const Data d;
+  const auto msgs = custom_and_pose(d, false);
+  auto expect_error = [&](std::vector<r2::Topic> topics, const std::string& needle) {
+    const fs::path file = fresh_dir("bad") / "bad.mcap";
+    testing_support::write_bytes(file, r2::mcap_file(topics, msgs));
+    const fs::path out = fresh_dir("rec");
+    try {
+      import_rosbag2(file, out, {});
+      ADD_FAILURE() << "expected an InputError";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("message definition"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(out));
+  };
+  auto topics = kCustomTopics;
+  topics[0].definition = r2::custom_msg_text("w");
+  expect_error(topics, "x, y and z");
+  topics = kCustomTopics;
+  topics[1].definition = r2::pose_stamped_text(false);
+  expect_error(topics, "field 'pose.orientation' is missing");
+}
+
+TEST(ImportRosbag2, CliRejectsATruncatedBagWithExitTwoAndNoOutput) {
+  const Data d;
+  const fs::path file = fresh_dir("cut") / "cut.mcap";
+  auto bytes = r2::mcap_file(kCustomTopics, custom_and_pose(d, false));
+  bytes.resize(bytes.size() * 2 / 3);
+  testing_support::write_bytes(file, bytes);
+  const fs::path out = fresh_dir("rec");
+  std::string log;
+  EXPECT_EQ(testing_support::run_cli("import bag " + file.string() + " -o " + out.string(), &log), 2);
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
+  EXPECT_NE(log.find(file.string() + ": "), std::string::npos) << log;
+  EXPECT_NE(log.find("byte"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(ImportRosbag2, CliImportsABagDirectory) {
+  const Data d;
+  const fs::path dir = fresh_dir("cli_bag");
+  r2::write_db3(dir / "cli_bag_0.db3", kCustomTopics, custom_and_pose(d, true));
+  const fs::path out = fresh_dir("rec");
+  std::string log;
+  EXPECT_EQ(testing_support::run_cli("import bag " + dir.string() + " -o " + out.string(), &log), 0)
+      << log;
+  expect_same_recording(out, ros1_recording(d));
+}
+
+TEST(ExportBag, RoundTripsThroughImport) {
+  const Data d;
+  const fs::path original = ros1_recording(d);
+  const fs::path mcap = fresh_dir("export") / "out.mcap";
+  const std::size_t messages = export_mcap(Recording::open(original), mcap, {});
+  EXPECT_EQ(messages, d.frames.size() + d.gt.size());
+  const fs::path back = fresh_dir("rec");
+  BagImportOptions options;
+  options.gt_topic = "/ground_truth/pose";
+  import_rosbag2(mcap, back, options);
+  expect_same_recording(back, original);
+}
+
+}  // namespace
+}  // namespace uavtrack

@@ -17,20 +17,6 @@ using detail::Scalar;
 constexpr int kMaxDepth = 16;
 constexpr std::size_t kMaxFixedBytes = std::size_t{1} << 32;
 
-std::optional<Scalar> scalar_of(std::string_view type) {
-  if (type == "bool" || type == "uint8" || type == "byte") return Scalar::u8;
-  if (type == "int8" || type == "char") return Scalar::i8;
-  if (type == "int16") return Scalar::i16;
-  if (type == "uint16") return Scalar::u16;
-  if (type == "int32") return Scalar::i32;
-  if (type == "uint32") return Scalar::u32;
-  if (type == "int64") return Scalar::i64;
-  if (type == "uint64") return Scalar::u64;
-  if (type == "float32") return Scalar::f32;
-  if (type == "float64") return Scalar::f64;
-  return std::nullopt;
-}
-
 bool is_time(std::string_view type) {
   return type == "time" || type == "duration";
 }
@@ -50,7 +36,7 @@ class TypeSizes {
   /// Bytes of one element of `type`, or nullopt when variable-size.
   std::optional<std::size_t> element_size(const std::string& type_name, int depth = 0) const {
     if (depth > kMaxDepth) fail("types nest deeper than " + std::to_string(kMaxDepth));
-    if (auto s = scalar_of(type_name)) return detail::scalar_size(*s);
+    if (auto s = detail::ros_scalar(type_name)) return detail::scalar_size(*s);
     if (is_time(type_name)) return 8;
     if (type_name == "string") return std::nullopt;
     std::size_t total = 0;
@@ -140,13 +126,13 @@ CustomMsgDecoder::CustomMsgDecoder(std::string_view definition, std::string_view
       role = Role::header;
       plan.has_header = true;
     } else if ((f.name == "timebase" || f.name == "timestep") && f.array < 0) {
-      const auto s = scalar_of(f.type);
+      const auto s = detail::ros_scalar(f.type);
       if (!s || !detail::is_integer(*s)) sizes.fail("'" + f.name + "' is not an integer");
       role = f.name == "timebase" ? Role::timebase : Role::timestep;
       (role == Role::timebase ? plan.timebase_type : plan.timestep_type) = *s;
       plan.has_timebase |= role == Role::timebase;
     } else if (f.name == "points" && f.array >= 0 && !has_points) {
-      if (scalar_of(f.type) || is_time(f.type) || f.type == "string")
+      if (detail::ros_scalar(f.type) || is_time(f.type) || f.type == "string")
         sizes.fail("'points' is an array of " + f.type + ", not of a point type");
       const MsgType& point = sizes.type(f.type);
       std::vector<detail::NamedField> named;
@@ -154,7 +140,7 @@ CustomMsgDecoder::CustomMsgDecoder(std::string_view definition, std::string_view
       for (const MsgField& pf : point.fields) {
         const auto s = sizes.field_size(pf);
         if (!s) sizes.fail("point field '" + pf.name + "' is not of fixed size");
-        if (const auto scalar = scalar_of(pf.type); scalar && pf.array < 0)
+        if (const auto scalar = detail::ros_scalar(pf.type); scalar && pf.array < 0)
           named.push_back({pf.name, *scalar, static_cast<std::uint32_t>(offset)});
         offset += *s;
       }

@@ -32,6 +32,20 @@ bool is_integer(Scalar type) {
   return type != Scalar::f32 && type != Scalar::f64;
 }
 
+std::optional<Scalar> ros_scalar(std::string_view type) {
+  if (type == "bool" || type == "uint8" || type == "byte") return Scalar::u8;
+  if (type == "int8" || type == "char") return Scalar::i8;
+  if (type == "int16") return Scalar::i16;
+  if (type == "uint16") return Scalar::u16;
+  if (type == "int32") return Scalar::i32;
+  if (type == "uint32") return Scalar::u32;
+  if (type == "int64") return Scalar::i64;
+  if (type == "uint64") return Scalar::u64;
+  if (type == "float32") return Scalar::f32;
+  if (type == "float64") return Scalar::f64;
+  return std::nullopt;
+}
+
 std::uint8_t to_byte(double value) {
   if (!(value > 0.0)) return 0;  // also NaN
   return static_cast<std::uint8_t>(std::lround(std::min(value, 255.0)));

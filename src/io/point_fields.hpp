@@ -19,6 +19,8 @@ enum class Scalar : std::uint8_t { i8, u8, i16, u16, i32, u32, i64, u64, f32, f6
 
 std::size_t scalar_size(Scalar type);
 bool is_integer(Scalar type);
+/// A ROS message field's primitive type ("uint8", "float32", ...; bool, byte and char as bytes).
+std::optional<Scalar> ros_scalar(std::string_view type);
 
 /// Calls `f(T{})` with the C++ type of `type`: the one place that maps Scalar to a type.
 template <class F>

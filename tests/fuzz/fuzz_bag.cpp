@@ -7,9 +7,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace uavtrack;
   const auto bag = fuzz::scratch_dir() / "input.bag";
   fuzz::write_file(bag, fuzz::as_text(data, size));
-  BagImportOptions options;
-  options.settings.scan_period_s = size % 2 == 1 ? 0.01 : 0.0;
-  if (size % 4 >= 2) options.lidar_topic = "/livox/lidar";
-  if (size % 8 >= 4) options.gt_topic = "/mocap/pose";
+  const BagImportOptions options = fuzz::bag_options(size);
   return fuzz::guarded([&] { (void)import_bag(bag, fuzz::scratch_dir() / "imported", options); });
 }

@@ -62,6 +62,16 @@ inline std::pair<std::string_view, std::string_view> split_at_nul(std::string_vi
   return {s.substr(0, nul), s.substr(nul + 1)};
 }
 
+/// Bag import options picked by the input's low size bits (re-cut into 10 ms scans,
+/// --lidar-topic, --gt-topic), so a mutation that changes the size reaches every choice.
+inline BagImportOptions bag_options(std::size_t size) {
+  BagImportOptions options;
+  options.settings.scan_period_s = size % 2 == 1 ? 0.01 : 0.0;
+  if (size % 4 >= 2) options.lidar_topic = "/livox/lidar";
+  if (size % 8 >= 4) options.gt_topic = "/mocap/pose";
+  return options;
+}
+
 /// The importers' real back end (reordering, re-cutting into scans, range checks, the writer)
 /// behind a fuzzed parser, so import_sink.cpp and recut.cpp run under the fuzzer too.
 class ImportSink {

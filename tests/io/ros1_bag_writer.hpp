@@ -169,7 +169,7 @@ inline RawMessage custom_msg(const ScanBuffer& f) {
 }
 
 inline RawMessage old_custom_msg(const ScanBuffer& f, std::uint32_t timestep,
-                          const std::string& definition = kOldCustomMsgDefinition) {
+                                 const std::string& definition = kOldCustomMsgDefinition) {
   Wire w;
   w.header(f.start_ns).put(static_cast<std::uint64_t>(f.start_ns)).put(timestep);
   w.put(static_cast<std::uint32_t>(f.size())).put<std::uint8_t>(0);
@@ -251,7 +251,7 @@ inline RawMessage odometry(std::int64_t stamp_ns, double x) {
 /// Writes the frames (with `make`) on /livox/lidar and the poses on /mocap/pose.
 template <class Make>
 inline void write_bag(const fs::path& path, const std::vector<ScanBuffer>& fs, Make make,
-               const Trajectory& gt, rosbag::compression::CompressionType compression) {
+                      const Trajectory& gt, rosbag::compression::CompressionType compression) {
   fs::create_directories(path.parent_path());
   rosbag::Bag bag(path.string(), rosbag::bagmode::Write);
   bag.setCompression(compression);

@@ -54,8 +54,7 @@ struct Cdr {
 #define UAVTRACK_TEST_SEPARATOR \
   "================================================================================\n"
 // As rosbag2 stores them: the .msg files with their comments, embedded types after separators.
-inline const std::string kHeaderText =
-    UAVTRACK_TEST_SEPARATOR
+inline const std::string kHeaderText = UAVTRACK_TEST_SEPARATOR
     "MSG: std_msgs/Header\n"
     "# Standard metadata for higher-level stamped data types.\n"
     "\n"
@@ -86,7 +85,9 @@ inline std::string custom_msg_text(const std::string& z_name = "z") {
          "uint32 offset_time      # offset time relative to the base time\n"
          "float32 x               # X axis, unit:m\n"
          "float32 y               # Y axis, unit:m\n"
-         "float32 " + z_name + "               # Z axis, unit:m\n"
+         "float32 " +
+         z_name +
+         "               # Z axis, unit:m\n"
          "uint8 reflectivity      # reflectivity, 0~255\n"
          "uint8 tag               # livox tag\n"
          "uint8 line              # laser number in lidar\n";
@@ -122,8 +123,13 @@ inline std::vector<std::uint8_t> pointcloud2(const ScanBuffer& f, bool big) {
   Cdr m(big);
   m.header(f.start_ns, "livox_frame").v<std::uint32_t>(1).v(static_cast<std::uint32_t>(f.size()));
   const std::pair<const char*, std::pair<std::uint32_t, std::uint8_t>> fields[] = {
-      {"x", {0, 7}},          {"y", {4, 7}},    {"z", {8, 7}},   {"intensity", {12, 7}},
-      {"offset_time", {16, 6}}, {"tag", {20, 2}}, {"line", {21, 2}}};
+      {"x", {0, 7}},
+      {"y", {4, 7}},
+      {"z", {8, 7}},
+      {"intensity", {12, 7}},
+      {"offset_time", {16, 6}},
+      {"tag", {20, 2}},
+      {"line", {21, 2}}};
   m.v<std::uint32_t>(7);
   for (const auto& [name, where] : fields)
     m.str(name).v(where.first).v(where.second).v<std::uint32_t>(1);
@@ -170,7 +176,7 @@ enum class Chunks { none, plain, zstd, lz4 };
 struct McapLayout {
   Chunks chunks = Chunks::zstd;
   bool summary = true;
-  std::size_t per_chunk = 3;  // messages per chunk
+  std::size_t per_chunk = 3;      // messages per chunk
   bool break_last_chunk = false;  // its compression named "brotli" (its chunk index intact)
 };
 
@@ -217,15 +223,17 @@ inline std::vector<std::uint8_t> mcap_file(const std::vector<Topic>& topics,
                                            const McapLayout& layout = {}) {
   static const std::vector<std::uint8_t> magic = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
   std::vector<std::uint8_t> file = magic, summary;
-  auto emit = [&](const std::vector<std::uint8_t>& r) { file.insert(file.end(), r.begin(), r.end()); };
+  auto emit = [&](const std::vector<std::uint8_t>& r) {
+    file.insert(file.end(), r.begin(), r.end());
+  };
   emit(Rec::record(0x01, Rec().str("ros2").str("uavtrack-tests")));
   std::map<std::string, std::uint16_t> channel;
   for (std::size_t i = 0; i < topics.size(); ++i) {
     const auto id = static_cast<std::uint16_t>(i + 1);
-    const auto schema = Rec::record(
-        0x03, Rec().v(id).str(topics[i].type).str("ros2msg").str(topics[i].definition));
-    const auto chan = Rec::record(
-        0x04, Rec().v(id).v(id).str(topics[i].name).str("cdr").v<std::uint32_t>(0));
+    const auto schema =
+        Rec::record(0x03, Rec().v(id).str(topics[i].type).str("ros2msg").str(topics[i].definition));
+    const auto chan =
+        Rec::record(0x04, Rec().v(id).v(id).str(topics[i].name).str("cdr").v<std::uint32_t>(0));
     emit(schema), emit(chan);
     summary.insert(summary.end(), schema.begin(), schema.end());
     summary.insert(summary.end(), chan.begin(), chan.end());
@@ -261,16 +269,15 @@ inline std::vector<std::uint8_t> mcap_file(const std::vector<Topic>& topics,
                                                       : "";
     const auto packed = compress(layout.chunks, records);
     const std::uint64_t chunk_at = file.size();
-    const auto chunk = Rec::record(0x06, Rec()
-                                             .v(start)
-                                             .v(end)
-                                             .v(static_cast<std::uint64_t>(records.size()))
-                                             .v<std::uint32_t>(0)
-                                             .str(layout.break_last_chunk && last == messages.size()
-                                                      ? "brotli"
-                                                      : name)
-                                             .v(static_cast<std::uint64_t>(packed.size()))
-                                             .bytes(packed));
+    const auto chunk = Rec::record(
+        0x06, Rec()
+                  .v(start)
+                  .v(end)
+                  .v(static_cast<std::uint64_t>(records.size()))
+                  .v<std::uint32_t>(0)
+                  .str(layout.break_last_chunk && last == messages.size() ? "brotli" : name)
+                  .v(static_cast<std::uint64_t>(packed.size()))
+                  .bytes(packed));
     emit(chunk);
     Rec offsets;
     const std::uint64_t indexes_at = file.size();
@@ -312,13 +319,14 @@ inline void write_db3(const std::filesystem::path& path, const std::vector<Topic
     if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) != SQLITE_OK)
       throw std::runtime_error(sqlite3_errmsg(db));
   };
-  exec("CREATE TABLE schema(schema_version INTEGER PRIMARY KEY,ros_distro TEXT NOT NULL);"
-       "CREATE TABLE topics(id INTEGER PRIMARY KEY,name TEXT NOT NULL,type TEXT NOT NULL,"
-       "serialization_format TEXT NOT NULL,offered_qos_profiles TEXT NOT NULL);"
-       "CREATE TABLE messages(id INTEGER PRIMARY KEY,topic_id INTEGER NOT NULL,"
-       "timestamp INTEGER NOT NULL, data BLOB NOT NULL);"
-       "CREATE INDEX timestamp_idx ON messages (timestamp ASC);"
-       "INSERT INTO schema VALUES (3, 'humble');");
+  exec(
+      "CREATE TABLE schema(schema_version INTEGER PRIMARY KEY,ros_distro TEXT NOT NULL);"
+      "CREATE TABLE topics(id INTEGER PRIMARY KEY,name TEXT NOT NULL,type TEXT NOT NULL,"
+      "serialization_format TEXT NOT NULL,offered_qos_profiles TEXT NOT NULL);"
+      "CREATE TABLE messages(id INTEGER PRIMARY KEY,topic_id INTEGER NOT NULL,"
+      "timestamp INTEGER NOT NULL, data BLOB NOT NULL);"
+      "CREATE INDEX timestamp_idx ON messages (timestamp ASC);"
+      "INSERT INTO schema VALUES (3, 'humble');");
   std::map<std::string, int> id;
   for (std::size_t i = 0; i < topics.size(); ++i) {
     id[topics[i].name] = static_cast<int>(i + 1);

@@ -67,9 +67,13 @@ void interleave(const Data& d, Lidar lidar, Pose pose) {
 std::vector<r2::Message> custom_and_pose(const Data& d, bool big) {
   std::vector<r2::Message> out;
   interleave(
-      d, [&](const ScanBuffer& f, std::int64_t t) { out.push_back({kLidar, t, r2::custom_msg(f, big)}); },
+      d,
+      [&](const ScanBuffer& f, std::int64_t t) {
+        out.push_back({kLidar, t, r2::custom_msg(f, big)});
+      },
       [&](std::size_t k, std::int64_t t) {
-        out.push_back({kPose, t, r2::pose_stamped(t, d.gt.positions[k], d.gt.orientations[k], big)});
+        out.push_back(
+            {kPose, t, r2::pose_stamped(t, d.gt.positions[k], d.gt.orientations[k], big)});
       });
   return out;
 }
@@ -99,7 +103,8 @@ TEST_P(Mcap, ImportsToTheRecordingTheRos1ImporterMakes) {
   const Data d;
   const fs::path file = fresh_dir("mcap") / "bag.mcap";
   testing_support::write_bytes(
-      file, r2::mcap_file(kCustomTopics, custom_and_pose(d, GetParam().big_endian), GetParam().layout));
+      file,
+      r2::mcap_file(kCustomTopics, custom_and_pose(d, GetParam().big_endian), GetParam().layout));
   const fs::path out = fresh_dir("rec");
   ASSERT_TRUE(is_rosbag2(file));
   const ImportSummary s = import_rosbag2(file, out, {});
@@ -158,8 +163,9 @@ TEST(ImportRosbag2, PointCloud2AndOdometryMatchRos1) {
   import_bag(ros1_bag, want, {});
   // SQLite: by the built-in definitions.
   const fs::path db3 = fresh_dir("db3") / "pc2.db3";
-  r2::write_db3(db3, {{"/points", "sensor_msgs/msg/PointCloud2", ""}, {"/odom", "nav_msgs/msg/Odometry", ""}},
-                msgs);
+  r2::write_db3(
+      db3, {{"/points", "sensor_msgs/msg/PointCloud2", ""}, {"/odom", "nav_msgs/msg/Odometry", ""}},
+      msgs);
   const fs::path out = fresh_dir("rec");
   import_rosbag2(db3, out, {});
   expect_same_recording(out, want);
@@ -170,7 +176,8 @@ TEST(ImportRosbag2, BagDirectoryWithSplitFilesAndRecut) {
   const Data d;
   const auto msgs = custom_and_pose(d, false);
   const fs::path dir = fresh_dir("bagdir");
-  const std::vector<r2::Message> first(msgs.begin(), msgs.begin() + 20), second(msgs.begin() + 20, msgs.end());
+  const std::vector<r2::Message> first(msgs.begin(), msgs.begin() + 20),
+      second(msgs.begin() + 20, msgs.end());
   testing_support::write_bytes(dir / "rec_0.mcap", r2::mcap_file(kCustomTopics, first));
   testing_support::write_bytes(dir / "rec_1.mcap", r2::mcap_file(kCustomTopics, second));
   std::ofstream(dir / "metadata.yaml") << "rosbag2_bagfile_information:\n  version: 5\n"
@@ -193,20 +200,24 @@ TEST(ImportRosbag2, ChunkIndexesSkipChunksWithoutWantedTopics) {
   ASSERT_EQ(msgs.size() % 4, 0u);
   std::vector<r2::Topic> topics = kCustomTopics;
   topics.push_back({"/other", "std_msgs/msg/String", "string data\n"});
-  for (int i = 0; i < 4; ++i) msgs.push_back({"/other", r1::kStart + 1'000'000'000, r2::Cdr(false).str("x").b});
+  for (int i = 0; i < 4; ++i)
+    msgs.push_back({"/other", r1::kStart + 1'000'000'000, r2::Cdr(false).str("x").b});
   const fs::path file = fresh_dir("skip") / "skip.mcap";
-  testing_support::write_bytes(file, r2::mcap_file(topics, msgs, {r2::Chunks::zstd, true, 4, true}));
+  testing_support::write_bytes(file,
+                               r2::mcap_file(topics, msgs, {r2::Chunks::zstd, true, 4, true}));
   const fs::path out = fresh_dir("rec");
   import_rosbag2(file, out, {});
   expect_same_recording(out, ros1_recording(d));
 
-  testing_support::write_bytes(file, r2::mcap_file(topics, msgs, {r2::Chunks::zstd, false, 4, true}));
+  testing_support::write_bytes(file,
+                               r2::mcap_file(topics, msgs, {r2::Chunks::zstd, false, 4, true}));
   const fs::path out2 = fresh_dir("rec2");
   try {
     import_rosbag2(file, out2, {});
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("compression 'brotli' is not supported"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("compression 'brotli' is not supported"),
+              std::string::npos)
         << e.what();
   }
   EXPECT_FALSE(fs::exists(out2));
@@ -244,7 +255,8 @@ TEST(ImportRosbag2, CliRejectsATruncatedBagWithExitTwoAndNoOutput) {
   testing_support::write_bytes(file, bytes);
   const fs::path out = fresh_dir("rec");
   std::string log;
-  EXPECT_EQ(testing_support::run_cli("import bag " + file.string() + " -o " + out.string(), &log), 2);
+  EXPECT_EQ(testing_support::run_cli("import bag " + file.string() + " -o " + out.string(), &log),
+            2);
   EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
   EXPECT_NE(log.find(file.string() + ": "), std::string::npos) << log;
   EXPECT_NE(log.find("byte"), std::string::npos) << log;

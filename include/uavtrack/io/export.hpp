@@ -16,8 +16,8 @@ struct PcdExportOptions {
   bool world_frame = false;  // apply the recording's sensor_to_world (else the sensor frame)
 };
 
-/// Writes <seconds>.<nanoseconds>.pcd per window into `dir` (replaced atomically as a whole), so that
-/// `import pcd` reads the stamps back from the names. Returns the number of files.
+/// Writes <seconds>.<nanoseconds>.pcd per window into `dir` (replaced atomically as a whole), so
+/// that `import pcd` reads the stamps back from the names. Returns the number of files.
 std::size_t export_pcd(const Recording& recording, const std::filesystem::path& dir,
                        const PcdExportOptions& options);
 

@@ -1,7 +1,7 @@
 #pragma once
 // Importers turn real data into a recording (recording.hpp): ROS 1 and ROS 2 bags, Livox LVX
-// files and PCD sequences. They share ImportSettings and RecordingImport, which orders frames, re-cuts
-// them to a scan period if asked, and writes the recording atomically (nothing on error).
+// files and PCD sequences. They share ImportSettings and RecordingImport, which orders frames,
+// re-cuts them to a scan period if asked, and writes the recording atomically (nothing on error).
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>

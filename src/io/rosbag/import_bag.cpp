@@ -56,8 +56,8 @@ ImportSummary import_bag(const fs::path& path, const fs::path& output,
       ros::serialization::OStream stream(buffer.data(), static_cast<std::uint32_t>(buffer.size()));
       m.write(stream);
       const std::string& definition = m.getMessageDefinition();
-      sink.add(m.getTopic(), m.getDataType(), m.getMD5Sum() + "\n" + definition, definition,
-               buffer, where);
+      sink.add(m.getTopic(), m.getDataType(), m.getMD5Sum() + "\n" + definition, definition, buffer,
+               where);
     }
   } catch (const rosbag::BagException& e) {
     throw InputError(path, "message " + std::to_string(index), e.what());

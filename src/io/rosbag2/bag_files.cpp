@@ -66,7 +66,8 @@ std::vector<fs::path> rosbag2_files(const fs::path& bag) {
     std::sort(files.begin(), files.end());
   }
   if (files.empty())
-    throw InputError(bag, "bag directory", "no .mcap or .db3 file (and no metadata.yaml listing one)");
+    throw InputError(bag, "bag directory",
+                     "no .mcap or .db3 file (and no metadata.yaml listing one)");
   return files;
 }
 

@@ -11,18 +11,15 @@ namespace {
 #define UAVTRACK_SEPARATOR \
   "================================================================================\n"
 
-constexpr const char* kTime =
-    UAVTRACK_SEPARATOR
+constexpr const char* kTime = UAVTRACK_SEPARATOR
     "MSG: builtin_interfaces/Time\n"
     "int32 sec\n"
     "uint32 nanosec\n";
-constexpr const char* kHeader =
-    UAVTRACK_SEPARATOR
+constexpr const char* kHeader = UAVTRACK_SEPARATOR
     "MSG: std_msgs/Header\n"
     "builtin_interfaces/Time stamp\n"
     "string frame_id\n";
-constexpr const char* kPose =
-    UAVTRACK_SEPARATOR
+constexpr const char* kPose = UAVTRACK_SEPARATOR
     "MSG: geometry_msgs/Pose\n"
     "Point position\n"
     "Quaternion orientation\n" UAVTRACK_SEPARATOR
@@ -83,8 +80,7 @@ std::string point_cloud2() {
 }
 
 std::string pose_stamped() {
-  return std::string("std_msgs/Header header\ngeometry_msgs/Pose pose\n") + kHeader + kTime +
-         kPose;
+  return std::string("std_msgs/Header header\ngeometry_msgs/Pose pose\n") + kHeader + kTime + kPose;
 }
 
 std::string odometry() {

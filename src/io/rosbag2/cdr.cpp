@@ -18,20 +18,6 @@ namespace {
 constexpr int kMaxDepth = 16;
 constexpr std::size_t kSaturated = std::numeric_limits<std::uint32_t>::max();
 
-std::optional<Scalar> scalar_of(std::string_view type) {
-  if (type == "bool" || type == "uint8" || type == "byte" || type == "char") return Scalar::u8;
-  if (type == "int8") return Scalar::i8;
-  if (type == "int16") return Scalar::i16;
-  if (type == "uint16") return Scalar::u16;
-  if (type == "int32") return Scalar::i32;
-  if (type == "uint32") return Scalar::u32;
-  if (type == "int64") return Scalar::i64;
-  if (type == "uint64") return Scalar::u64;
-  if (type == "float32") return Scalar::f32;
-  if (type == "float64") return Scalar::f64;
-  return std::nullopt;
-}
-
 enum class Kind : std::uint8_t { scalar, string, time, nested };
 
 struct Field {
@@ -102,7 +88,7 @@ class Compiler {
     Field out;
     out.array = f.array;
     out.name = f.name;
-    if (const auto s = scalar_of(f.type)) {
+    if (const auto s = ros_scalar(f.type)) {
       out.scalar = *s;
     } else if (f.type == "string") {
       out.kind = Kind::string;
@@ -241,8 +227,10 @@ CdrTranscoder::CdrTranscoder(const MsgDefinition& definition, const std::filesys
   for (const MsgType& t : definition.types) {
     if (t.name.starts_with("builtin_interfaces/")) continue;
     if (&t != &definition.types.front())
-      text += "================================================================================\n"
-              "MSG: " + t.name + "\n";
+      text +=
+          "================================================================================\n"
+          "MSG: " +
+          t.name + "\n";
     if (t.name == "std_msgs/Header") text += "uint32 seq\n";
     for (const MsgField& f : t.fields) text += ros1_field_type(f) + " " + f.name + "\n";
   }

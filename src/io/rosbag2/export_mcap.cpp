@@ -34,7 +34,8 @@ struct CdrOut : LeBytes {
   }
   CdrOut& header(std::int64_t ns, const std::string& frame) {
     const std::int64_t sec = ns >= 0 ? ns / 1'000'000'000 : -((-ns + 999'999'999) / 1'000'000'000);
-    value(static_cast<std::int32_t>(sec)).value(static_cast<std::uint32_t>(ns - sec * 1'000'000'000));
+    value(static_cast<std::int32_t>(sec))
+        .value(static_cast<std::uint32_t>(ns - sec * 1'000'000'000));
     return string(frame);
   }
 };
@@ -42,12 +43,17 @@ struct CdrOut : LeBytes {
 std::vector<std::uint8_t> custom_msg(const ScanView& s, const std::string& frame) {
   CdrOut m;
   m.header(s.start_ns, frame).value(static_cast<std::uint64_t>(s.start_ns));
-  m.value(static_cast<std::uint32_t>(s.size())).value<std::uint8_t>(0);  // point_num, lidar_id
+  m.value(static_cast<std::uint32_t>(s.size())).value<std::uint8_t>(0);    // point_num, lidar_id
   m.value<std::uint8_t>(0).value<std::uint8_t>(0).value<std::uint8_t>(0);  // rsvd
   m.value(static_cast<std::uint32_t>(s.size()));
   for (std::size_t i = 0; i < s.size(); ++i)
-    m.value(s.offset_ns[i]).value(s.x[i]).value(s.y[i]).value(s.z[i])
-        .value(s.reflectivity[i]).value(s.tag[i]).value(s.line[i]);
+    m.value(s.offset_ns[i])
+        .value(s.x[i])
+        .value(s.y[i])
+        .value(s.z[i])
+        .value(s.reflectivity[i])
+        .value(s.tag[i])
+        .value(s.line[i]);
   return std::move(m.bytes);
 }
 
@@ -66,8 +72,8 @@ std::vector<std::uint8_t> pose_stamped(const Trajectory& gt, std::size_t k, std:
 /// plain rounding of s * 1e9 would not round-trip; stamps that came from nanoseconds get those.
 std::int64_t stamp_ns(double s) {
   const double whole = std::floor(s);
-  const std::int64_t exact = static_cast<std::int64_t>(whole) * 1'000'000'000 +
-                             std::llround((s - whole) * 1e9);
+  const std::int64_t exact =
+      static_cast<std::int64_t>(whole) * 1'000'000'000 + std::llround((s - whole) * 1e9);
   for (std::int64_t unit = 1'000'000'000; unit >= 1; unit /= 10) {
     const std::int64_t half_up = exact + unit / 2;
     const std::int64_t n = (half_up / unit - (half_up % unit < 0 ? 1 : 0)) * unit;  // floor

@@ -30,8 +30,7 @@ CdrTranscoder transcoder_for(const std::string& topic, const Ros2Topic& t, const
                      "schema encoding '" + t.definition_encoding + "' is not ros2msg");
   const std::string_view builtin = detail::builtin_ros2_definition(type);
   const std::string_view text = t.definition.empty() ? builtin : std::string_view(t.definition);
-  if (text.empty())
-    throw InputError(file, "topic " + topic, "no message definition for " + t.type);
+  if (text.empty()) throw InputError(file, "topic " + topic, "no message definition for " + t.type);
   const MsgDefinition def = detail::parse_ros2_definition(text, type, file);
   // The fixed-layout decoders need the standard definitions; CustomMsg maps by its own.
   if (!is_custom_msg_type(type) && text.data() != builtin.data())
@@ -41,7 +40,7 @@ CdrTranscoder transcoder_for(const std::string& topic, const Ros2Topic& t, const
 
 struct Bag {
   std::vector<std::unique_ptr<Ros2Storage>> files;
-  std::map<std::string, std::string> ros2_types, ros1_types;  // topic -> type
+  std::map<std::string, std::string> ros2_types, ros1_types;     // topic -> type
   std::map<std::string, std::pair<Ros2Topic, fs::path>> topics;  // first file's, by topic
 };
 

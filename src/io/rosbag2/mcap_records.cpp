@@ -59,7 +59,8 @@ void zstd_frames(std::span<const std::uint8_t> in, std::vector<std::uint8_t>& ou
                  const McapPlace& place, std::uint64_t at) {
   const std::size_t n = ZSTD_decompress(out.data(), out.size(), in.data(), in.size());
   if (ZSTD_isError(n))
-    throw InputError(place.file, place.at(at, "chunk"), std::string("zstd: ") + ZSTD_getErrorName(n));
+    throw InputError(place.file, place.at(at, "chunk"),
+                     std::string("zstd: ") + ZSTD_getErrorName(n));
   if (n != out.size())
     throw InputError(place.file, place.at(at, "chunk"),
                      "zstd: " + std::to_string(n) + " bytes, uncompressed_size says " +

@@ -43,7 +43,8 @@ struct McapPlace {
 };
 
 /// The record at `at` of `data`: InputError when it runs past the end.
-McapRecord mcap_record(std::span<const std::uint8_t> data, std::uint64_t at, const McapPlace& place);
+McapRecord mcap_record(std::span<const std::uint8_t> data, std::uint64_t at,
+                       const McapPlace& place);
 
 struct McapSchemaRecord {
   std::uint16_t id = 0;

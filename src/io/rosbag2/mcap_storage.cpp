@@ -36,8 +36,9 @@ struct Pending {
 class McapStorage final : public Ros2Storage {
  public:
   explicit McapStorage(const fs::path& path)
-      : path_(path), file_(path), data_(reinterpret_cast<const std::uint8_t*>(file_.bytes().data()),
-                                        file_.size()) {
+      : path_(path),
+        file_(path),
+        data_(reinterpret_cast<const std::uint8_t*>(file_.bytes().data()), file_.size()) {
     const McapPlace top{path_};
     if (data_.size() < 8 + 9 || std::memcmp(data_.data(), kMcapMagic, 8) != 0)
       throw InputError(path_, "magic", "not an MCAP file");
@@ -64,8 +65,9 @@ class McapStorage final : public Ros2Storage {
       const McapPlace top{path_};
       const std::uint64_t at = index.chunk_start_offset;
       if (at < 8 || at >= data_end_)
-        throw InputError(path_, "chunk index", "chunk_start_offset " + std::to_string(at) +
-                                                   " is outside the data section");
+        throw InputError(
+            path_, "chunk index",
+            "chunk_start_offset " + std::to_string(at) + " is outside the data section");
       const McapRecord r = mcap_record(data_.first(data_end_), at, top);
       if (r.op != kOpChunk)
         throw InputError(path_, "chunk index",
@@ -119,10 +121,11 @@ class McapStorage final : public Ros2Storage {
       channels_.clear();
       return false;
     }
-    std::stable_sort(chunk_indexes_.begin(), chunk_indexes_.end(), [](const auto& a, const auto& b) {
-      return std::tie(a.message_start_time, a.chunk_start_offset) <
-             std::tie(b.message_start_time, b.chunk_start_offset);
-    });
+    std::stable_sort(chunk_indexes_.begin(), chunk_indexes_.end(),
+                     [](const auto& a, const auto& b) {
+                       return std::tie(a.message_start_time, a.chunk_start_offset) <
+                              std::tie(b.message_start_time, b.chunk_start_offset);
+                     });
     data_end_ = f.summary_start;
     return true;
   }
@@ -137,8 +140,7 @@ class McapStorage final : public Ros2Storage {
       f(r, top);
       return true;
     });
-    if (!footer)
-      throw InputError(path_, at_byte(data_.size()), "no footer: the file is truncated");
+    if (!footer) throw InputError(path_, at_byte(data_.size()), "no footer: the file is truncated");
   }
 
   void scan_definitions() {

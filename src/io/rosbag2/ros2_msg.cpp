@@ -30,7 +30,8 @@ std::string unbounded(std::string_view type) {
 }
 
 /// One line of ros2msg as the ROS 1 parser reads it: constants and defaults dropped.
-std::string ros1_line(std::string_view raw, std::size_t line_no, const std::filesystem::path& source) {
+std::string ros1_line(std::string_view raw, std::size_t line_no,
+                      const std::filesystem::path& source) {
   std::string_view line = trim(raw);
   if (line.starts_with("MSG:")) return "MSG: " + ros1_type_name(trim(line.substr(4)));
   if (const std::size_t hash = line.find('#'); hash != std::string_view::npos)
@@ -76,8 +77,8 @@ class Conformance {
              (i < g.fields.size() ? " (found '" + g.fields[i].name + "' in its place)" : ""));
       const MsgField& gf = g.fields[i];
       const bool nested = wf.type.find('/') != std::string::npos && !is_builtin_interface(wf.type);
-      if (gf.array != wf.array || (nested ? short_name(gf.type) != short_name(wf.type)
-                                          : gf.type != wf.type))
+      if (gf.array != wf.array ||
+          (nested ? short_name(gf.type) != short_name(wf.type) : gf.type != wf.type))
         fail("field '" + path + "' is a " + describe(gf) + ", not a " + describe(wf));
       if (!nested) continue;
       const MsgType* gt = got_.find(gf.type);
@@ -95,7 +96,8 @@ class Conformance {
 
   static std::string describe(const MsgField& f) {
     std::string s = f.type;
-    if (f.array >= 0) s.append(1, '[').append(f.array > 0 ? std::to_string(f.array) : "").append(1, ']');
+    if (f.array >= 0)
+      s.append(1, '[').append(f.array > 0 ? std::to_string(f.array) : "").append(1, ']');
     return s;
   }
   [[noreturn]] void fail(const std::string& what) const {

@@ -1,6 +1,7 @@
 // A rosbag2 SQLite3 file (.db3): tables topics(id, name, type, serialization_format, ...) and
 // messages(id, topic_id, timestamp, data). Opened read-only and immutable, so reading never
-// writes a journal next to the user's bag.
+// writes a journal next to the user's bag, unless a write-ahead log beside it still holds
+// messages (a recorder stopped before its checkpoint): then read-only, so SQLite reads the log.
 #include <sqlite3.h>
 
 #include <cctype>
@@ -27,7 +28,10 @@ std::string file_uri(const fs::path& path) {
       uri += hex;
     }
   }
-  return uri + "?mode=ro&immutable=1";
+  const fs::path wal = path.string() + "-wal";
+  std::error_code ec;
+  const bool pending_log = fs::exists(wal, ec) && fs::file_size(wal, ec) > 0;
+  return uri + (pending_log ? "?mode=ro" : "?mode=ro&immutable=1");
 }
 
 class Statement {
@@ -78,8 +82,8 @@ class SqliteStorage final : public Ros2Storage {
 
   void for_each_message(const std::set<std::string>& wanted,
                         const Ros2MessageFn& f) const override {
-    const Statement s(db_, "SELECT id, topic_id, data FROM messages ORDER BY timestamp, id",
-                      path_, "messages table");
+    const Statement s(db_, "SELECT id, topic_id, data FROM messages ORDER BY timestamp, id", path_,
+                      "messages table");
     std::int64_t last_id = 0;
     int rc;
     while ((rc = sqlite3_step(s.get())) == SQLITE_ROW) {

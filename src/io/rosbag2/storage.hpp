@@ -13,14 +13,14 @@
 namespace uavtrack::detail {
 
 struct Ros2Topic {
-  std::string type;                // ROS 2 spelling, "sensor_msgs/msg/PointCloud2"
-  std::string message_encoding;    // "cdr"
-  std::string definition;          // empty: none stored (SQLite)
-  std::string definition_encoding; // "ros2msg" (MCAP), empty when none
+  std::string type;                 // ROS 2 spelling, "sensor_msgs/msg/PointCloud2"
+  std::string message_encoding;     // "cdr"
+  std::string definition;           // empty: none stored (SQLite)
+  std::string definition_encoding;  // "ros2msg" (MCAP), empty when none
 };
 
-using Ros2MessageFn = std::function<void(const std::string& topic,
-                                         std::span<const std::uint8_t> cdr, const std::string& where)>;
+using Ros2MessageFn = std::function<void(
+    const std::string& topic, std::span<const std::uint8_t> cdr, const std::string& where)>;
 
 class Ros2Storage {
  public:

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "import_test_support.hpp"
+#include "livox_cloud.hpp"
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/io/importers.hpp"
 #include "uavtrack/io/recording.hpp"
@@ -181,31 +182,15 @@ inline RawMessage old_custom_msg(const ScanBuffer& f, std::uint32_t timestep,
 }
 
 inline RawMessage pointcloud2(const ScanBuffer& f) {
-  // x y z intensity(float) offset_time(u32) tag line(u8): the Livox driver's own PointCloud2.
   Wire w;
   w.header(f.start_ns).put<std::uint32_t>(1).put(static_cast<std::uint32_t>(f.size()));
-  const std::pair<const char*, std::pair<std::uint32_t, std::uint8_t>> fields[] = {
-      {"x", {0, 7}},
-      {"y", {4, 7}},
-      {"z", {8, 7}},
-      {"intensity", {12, 7}},
-      {"offset_time", {16, 6}},
-      {"tag", {20, 2}},
-      {"line", {21, 2}}};
-  w.put<std::uint32_t>(7);
-  for (const auto& [name, where] : fields)
-    w.str(name).put(where.first).put(where.second).put<std::uint32_t>(1);
-  const std::uint32_t step = 22;
-  w.put<std::uint8_t>(0).put(step).put(static_cast<std::uint32_t>(step * f.size()));
-  w.put(static_cast<std::uint32_t>(step * f.size()));
-  for (std::size_t i = 0; i < f.size(); ++i)
-    w.put(f.x[i])
-        .put(f.y[i])
-        .put(f.z[i])
-        .put(static_cast<float>(f.reflectivity[i]))
-        .put(f.offset_ns[i])
-        .put(f.tag[i])
-        .put(f.line[i]);
+  w.put<std::uint32_t>(std::size(kLivoxCloudFields));
+  for (const CloudField& c : kLivoxCloudFields)
+    w.str(c.name).put(c.offset).put(c.datatype).put<std::uint32_t>(1);
+  const std::vector<std::uint8_t> data = livox_cloud_data(f);
+  w.put<std::uint8_t>(0).put(kLivoxCloudStep).put(static_cast<std::uint32_t>(data.size()));
+  w.put(static_cast<std::uint32_t>(data.size()));
+  w.bytes.insert(w.bytes.end(), data.begin(), data.end());
   w.put<std::uint8_t>(1);
   return {"sensor_msgs/PointCloud2", "1158d486dd51d683ce2f1be655c3c181",
           "Header header\nuint32 height\nuint32 width\nPointField[] fields\nbool is_bigendian\n"

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "livox_cloud.hpp"
 #include "uavtrack/io/scan.hpp"
 
 namespace uavtrack::testing_support::ros2 {
@@ -122,28 +123,13 @@ inline std::vector<std::uint8_t> custom_msg(const ScanBuffer& f, bool big) {
 inline std::vector<std::uint8_t> pointcloud2(const ScanBuffer& f, bool big) {
   Cdr m(big);
   m.header(f.start_ns, "livox_frame").v<std::uint32_t>(1).v(static_cast<std::uint32_t>(f.size()));
-  const std::pair<const char*, std::pair<std::uint32_t, std::uint8_t>> fields[] = {
-      {"x", {0, 7}},
-      {"y", {4, 7}},
-      {"z", {8, 7}},
-      {"intensity", {12, 7}},
-      {"offset_time", {16, 6}},
-      {"tag", {20, 2}},
-      {"line", {21, 2}}};
-  m.v<std::uint32_t>(7);
-  for (const auto& [name, where] : fields)
-    m.str(name).v(where.first).v(where.second).v<std::uint32_t>(1);
-  const std::uint32_t step = 22;
-  m.v<std::uint8_t>(0).v(step).v(static_cast<std::uint32_t>(step * f.size()));
-  m.v(static_cast<std::uint32_t>(step * f.size()));
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    auto raw = [&](auto value) {
-      const auto* p = reinterpret_cast<const std::uint8_t*>(&value);
-      m.b.insert(m.b.end(), p, p + sizeof value);
-    };
-    raw(f.x[i]), raw(f.y[i]), raw(f.z[i]), raw(static_cast<float>(f.reflectivity[i]));
-    raw(f.offset_ns[i]), raw(f.tag[i]), raw(f.line[i]);
-  }
+  m.v<std::uint32_t>(std::size(kLivoxCloudFields));
+  for (const CloudField& c : kLivoxCloudFields)
+    m.str(c.name).v(c.offset).v(c.datatype).v<std::uint32_t>(1);
+  const std::vector<std::uint8_t> data = livox_cloud_data(f);
+  m.v<std::uint8_t>(0).v(kLivoxCloudStep).v(static_cast<std::uint32_t>(data.size()));
+  m.v(static_cast<std::uint32_t>(data.size()));
+  m.b.insert(m.b.end(), data.begin(), data.end());
   m.v<std::uint8_t>(1);
   return m.b;
 }

@@ -122,11 +122,17 @@ void BagMessageSink::add(const std::string& topic, const std::string& type,
 
 nlohmann::json BagMessageSink::provenance(const char* importer,
                                           const std::map<std::string, std::string>& types) const {
-  return {{"importer", importer},
-          {"lidar_topic", topics_.lidar},
-          {"lidar_type", types.at(topics_.lidar)},
-          {"gt_topic", topics_.gt},
-          {"gt_type", topics_.gt.empty() ? "" : types.at(topics_.gt)}};
+  nlohmann::json j = {{"importer", importer},
+                      {"lidar_topic", topics_.lidar},
+                      {"lidar_type", types.at(topics_.lidar)},
+                      {"gt_topic", topics_.gt},
+                      {"gt_type", topics_.gt.empty() ? "" : types.at(topics_.gt)}};
+  try {
+    (void)j.dump();  // names are bytes in a bag; recording.json needs UTF-8
+  } catch (const nlohmann::json::type_error&) {
+    throw InputError(source_, "topics", "a chosen topic or type name is not valid UTF-8");
+  }
+  return j;
 }
 
 }  // namespace uavtrack

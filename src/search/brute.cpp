@@ -1,6 +1,6 @@
 // The reference and the physical baseline: one vectorised pass over every point of the window
 // (kernel.cpp), nothing built, nothing copied.
-#include "backends.hpp"
+#include "backend_entry.hpp"
 #include "kernel.hpp"
 #include "window.hpp"
 
@@ -9,7 +9,7 @@ namespace {
 
 class BruteSearch final : public NeighborSearch {
  public:
-  std::string_view name() const override { return "brute"; }
+  std::string_view name() const override { return kReferenceBackend; }
   bool exact() const override { return true; }
   void clear() override { window_.clear(); }
   void add_scan(const ScanView& scan) override { window_.add(scan); }
@@ -44,8 +44,7 @@ class BruteSearch final : public NeighborSearch {
 
 }  // namespace
 
-std::unique_ptr<NeighborSearch> make_brute_search(const SearchParams&) {
-  return std::make_unique<BruteSearch>();
-}
+extern constinit const SearchBackendEntry kBruteBackend =
+    backend_entry<BruteSearch>(kReferenceBackend, true);
 
 }  // namespace uavtrack

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "uavtrack/search/neighbor_search.hpp"
 #include "window.hpp"
 
 namespace uavtrack {

@@ -12,11 +12,20 @@
 #include <deque>
 #include <nanoflann.hpp>
 
-#include "backends.hpp"
+#include "backend_entry.hpp"
 #include "exact_search.hpp"
 
 namespace uavtrack {
 namespace {
+
+struct NanoflannParams {
+  int kdtree_leaf_size = 10;
+};
+
+template <class V, json_io::Either<NanoflannParams> S>
+void fields(V& v, S& p) {
+  v("kdtree_leaf_size", p.kdtree_leaf_size, json_io::at_least(1));
+}
 
 /// nanoflann's dataset interface over one scan's SoA spans.
 struct ScanPoints {
@@ -64,7 +73,7 @@ struct ScanTree {
 
 class NanoflannSearch final : public ExactSearch {
  public:
-  explicit NanoflannSearch(int leaf_size) : leaf_size_(leaf_size) {}
+  explicit NanoflannSearch(const NanoflannParams& p) : leaf_size_(p.kdtree_leaf_size) {}
 
   std::string_view name() const override { return "nanoflann"; }
   void clear() override {
@@ -110,11 +119,7 @@ class NanoflannSearch final : public ExactSearch {
 
 }  // namespace
 
-std::unique_ptr<NeighborSearch> make_nanoflann_search(const SearchParams& params) {
-  if (params.kdtree_leaf_size < 1)
-    throw UsageError("search parameter kdtree_leaf_size must be >= 1 (got " +
-                     std::to_string(params.kdtree_leaf_size) + ")");
-  return std::make_unique<NanoflannSearch>(params.kdtree_leaf_size);
-}
+extern constinit const SearchBackendEntry kNanoflannBackend =
+    backend_entry<NanoflannSearch, NanoflannParams>("nanoflann", true);
 
 }  // namespace uavtrack

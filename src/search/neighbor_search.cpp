@@ -1,40 +1,49 @@
+// The registry: every backend's entry, defined in the backend's own file.
+#include "uavtrack/search/neighbor_search.hpp"
+
 #include <array>
 
-#include "backends.hpp"
 #include "uavtrack/core/error.hpp"
 
 namespace uavtrack {
+
+extern const SearchBackendEntry kBruteBackend, kPclKdtreeBackend, kNanoflannBackend,
+    kPclOctreeBackend, kOctomapBackend, kVoxelHashBackend, kPclVoxelgridBackend;
+
 namespace {
 
-struct Backend {
-  const char* name;
-  std::unique_ptr<NeighborSearch> (*make)(const SearchParams&);
-};
-
-constexpr std::array kBackends{
-    Backend{"brute", &make_brute_search},
-    Backend{"pcl-kdtree", &make_pcl_kdtree_search},
-    Backend{"nanoflann", &make_nanoflann_search},
-    Backend{"pcl-octree", &make_pcl_octree_search},
-    Backend{"octomap", &make_octomap_search},
-    Backend{"voxel-hash", &make_voxel_hash_search},
-    Backend{"pcl-voxelgrid", &make_pcl_voxelgrid_search},
-};
+constexpr std::array kBackends{&kBruteBackend,       &kPclKdtreeBackend, &kNanoflannBackend,
+                               &kPclOctreeBackend,   &kOctomapBackend,   &kVoxelHashBackend,
+                               &kPclVoxelgridBackend};
 
 }  // namespace
 
+std::span<const SearchBackendEntry* const> search_backends() {
+  return kBackends;
+}
+
 std::vector<std::string> search_backend_names() {
   std::vector<std::string> names;
-  for (const Backend& b : kBackends) names.emplace_back(b.name);
+  for (const SearchBackendEntry* b : kBackends) names.emplace_back(b->name);
   return names;
 }
 
-std::unique_ptr<NeighborSearch> make_search(std::string_view name, const SearchParams& params) {
-  for (const Backend& b : kBackends)
-    if (name == b.name) return b.make(params);
+const SearchBackendEntry* find_search_backend(std::string_view name) {
+  for (const SearchBackendEntry* b : kBackends)
+    if (name == b->name) return b;
+  return nullptr;
+}
+
+const SearchBackendEntry& search_backend(std::string_view name) {
+  if (const SearchBackendEntry* b = find_search_backend(name)) return *b;
   std::string known;
-  for (const Backend& b : kBackends) known += std::string(known.empty() ? "" : ", ") + b.name;
+  for (const SearchBackendEntry* b : kBackends)
+    known += std::string(known.empty() ? "" : ", ") + std::string(b->name);
   throw UsageError("unknown search backend '" + std::string(name) + "' (known: " + known + ")");
+}
+
+std::unique_ptr<NeighborSearch> make_search(std::string_view name, const SearchParams& params) {
+  return search_backend(name).make(params);
 }
 
 }  // namespace uavtrack

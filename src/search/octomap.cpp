@@ -15,11 +15,20 @@
 #include <cmath>
 #include <deque>
 
-#include "backends.hpp"
+#include "backend_entry.hpp"
 #include "window.hpp"
 
 namespace uavtrack {
 namespace {
+
+struct OctomapParams {
+  double octomap_resolution_m = 0.1;
+};
+
+template <class V, json_io::Either<OctomapParams> S>
+void fields(V& v, S& p) {
+  v("octomap_resolution_m", p.octomap_resolution_m, json_io::positive);
+}
 
 /// One scan as (leaf key, points in it, the leaf), so a scan leaves exactly as it entered. The
 /// leaf pointer stays valid while the scan is in the window: a leaf is deleted only when its
@@ -41,7 +50,7 @@ octomap::OcTreeKey unpack(std::uint64_t p) {
 
 class OctomapSearch final : public NeighborSearch {
  public:
-  explicit OctomapSearch(double resolution) : tree_(resolution) {}
+  explicit OctomapSearch(const OctomapParams& p) : tree_(p.octomap_resolution_m) {}
 
   std::string_view name() const override { return "octomap"; }
   bool exact() const override { return false; }
@@ -178,9 +187,7 @@ class OctomapSearch final : public NeighborSearch {
 
 }  // namespace
 
-std::unique_ptr<NeighborSearch> make_octomap_search(const SearchParams& params) {
-  require_positive(params.octomap_resolution_m, "octomap_resolution_m");
-  return std::make_unique<OctomapSearch>(params.octomap_resolution_m);
-}
+extern constinit const SearchBackendEntry kOctomapBackend =
+    backend_entry<OctomapSearch, OctomapParams>("octomap", false);
 
 }  // namespace uavtrack

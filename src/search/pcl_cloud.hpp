@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "uavtrack/search/neighbor_search.hpp"
 #include "window.hpp"
 
 namespace uavtrack {

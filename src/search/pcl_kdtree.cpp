@@ -7,7 +7,7 @@
 // comparison; ExactSearch then applies in_ball() itself.
 #include <pcl/kdtree/kdtree_flann.h>
 
-#include "backends.hpp"
+#include "backend_entry.hpp"
 #include "exact_search.hpp"
 #include "pcl_cloud.hpp"
 
@@ -53,8 +53,7 @@ class PclKdTreeSearch final : public ExactSearch {
 
 }  // namespace
 
-std::unique_ptr<NeighborSearch> make_pcl_kdtree_search(const SearchParams&) {
-  return std::make_unique<PclKdTreeSearch>();
-}
+extern constinit const SearchBackendEntry kPclKdtreeBackend =
+    backend_entry<PclKdTreeSearch>("pcl-kdtree", true);
 
 }  // namespace uavtrack

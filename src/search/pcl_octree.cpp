@@ -7,18 +7,27 @@
 // coordinate, ~100x half a float ulp) the rounded voxel centres. ExactSearch applies in_ball().
 #include <pcl/octree/octree_search.h>
 
-#include "backends.hpp"
+#include "backend_entry.hpp"
 #include "exact_search.hpp"
 #include "pcl_cloud.hpp"
 
 namespace uavtrack {
 namespace {
 
+struct PclOctreeParams {
+  double octree_resolution_m = 0.1;
+};
+
+template <class V, json_io::Either<PclOctreeParams> S>
+void fields(V& v, S& p) {
+  v("octree_resolution_m", p.octree_resolution_m, json_io::positive);
+}
+
 using Octree = pcl::octree::OctreePointCloudSearch<pcl::PointXYZ>;
 
 class PclOctreeSearch final : public ExactSearch {
  public:
-  explicit PclOctreeSearch(double resolution) : resolution_(resolution) {}
+  explicit PclOctreeSearch(const PclOctreeParams& p) : resolution_(p.octree_resolution_m) {}
 
   std::string_view name() const override { return "pcl-octree"; }
 
@@ -64,9 +73,7 @@ class PclOctreeSearch final : public ExactSearch {
 
 }  // namespace
 
-std::unique_ptr<NeighborSearch> make_pcl_octree_search(const SearchParams& params) {
-  require_positive(params.octree_resolution_m, "octree_resolution_m");
-  return std::make_unique<PclOctreeSearch>(params.octree_resolution_m);
-}
+extern constinit const SearchBackendEntry kPclOctreeBackend =
+    backend_entry<PclOctreeSearch, PclOctreeParams>("pcl-octree", true);
 
 }  // namespace uavtrack

@@ -16,16 +16,26 @@
 #include <boost/sort/spreadsort/integer_sort.hpp>
 #include <cmath>
 
-#include "backends.hpp"
+#include "backend_entry.hpp"
 #include "kernel.hpp"
 #include "pcl_cloud.hpp"
 
 namespace uavtrack {
 namespace {
 
+struct PclVoxelgridParams {
+  double voxelgrid_leaf_m = 0.05;
+};
+
+template <class V, json_io::Either<PclVoxelgridParams> S>
+void fields(V& v, S& p) {
+  v("voxelgrid_leaf_m", p.voxelgrid_leaf_m, json_io::positive);
+}
+
 class PclVoxelGridSearch final : public NeighborSearch {
  public:
-  explicit PclVoxelGridSearch(float leaf) : leaf_(leaf) {}
+  explicit PclVoxelGridSearch(const PclVoxelgridParams& p)
+      : leaf_(static_cast<float>(p.voxelgrid_leaf_m)) {}
 
   std::string_view name() const override { return "pcl-voxelgrid"; }
   bool exact() const override { return false; }
@@ -124,9 +134,7 @@ class PclVoxelGridSearch final : public NeighborSearch {
 
 }  // namespace
 
-std::unique_ptr<NeighborSearch> make_pcl_voxelgrid_search(const SearchParams& params) {
-  require_positive(params.voxelgrid_leaf_m, "voxelgrid_leaf_m");
-  return std::make_unique<PclVoxelGridSearch>(static_cast<float>(params.voxelgrid_leaf_m));
-}
+extern constinit const SearchBackendEntry kPclVoxelgridBackend =
+    backend_entry<PclVoxelGridSearch, PclVoxelgridParams>("pcl-voxelgrid", false);
 
 }  // namespace uavtrack

@@ -17,12 +17,21 @@
 #include <deque>
 #include <numeric>
 
-#include "backends.hpp"
+#include "backend_entry.hpp"
 #include "exact_search.hpp"
 #include "kernel.hpp"
 
 namespace uavtrack {
 namespace {
+
+struct VoxelHashParams {
+  double voxel_cell_m = 1.0;  // about 2R: fewest lookups per query
+};
+
+template <class V, json_io::Either<VoxelHashParams> S>
+void fields(V& v, S& p) {
+  v("voxel_cell_m", p.voxel_cell_m, json_io::positive);
+}
 
 struct CellKey {
   std::int32_t x = 0, y = 0, z = 0;
@@ -38,8 +47,8 @@ struct ScanGrid {
 
 class VoxelHashSearch final : public ExactSearch {
  public:
-  explicit VoxelHashSearch(double cell_m)
-      : cell_m_(cell_m), inv_cell_(static_cast<float>(1.0 / cell_m)) {}
+  explicit VoxelHashSearch(const VoxelHashParams& p)
+      : cell_m_(p.voxel_cell_m), inv_cell_(static_cast<float>(1.0 / p.voxel_cell_m)) {}
 
   std::string_view name() const override { return "voxel-hash"; }
 
@@ -195,9 +204,7 @@ class VoxelHashSearch final : public ExactSearch {
 
 }  // namespace
 
-std::unique_ptr<NeighborSearch> make_voxel_hash_search(const SearchParams& params) {
-  require_positive(params.voxel_cell_m, "voxel_cell_m");
-  return std::make_unique<VoxelHashSearch>(params.voxel_cell_m);
-}
+extern constinit const SearchBackendEntry kVoxelHashBackend =
+    backend_entry<VoxelHashSearch, VoxelHashParams>("voxel-hash", true);
 
 }  // namespace uavtrack

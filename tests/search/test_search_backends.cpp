@@ -10,6 +10,7 @@
 #include <random>
 
 #include "uavtrack/core/error.hpp"
+#include "uavtrack/io/json_reader.hpp"
 #include "uavtrack/search/neighbor_search.hpp"
 
 namespace uavtrack {
@@ -98,8 +99,11 @@ struct Query {
 /// How far an approximate backend may move a point: leaf centre (octomap) or centroid
 /// (pcl-voxelgrid) to any point of its leaf.
 double reach_m(std::string_view backend, const SearchParams& p) {
-  if (backend == "octomap") return std::sqrt(3.0) / 2 * p.octomap_resolution_m;
-  if (backend == "pcl-voxelgrid") return std::sqrt(3.0) * p.voxelgrid_leaf_m;
+  const nlohmann::json params = json_io::write(p);
+  if (backend == "octomap")
+    return std::sqrt(3.0) / 2 * params.at("octomap_resolution_m").get<double>();
+  if (backend == "pcl-voxelgrid")
+    return std::sqrt(3.0) * params.at("voxelgrid_leaf_m").get<double>();
   return 0;
 }
 
@@ -358,15 +362,17 @@ TEST(SearchRegistry, NamesInOrderAndExactness) {
   const std::vector<std::string> want{"brute",   "pcl-kdtree", "nanoflann",    "pcl-octree",
                                       "octomap", "voxel-hash", "pcl-voxelgrid"};
   ASSERT_EQ(search_backend_names(), want);
+  EXPECT_EQ(want.front(), kReferenceBackend);
   for (const std::string& name : want) {
     const auto search = make_search(name);
     EXPECT_EQ(search->name(), name);
     EXPECT_EQ(search->exact(), name != "octomap" && name != "pcl-voxelgrid") << name;
+    EXPECT_EQ(search_backend(name).exact, search->exact()) << name;  // the entry says the same
     EXPECT_GT(search->memory_bytes(), 0u);
   }
 }
 
-TEST(SearchRegistry, RejectsUnknownNamesAndBadParameters) {
+TEST(SearchRegistry, RejectsUnknownNames) {
   try {
     make_search("kd-tree");
     FAIL() << "no UsageError";
@@ -374,21 +380,56 @@ TEST(SearchRegistry, RejectsUnknownNamesAndBadParameters) {
     EXPECT_NE(std::string(e.what()).find("kd-tree"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("voxel-hash"), std::string::npos);  // lists known names
   }
-  SearchParams bad;
-  bad.voxel_cell_m = 0;
-  EXPECT_THROW(make_search("voxel-hash", bad), UsageError);
-  bad = {};
-  bad.octomap_resolution_m = -1;
-  EXPECT_THROW(make_search("octomap", bad), UsageError);
-  bad = {};
-  bad.octree_resolution_m = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(make_search("pcl-octree", bad), UsageError);
-  bad = {};
-  bad.voxelgrid_leaf_m = 0;
-  EXPECT_THROW(make_search("pcl-voxelgrid", bad), UsageError);
-  bad = {};
-  bad.kdtree_leaf_size = 0;
-  EXPECT_THROW(make_search("nanoflann", bad), UsageError);
+  EXPECT_EQ(find_search_backend("kd-tree"), nullptr);
+  EXPECT_EQ(find_search_backend("octomap"), &search_backend("octomap"));
+}
+
+// ----------------------------------------------------------------------------------------------
+// The parameters: each backend's own, side by side in one object
+
+std::string read_error(const char* text) {
+  SearchParams p;
+  try {
+    json_io::read(nlohmann::json::parse(text), "config.json", p, "search");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SearchParams, EveryBackendsKeysWithTheirDefaults) {
+  EXPECT_EQ(json_io::write(SearchParams{}), nlohmann::json::parse(R"({
+      "kdtree_leaf_size": 10, "octree_resolution_m": 0.1, "octomap_resolution_m": 0.1,
+      "voxel_cell_m": 1.0, "voxelgrid_leaf_m": 0.05})"));
+}
+
+TEST(SearchParams, ReadsCopiesAndHandsEachBackendItsOwn) {
+  SearchParams p;
+  json_io::read(nlohmann::json::parse(R"({"voxel_cell_m": 0.5, "kdtree_leaf_size": 4})"), "c", p);
+  const SearchParams copy = p;
+  p = {};
+  const nlohmann::json j = json_io::write(copy);
+  EXPECT_EQ(j.at("voxel_cell_m"), 0.5);
+  EXPECT_EQ(j.at("kdtree_leaf_size"), 4);
+  EXPECT_EQ(j.at("octomap_resolution_m"), 0.1);
+  EXPECT_EQ(json_io::write(p).at("voxel_cell_m"), 1.0);  // the copy is deep
+  for (const std::string& name : search_backend_names())
+    EXPECT_EQ(make_search(name, copy)->name(), name);
+}
+
+TEST(SearchParams, BadValuesAndUnknownKeysNameTheirKey) {
+  EXPECT_EQ(read_error(R"({"voxel_cell_m": 0.0})")
+                .rfind("config.json: search.voxel_cell_m: must be positive", 0),
+            0u);
+  EXPECT_NE(read_error(R"({"octomap_resolution_m": -1})").find("search.octomap_resolution_m"),
+            std::string::npos);
+  EXPECT_NE(read_error(R"({"octree_resolution_m": "fine"})").find("search.octree_resolution_m"),
+            std::string::npos);
+  EXPECT_NE(read_error(R"({"voxelgrid_leaf_m": 0})").find("search.voxelgrid_leaf_m"),
+            std::string::npos);
+  EXPECT_NE(read_error(R"({"kdtree_leaf_size": 0})").find("search.kdtree_leaf_size"),
+            std::string::npos);
+  EXPECT_EQ(read_error(R"({"kdtree_leaf": 8})"), "config.json: search.kdtree_leaf: unknown key");
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ TEST(Config, JsonRoundTrips) {
   c.ekf.initial_yaw_sigma = 1.5;
   c.miss = MissPolicy::hold;
   c.backend = "nanoflann";
-  c.search.kdtree_leaf_size = 16;
+  json_io::read(nlohmann::json{{"kdtree_leaf_size", 16}}, "test", c.search);
   EXPECT_EQ(to_json(config_from_json(to_json(c))), to_json(c));
 }
 
@@ -73,7 +73,7 @@ TEST(Config, SameSearchComparesEveryField) {
   }
   EXPECT_NO_THROW(track_group(scans, {}, same));
   std::vector<TrackerConfig> differ(2);
-  differ[1].search.kdtree_leaf_size = 11;
+  json_io::read(nlohmann::json{{"kdtree_leaf_size", 11}}, "test", differ[1].search);
   EXPECT_THROW(track_group(scans, {}, differ), UsageError);
 }
 

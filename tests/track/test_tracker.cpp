@@ -156,7 +156,7 @@ TEST(Tracker, GroupRejectsConfigurationsThatCannotShareAWindow) {
   configs[1].integration.sliding = true;
   EXPECT_THROW(track_group(s.scans, s.start, configs), UsageError);
   configs[1] = {};
-  configs[1].search.kdtree_leaf_size = 4;
+  json_io::read(nlohmann::json{{"kdtree_leaf_size", 4}}, "test", configs[1].search);
   EXPECT_THROW(track_group(s.scans, s.start, configs), UsageError);
   EXPECT_TRUE(track_group(s.scans, s.start, {}).empty());
 }

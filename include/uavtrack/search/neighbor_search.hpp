@@ -13,11 +13,13 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "uavtrack/io/scan.hpp"
+#include "uavtrack/search/search_params.hpp"
 
 namespace uavtrack {
 
@@ -69,15 +71,6 @@ struct PointRef {
   friend auto operator<=>(const PointRef&, const PointRef&) = default;
 };
 
-/// Backend parameters; each backend reads the ones it needs.
-struct SearchParams {
-  double octree_resolution_m = 0.1;   // pcl-octree
-  double octomap_resolution_m = 0.1;  // octomap
-  double voxel_cell_m = 1.0;          // voxel-hash (about 2R: fewest lookups per query)
-  double voxelgrid_leaf_m = 0.05;     // pcl-voxelgrid
-  int kdtree_leaf_size = 10;          // nanoflann
-};
-
 class NeighborSearch {
  public:
   virtual ~NeighborSearch() = default;
@@ -101,10 +94,29 @@ class NeighborSearch {
   virtual std::size_t memory_bytes() const = 0;
 };
 
-/// Names accepted by make_search: "brute", "pcl-kdtree", "nanoflann", "pcl-octree", "octomap",
-/// "voxel-hash", "pcl-voxelgrid" (those built into this binary, in that order).
+/// Brute force: the reference every exact backend equals (their results are checked against
+/// it, and the sweep gives them its results), and the tracker's default.
+inline constexpr std::string_view kReferenceBackend = "brute";
+
+/// What the registry knows of a backend without building one. Each backend defines its entry in
+/// its own file; the registry (neighbor_search.cpp) lists them, so adding a backend touches its
+/// file and the registry.
+struct SearchBackendEntry {
+  std::string_view name;
+  bool exact;  // what NeighborSearch::exact() of what `make` builds says
+  std::unique_ptr<NeighborSearch> (*make)(const SearchParams& params);
+  /// Its own parameters' defaults (default_params<P>, search_params.hpp); nullptr: none.
+  std::unique_ptr<detail::BackendParams> (*params)();
+};
+
+/// The backends built into this binary, in this order: "brute", "pcl-kdtree", "nanoflann",
+/// "pcl-octree", "octomap", "voxel-hash", "pcl-voxelgrid".
+std::span<const SearchBackendEntry* const> search_backends();
 std::vector<std::string> search_backend_names();
+/// nullptr for a name this binary does not have (e.g. in results of another build).
+const SearchBackendEntry* find_search_backend(std::string_view name);
 /// Throws UsageError for an unknown name, listing the known ones.
+const SearchBackendEntry& search_backend(std::string_view name);
 std::unique_ptr<NeighborSearch> make_search(std::string_view name, const SearchParams& params = {});
 
 }  // namespace uavtrack

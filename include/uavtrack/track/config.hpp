@@ -117,8 +117,8 @@ struct TrackerConfig {
   KfParams kf;
   EkfParams ekf;
   MissPolicy miss = MissPolicy::predict;
-  std::string backend = "brute";
-  SearchParams search;
+  std::string backend{kReferenceBackend};
+  SearchParams search;  // every backend's own parameters (search_params.hpp)
   BackgroundConfig background;
   GateConfig gate;
   MeasurementConfig measurement;
@@ -158,16 +158,6 @@ template <class V, json_io::Either<IntegrationConfig> S>
 void fields(V& v, S& integration) {
   v("scans", integration.scans, json_io::at_least(1));
   v("sliding", integration.sliding);
-}
-
-// The backends' parameters are read here, beside the tracker's, until each backend owns its own.
-template <class V, json_io::Either<SearchParams> S>
-void fields(V& v, S& search) {
-  v("octree_resolution_m", search.octree_resolution_m);
-  v("octomap_resolution_m", search.octomap_resolution_m);
-  v("voxel_cell_m", search.voxel_cell_m);
-  v("voxelgrid_leaf_m", search.voxelgrid_leaf_m);
-  v("kdtree_leaf_size", search.kdtree_leaf_size);
 }
 
 template <class V, json_io::Either<BackgroundConfig> S>

@@ -1,14 +1,12 @@
+#include "uavtrack/engine/plan.hpp"
+
 #include <xxhash.h>
 
 #include <algorithm>
 #include <cstdio>
-#include <set>
 
 #include "uavtrack/core/error.hpp"
-#include "uavtrack/engine/sweep.hpp"
 #include "uavtrack/search/neighbor_search.hpp"
-#include "uavtrack/sim/preset.hpp"
-#include "uavtrack/track/profile.hpp"
 
 namespace uavtrack::engine {
 
@@ -85,13 +83,6 @@ std::vector<SweepSpec::Profile> profiles(const SweepSpec& spec) {
 
 }  // namespace
 
-std::vector<SweepSpec::Profile> load_profiles(const std::vector<std::string>& names) {
-  std::vector<SweepSpec::Profile> out;
-  for (const std::string& name : names)
-    out.push_back({name, tracker_profile(name, sim::default_datasets_dir())});
-  return out;
-}
-
 Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordings,
                const std::string& code) {
   Plan plan;
@@ -108,7 +99,7 @@ Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordin
                                   {"sliding", sliding},
                                   {"backend", backend},
                                   {"search", to_json(spec.base)["search"]}});
-          const bool exact = make_search(backend, spec.base.search)->exact();
+          const bool exact = search_backend(backend).exact;
           for (const SweepSpec::Profile& profile : profiles(spec))
             for (FilterKind filter : spec.filters)
               for (double radius : spec.radii) {
@@ -143,55 +134,6 @@ Shard parse_shard(const std::string& text) {
 bool in_shard(std::size_t group_index, const Shard& shard) {
   return group_index % static_cast<std::size_t>(shard.count) ==
          static_cast<std::size_t>(shard.index - 1);
-}
-
-std::vector<std::string> expand_backends(const std::vector<std::string>& names) {
-  std::vector<std::string> out;
-  for (const std::string& name : names) {
-    if (name == "all") {
-      for (const std::string& b : search_backend_names())
-        if (std::find(out.begin(), out.end(), b) == out.end()) out.push_back(b);
-    } else if (std::find(out.begin(), out.end(), name) == out.end()) {
-      out.push_back(name);
-    }
-  }
-  return out;
-}
-
-namespace {
-template <typename T>
-void require_unique(const std::vector<T>& values, const std::string& axis) {
-  if (values.empty()) throw SettingError(axis, "no value given");
-  std::set<T> seen(values.begin(), values.end());
-  if (seen.size() != values.size()) throw SettingError(axis, "duplicate value");
-}
-}  // namespace
-
-void validate(const SweepSpec& spec) {
-  if (spec.recordings.empty()) throw UsageError("sweep: no recording given");
-  std::vector<int> filters;
-  for (FilterKind f : spec.filters) filters.push_back(static_cast<int>(f));
-  require_unique(filters, "filters");
-  require_unique(spec.scans, "scans");
-  std::vector<int> modes(spec.sliding.begin(), spec.sliding.end());
-  require_unique(modes, "modes");
-  require_unique(spec.backends, "backends");
-  require_unique(spec.radii, "radii");
-  std::vector<std::string> trackers;
-  for (const SweepSpec::Profile& p : spec.trackers) trackers.push_back(p.name);
-  if (!trackers.empty()) require_unique(trackers, "trackers");
-  for (int n : spec.scans)
-    if (n < 1) throw SettingError("scans", "N must be >= 1, got " + std::to_string(n));
-  for (double r : spec.radii)
-    if (!(r > 0)) throw SettingError("radii", "a radius must be > 0");
-  const auto known = search_backend_names();
-  for (const std::string& b : spec.backends) make_search(b);  // UsageError listing known names
-  TrackerConfig probe = spec.base;
-  probe.integration.scans = spec.scans.front();
-  probe.radius_m = spec.radii.front();
-  probe.backend = spec.backends.front();
-  uavtrack::validate(probe);
-  for (const SweepSpec::Profile& p : spec.trackers) uavtrack::validate(p.config);
 }
 
 nlohmann::json manifest(const SweepSpec& spec, const Plan& plan) {

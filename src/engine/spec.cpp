@@ -1,9 +1,16 @@
-// The sweep's config file: the same axes as the command line, plus the base tracker parameters.
+// The sweep's spec: its config file (the same axes as the command line, plus the base tracker
+// parameters), its tracker profiles and its checks.
+#include "uavtrack/engine/spec.hpp"
+
+#include <algorithm>
 #include <optional>
+#include <set>
 
 #include "uavtrack/core/error.hpp"
-#include "uavtrack/engine/sweep.hpp"
 #include "uavtrack/io/json_reader.hpp"
+#include "uavtrack/search/neighbor_search.hpp"
+#include "uavtrack/sim/preset.hpp"
+#include "uavtrack/track/profile.hpp"
 
 namespace uavtrack {
 
@@ -60,6 +67,13 @@ void fields(V& v, S& f) {
 
 }  // namespace
 
+std::vector<SweepSpec::Profile> load_profiles(const std::vector<std::string>& names) {
+  std::vector<SweepSpec::Profile> out;
+  for (const std::string& name : names)
+    out.push_back({name, tracker_profile(name, sim::default_datasets_dir())});
+  return out;
+}
+
 SweepSpec spec_from_json(const nlohmann::json& j, const std::filesystem::path& source,
                          SweepSpec spec) {
   SpecFile file;
@@ -85,6 +99,54 @@ SweepSpec spec_from_json(const nlohmann::json& j, const std::filesystem::path& s
   spec.ape = file.ape;
   spec.quality = file.quality;
   return spec;
+}
+
+std::vector<std::string> expand_backends(const std::vector<std::string>& names) {
+  std::vector<std::string> out;
+  for (const std::string& name : names) {
+    if (name == "all") {
+      for (const std::string& b : search_backend_names())
+        if (std::find(out.begin(), out.end(), b) == out.end()) out.push_back(b);
+    } else if (std::find(out.begin(), out.end(), name) == out.end()) {
+      out.push_back(name);
+    }
+  }
+  return out;
+}
+
+namespace {
+template <typename T>
+void require_unique(const std::vector<T>& values, const std::string& axis) {
+  if (values.empty()) throw SettingError(axis, "no value given");
+  std::set<T> seen(values.begin(), values.end());
+  if (seen.size() != values.size()) throw SettingError(axis, "duplicate value");
+}
+}  // namespace
+
+void validate(const SweepSpec& spec) {
+  if (spec.recordings.empty()) throw UsageError("sweep: no recording given");
+  std::vector<int> filters;
+  for (FilterKind f : spec.filters) filters.push_back(static_cast<int>(f));
+  require_unique(filters, "filters");
+  require_unique(spec.scans, "scans");
+  std::vector<int> modes(spec.sliding.begin(), spec.sliding.end());
+  require_unique(modes, "modes");
+  require_unique(spec.backends, "backends");
+  require_unique(spec.radii, "radii");
+  std::vector<std::string> trackers;
+  for (const SweepSpec::Profile& p : spec.trackers) trackers.push_back(p.name);
+  if (!trackers.empty()) require_unique(trackers, "trackers");
+  for (int n : spec.scans)
+    if (n < 1) throw SettingError("scans", "N must be >= 1, got " + std::to_string(n));
+  for (double r : spec.radii)
+    if (!(r > 0)) throw SettingError("radii", "a radius must be > 0");
+  for (const std::string& b : spec.backends) search_backend(b);  // UsageError listing known names
+  TrackerConfig probe = spec.base;
+  probe.integration.scans = spec.scans.front();
+  probe.radius_m = spec.radii.front();
+  probe.backend = spec.backends.front();
+  uavtrack::validate(probe);
+  for (const SweepSpec::Profile& p : spec.trackers) uavtrack::validate(p.config);
 }
 
 }  // namespace engine

@@ -4,7 +4,7 @@
 #include <unistd.h>
 
 #include "engine/synthetic_recording.hpp"
-#include "uavtrack/engine/sweep.hpp"
+#include "uavtrack/engine/plan.hpp"
 #include "uavtrack/io/trajectory.hpp"
 
 namespace uavtrack::engine {

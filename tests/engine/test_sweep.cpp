@@ -305,9 +305,9 @@ std::map<std::string, nlohmann::json> runs_without_frame_source(const fs::path& 
 }
 
 SweepSpec exact_backends_spec(SweepSpec s) {
-  s.backends = {"brute"};
-  for (const auto& b : search_backend_names())
-    if (b != "brute" && make_search(b)->exact()) s.backends.push_back(b);
+  s.backends = {std::string(kReferenceBackend)};
+  for (const SearchBackendEntry* b : search_backends())
+    if (b->name != kReferenceBackend && b->exact) s.backends.emplace_back(b->name);
   return s;
 }
 

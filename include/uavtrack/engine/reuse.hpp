@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "uavtrack/engine/plan.hpp"
 #include "uavtrack/engine/store.hpp"
-#include "uavtrack/engine/sweep.hpp"
 
 namespace uavtrack::engine {
 

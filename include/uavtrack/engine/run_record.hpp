@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "uavtrack/engine/sweep.hpp"
+#include "uavtrack/engine/plan.hpp"
 #include "uavtrack/eval/evaluation.hpp"
 #include "uavtrack/track/tracker.hpp"
 

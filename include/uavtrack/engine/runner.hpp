@@ -24,9 +24,9 @@
 #include <iosfwd>
 #include <limits>
 
+#include "uavtrack/engine/plan.hpp"
 #include "uavtrack/engine/progress.hpp"
 #include "uavtrack/engine/reuse.hpp"
-#include "uavtrack/engine/sweep.hpp"
 
 namespace uavtrack::engine {
 

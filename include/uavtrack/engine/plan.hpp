@@ -1,0 +1,78 @@
+#pragma once
+// A sweep's plan: every combination of its spec's axes. The plan is a pure function of the spec
+// and the recordings, so every process (shards of a cluster job, a resumed run) derives the same
+// combinations, the same hashes and the same order.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "uavtrack/engine/spec.hpp"
+#include "uavtrack/io/recording.hpp"
+
+namespace uavtrack::engine {
+
+/// What identifies a recording in results: its folder name and a hash of its content: the
+/// metadata, every scan block's stored XXH3 payload checksum, start stamp and point count, and
+/// every ground-truth pose (not its path, which differs between machines).
+struct RecordingInfo {
+  std::string id;  // "<name>-<8 hex>"
+  std::string name;
+  std::size_t scans = 0;
+  std::uint64_t points = 0;
+  double duration_s = 0;
+};
+RecordingInfo describe(const Recording& recording);
+
+std::string mode_name(bool sliding);  // "tumbling" | "sliding"
+
+struct Combination {
+  std::size_t recording = 0;  // index into Plan::recordings
+  TrackerConfig config;
+  std::string tracker;   // the profile's name ("" without --trackers)
+  std::string hash;      // of the key: recording id, tracker config, evaluation options, code id
+  std::string identity;  // of the same key without the code id: what was computed, not by what
+};
+
+/// Combinations sharing recording, N, mode and backend: one window stream serves them all.
+struct Group {
+  std::size_t recording = 0;
+  int scans = 0;
+  bool sliding = false;
+  std::string backend;
+  std::vector<std::size_t> members;  // indices into Plan::combinations
+  std::string hash;                  // of the group's key (names its timing file)
+};
+
+struct Plan {
+  std::string code;  // code_id() of the code computing the plan's results
+  std::vector<RecordingInfo> recordings;
+  std::vector<Combination> combinations;  // recording, mode, N, backend, filter, radius order
+  std::vector<Group> groups;
+};
+
+/// `code` (see code_id.hpp) enters every combination's and group's hash: results of other code
+/// are never taken for this code's.
+Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordings,
+               const std::string& code);
+
+/// The canonical identity of a combination (what its hash is taken over).
+nlohmann::json combination_key(const RecordingInfo& recording, const TrackerConfig& config,
+                               const ApeOptions& ape, const QualityOptions& quality,
+                               const std::string& code);
+/// 16 hex digits of XXH3-64 over the compact JSON dump (keys sorted).
+std::string hash_json(const nlohmann::json& j);
+
+/// --shard K/N: groups i (plan order) with i % N == K - 1. Whole groups, so a shard never
+/// builds a window another shard builds too.
+struct Shard {
+  int index = 1, count = 1;
+  bool whole() const { return count == 1; }
+};
+Shard parse_shard(const std::string& text);  // "K/N", 1 <= K <= N, else UsageError
+bool in_shard(std::size_t group_index, const Shard& shard);
+
+/// The manifest (sweep.json): spec, recordings and every planned combination, shard-free, so
+/// shards of one sweep and the unsharded sweep write byte-identical manifests.
+nlohmann::json manifest(const SweepSpec& spec, const Plan& plan);
+
+}  // namespace uavtrack::engine

@@ -1,0 +1,46 @@
+#pragma once
+// What a sweep runs: the axes (recording x filter x N x mode x backend x radius, and tracker
+// profiles) and every other setting, from the command line or a sweep config file.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "uavtrack/eval/evaluation.hpp"
+#include "uavtrack/track/config.hpp"
+
+namespace uavtrack::engine {
+
+struct SweepSpec {
+  std::vector<std::filesystem::path> recordings;
+  std::vector<FilterKind> filters{FilterKind::kf, FilterKind::ekf, FilterKind::cv};
+  std::vector<int> scans{2, 5, 10, 20, 50};
+  std::vector<bool> sliding{false};  // the integration modes: false = tumbling, true = sliding
+  std::vector<std::string> backends{std::string(kReferenceBackend)};
+  std::vector<double> radii{0.5};
+  TrackerConfig base;  // every other tracker parameter
+  /// Tracker profiles (datasets/trackers) swept as one more axis: each replaces `base` for its
+  /// combinations, and its name labels them. Empty: `base` alone, unlabelled. The robust
+  /// profile's parts need the points found, so it runs on the exact backends only.
+  struct Profile {
+    std::string name;
+    TrackerConfig config;
+  };
+  std::vector<Profile> trackers;
+  ApeOptions ape;
+  QualityOptions quality;
+};
+
+/// Reads a sweep config file's keys over `base`: recordings, filters, scans, modes
+/// ("tumbling"/"sliding"), backends ("all" allowed), radii, tracker {config_from_json keys},
+/// ape {align, correct_scale, t_max_diff}, quality {distance_m, loss_min_s}. An unknown key or
+/// a wrong type is an InputError "<source>: <key path>: <what>" (e.g. tracker.kf.sigma_q).
+SweepSpec spec_from_json(const nlohmann::json& j, const std::filesystem::path& source,
+                         SweepSpec base = {});
+/// Throws UsageError for empty axes, duplicates, N < 1, radius <= 0 or an unknown backend.
+void validate(const SweepSpec& spec);
+/// The profiles named (datasets/trackers/<name>.json or config files), in order.
+std::vector<SweepSpec::Profile> load_profiles(const std::vector<std::string>& names);
+std::vector<std::string> expand_backends(const std::vector<std::string>& names);  // "all"
+
+}  // namespace uavtrack::engine

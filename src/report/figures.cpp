@@ -102,13 +102,13 @@ Png boxplot_figure(const SweepData& data, const std::string& recording, double r
   std::vector<std::vector<BoxStats>> stats(data.modes.size());
   std::vector<std::string> labels;
   std::vector<Colour> colours;
-  for (const std::string& f : data.filters)
+  for (const TrackerFilter& f : data.filters)
     for (int n : data.scans) {
-      labels.push_back(run_label(f, n));
-      colours.push_back(filter_colour(f));
+      labels.push_back(run_label(f.label(), n));
+      colours.push_back(filter_colour(f.label()));
     }
   for (std::size_t m = 0; m < data.modes.size(); ++m)
-    for (const std::string& f : data.filters)
+    for (const TrackerFilter& f : data.filters)
       for (int n : data.scans) {
         std::vector<double> errors;
         for (const RecordingData& rec : data.recordings) {
@@ -138,8 +138,8 @@ Png boxplot_figure(const SweepData& data, const std::string& recording, double r
     for (std::size_t i = 0; i < stats[m].size(); ++i)
       ax.boxplot(static_cast<double>(i + 1), stats[m][i], colours[i]);
     std::vector<Axes::LegendEntry> legend;
-    for (const std::string& f : data.filters)
-      legend.push_back({upper(f), {filter_colour(f), 1.5}, true});
+    for (const TrackerFilter& f : data.filters)
+      legend.push_back({upper(f.label()), {filter_colour(f.label()), 1.5}, true});
     legend.push_back({"median: bar, mean: diamond", {palette::kGrey, 0, Marker::diamond, 4}});
     legend.push_back({"whiskers: 1.5 IQR (Tukey)", {palette::kGrey, 1.0}});
     ax.legend(legend, Axes::Corner::outside_right);
@@ -156,7 +156,8 @@ Png boxplot_figure(const SweepData& data, const std::string& recording, double r
 
 Png trajectory_figure(const SweepData& data, const RunData& run, const RecordingData& rec) {
   Figure figure(1400, 600);
-  figure.suptitle(rec.name + ": " + run_label(run.filter, run.scans) + ", " + run.mode + ", " +
+  const std::string filter = run.tracker_filter().label();
+  figure.suptitle(rec.name + ": " + run_label(filter, run.scans) + ", " + run.mode + ", " +
                   run.backend + " — mean APE " + std::to_string(run.ape_mean).substr(0, 6) +
                   " m, coverage " +
                   std::to_string(static_cast<int>(std::lround(run.coverage * 100))) + " %");
@@ -211,9 +212,9 @@ Png trajectory_figure(const SweepData& data, const RunData& run, const Recording
     ax.markers(lt, lz, loss_style);
     ax.colour_bar(colours, "APE [m] (saturates at 2)");
   }
-  const std::string file = "figures/trajectories/" + slug(rec.name) + "_" + run.filter + "_n" +
+  const std::string file = "figures/trajectories/" + slug(rec.name) + "_" + filter + "_n" +
                            std::to_string(run.scans) + "_" + run.mode + ".png";
-  return finish(figure, file, rec.name + " " + run_label(run.filter, run.scans) + " " + run.mode,
+  return finish(figure, file, rec.name + " " + run_label(filter, run.scans) + " " + run.mode,
                 "Ground truth (grey) and estimate coloured by APE; red crosses: starts of a loss "
                 "of track (APE above the loss distance for longer than the loss time).");
 }
@@ -236,7 +237,7 @@ Png error_over_time_figure(const SweepData& data, const RecordingData& rec, doub
   for (int m = 0; m < rows; ++m)
     for (int f = 0; f < cols; ++f) {
       Axes ax(figure, figure.cell(rows, cols, m, f, 40));
-      ax.title(upper(data.filters[f]) + ", " + data.modes[m])
+      ax.title(upper(data.filters[f].label()) + ", " + data.modes[m])
           .x_label("time [s]")
           .y_label("APE [m]")
           .x_range({0, std::max(rec.duration_s, 1e-3)})
@@ -320,7 +321,8 @@ std::optional<Png> backend_accuracy_figure(const SweepData& data, const std::str
   for (const std::string& b : approximate)
     for (const RunData& r : data.runs)
       if (r.recording == recording && r.backend == b && r.radius_m == radius)
-        if (const RunData* base = data.find(recording, r.filter, r.scans, r.mode, ref, radius)) {
+        if (const RunData* base =
+                data.find(recording, r.tracker_filter(), r.scans, r.mode, ref, radius)) {
           lo = std::min(lo, r.ape_mean - base->ape_mean);
           hi = std::max(hi, r.ape_mean - base->ape_mean);
         }
@@ -329,7 +331,7 @@ std::optional<Png> backend_accuracy_figure(const SweepData& data, const std::str
     for (int f = 0; f < cols; ++f) {
       Axes ax(figure, figure.cell(rows, cols, m, f, 40));
       if (f == cols - 1) ax.reserve_right(130);
-      ax.title(upper(data.filters[f]) + ", " + data.modes[m])
+      ax.title(upper(data.filters[f].label()) + ", " + data.modes[m])
           .x_label("scans integrated N (log)")
           .y_label("Δ mean APE [m]")
           .x_range(n_range(data.scans), true)

@@ -43,8 +43,7 @@ std::string upper(std::string s) {
   return s;
 }
 
-std::string paper_mean(const std::string& label, int n) {
-  const std::string filter = label.substr(label.rfind(' ') + 1);  // "robust kf": kf
+std::string paper_mean(const std::string& filter, int n) {
   if (filter == "cv") return fixed(kPaperCv, 4) + " †";
   const auto f = kPaperMean.find(filter);
   if (f == kPaperMean.end()) return "—";
@@ -106,18 +105,19 @@ void accuracy_tables(Document& doc, const SweepData& data) {
         doc.heading(3, name + " — " + mode + " windows, " + backend + ", radius " +
                            fixed(radius, 2) + " m");
         std::vector<std::vector<std::string>> rows;
-        for (const std::string& f : data.filters)
+        for (const TrackerFilter& f : data.filters)
           for (int n : data.scans) {
             std::vector<const RunData*> runs;
             for (const std::string& id : ids)
               if (const RunData* r = data.find(id, f, n, mode, backend, radius)) runs.push_back(r);
             if (runs.empty()) {
-              rows.push_back({upper(f), std::to_string(n), "not run", "", "", "", "", "", "", ""});
+              rows.push_back(
+                  {upper(f.label()), std::to_string(n), "not run", "", "", "", "", "", "", ""});
               continue;
             }
             const Pooled p = pool(runs, data);
-            rows.push_back({upper(f), std::to_string(n), fixed(p.mean, 4),
-                            mode == "tumbling" ? paper_mean(f, n) : "—", fixed(p.median, 4),
+            rows.push_back({upper(f.label()), std::to_string(n), fixed(p.mean, 4),
+                            mode == "tumbling" ? paper_mean(f.filter, n) : "—", fixed(p.median, 4),
                             fixed(p.rmse, 4), percent(p.coverage), percent(p.in_view),
                             std::to_string(p.losses), std::to_string(p.frames)});
           }
@@ -139,11 +139,9 @@ void accuracy_tables(Document& doc, const SweepData& data) {
 std::vector<std::string> approximate_backends(const SweepData& data) {
   std::vector<std::string> out;
   for (const std::string& b : data.backends) {
-    try {
-      if (!make_search(b)->exact()) out.push_back(b);
-    } catch (const std::exception&) {
-      // A backend this binary does not have (results from another build): not classified.
-    }
+    // A backend this binary does not have (results from another build): not classified.
+    const SearchBackendEntry* entry = find_search_backend(b);
+    if (entry && !entry->exact) out.push_back(b);
   }
   return out;
 }
@@ -182,7 +180,7 @@ void backend_tables(Document& doc, const SweepData& data, const RecordingData& r
       std::size_t compared = 0, identical = 0, frames = 0, computed = 0, checked = 0;
       for (const RunData& r : data.runs) {
         if (r.recording != rec.id || r.backend != b || r.mode != mode) continue;
-        const RunData* base = data.find(rec.id, r.filter, r.scans, mode, ref, r.radius_m);
+        const RunData* base = data.find(rec.id, r.tracker_filter(), r.scans, mode, ref, r.radius_m);
         if (!base) continue;
         ++compared;
         frames += r.frames;
@@ -240,7 +238,8 @@ void results_files(const SweepData& data, const fs::path& dir) {
     const TimingData* t = data.timing(r.recording, r.scans, r.mode, r.backend);
     const double p50 = t ? t->total.p50 * 1e3 : NAN, p95 = t ? t->total.p95 * 1e3 : NAN,
                  p99 = t ? t->total.p99 * 1e3 : NAN;
-    csv << csv_field(name) << "," << r.filter << "," << r.scans << "," << r.mode << "," << r.backend
+    const std::string filter = r.tracker_filter().label();
+    csv << csv_field(name) << "," << filter << "," << r.scans << "," << r.mode << "," << r.backend
         << "," << num(r.radius_m) << "," << num(r.ape_mean) << "," << num(r.ape_median) << ","
         << num(r.ape_rmse) << "," << num(r.ape_std) << "," << num(r.ape_max) << "," << r.matched
         << "," << num(r.coverage) << "," << num(r.coverage_in_view) << "," << r.reacquisitions
@@ -251,7 +250,7 @@ void results_files(const SweepData& data, const fs::path& dir) {
         << r.frames_compared << "," << r.hash << "\n";
     nlohmann::json row = {{"recording", name},
                           {"recording_id", r.recording},
-                          {"filter", r.filter},
+                          {"filter", filter},
                           {"scans", r.scans},
                           {"mode", r.mode},
                           {"backend", r.backend},
@@ -284,7 +283,7 @@ void results_files(const SweepData& data, const fs::path& dir) {
   for (const auto& [filter, values] : kPaperMean)
     for (const auto& [n, v] : values) paper[filter][std::to_string(n)] = v;
   const nlohmann::json results = {{"sweep",
-                                   {{"filters", data.filters},
+                                   {{"filters", data.filter_labels()},
                                     {"scans", data.scans},
                                     {"modes", data.modes},
                                     {"backends", data.backends},
@@ -327,7 +326,7 @@ void summary(Document& doc, const SweepData& data, const ReportOptions& options)
   doc.table({"item", "value"},
             {{"sweep folder", options.sweep_dir.string()},
              {"recordings", recordings},
-             {"filters", joined(data.filters)},
+             {"filters", joined(data.filter_labels())},
              {"N (scans per frame)", joined(data.scans)},
              {"modes", joined(data.modes)},
              {"backends", joined(data.backends)},
@@ -406,7 +405,7 @@ ReportOutcome write_report(const ReportOptions& options) {
                   ", radius " + fixed(radius, 2) + " m): top view and altitude over time.");
     for (const RecordingData& rec : data.recordings)
       for (const std::string& mode : data.modes)
-        for (const std::string& f : data.filters)
+        for (const TrackerFilter& f : data.filters)
           for (int n : data.scans)
             if (const RunData* r = data.find(rec.id, f, n, mode, data.reference_backend(), radius))
               doc.image(keep(trajectory_figure(data, *r, rec)));

@@ -6,6 +6,7 @@
 
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/engine/store.hpp"
+#include "uavtrack/search/neighbor_search.hpp"
 
 namespace uavtrack::report {
 namespace fs = std::filesystem;
@@ -34,9 +35,8 @@ RunData parse_run(const nlohmann::json& j) {
   RunData r;
   r.hash = j.at("hash");
   r.recording = j.at("recording");
-  // A profile swept (--trackers) labels its runs: "robust kf" beside "paper kf".
+  r.tracker = j.value("tracker", "");  // a profile swept (--trackers) names its runs
   r.filter = j.at("filter");
-  if (j.contains("tracker")) r.filter = j.at("tracker").get<std::string>() + " " + r.filter;
   r.mode = j.at("mode");
   r.backend = j.at("backend");
   r.scans = j.at("scans");
@@ -71,12 +71,12 @@ RunData parse_run(const nlohmann::json& j) {
 
 }  // namespace
 
-const RunData* SweepData::find(const std::string& recording, const std::string& filter, int n,
+const RunData* SweepData::find(const std::string& recording, const TrackerFilter& filter, int n,
                                const std::string& mode, const std::string& backend,
                                double radius) const {
   for (const RunData& r : runs)
-    if (r.recording == recording && r.filter == filter && r.scans == n && r.mode == mode &&
-        r.backend == backend && r.radius_m == radius)
+    if (r.recording == recording && r.tracker_filter() == filter && r.scans == n &&
+        r.mode == mode && r.backend == backend && r.radius_m == radius)
       return &r;
   return nullptr;
 }
@@ -90,8 +90,16 @@ const TimingData* SweepData::timing(const std::string& recording, int n, const s
 }
 
 std::string SweepData::reference_backend() const {
-  if (std::find(backends.begin(), backends.end(), "brute") != backends.end()) return "brute";
-  return backends.empty() ? "brute" : backends.front();
+  if (backends.empty() ||
+      std::find(backends.begin(), backends.end(), kReferenceBackend) != backends.end())
+    return std::string(kReferenceBackend);
+  return backends.front();
+}
+
+std::vector<std::string> SweepData::filter_labels() const {
+  std::vector<std::string> labels;
+  for (const TrackerFilter& f : filters) labels.push_back(f.label());
+  return labels;
 }
 
 SweepData load_sweep(const fs::path& dir) {
@@ -102,13 +110,14 @@ SweepData load_sweep(const fs::path& dir) {
   data.manifest = ResultStore::read_json(manifest_path);
   const ResultStore store(dir);
   try {
-    data.filters = data.manifest.at("filters").get<std::vector<std::string>>();
+    const auto filters = data.manifest.at("filters").get<std::vector<std::string>>();
+    std::vector<std::string> trackers{""};  // without --trackers: the filters alone
     if (const auto t = data.manifest.find("trackers"); t != data.manifest.end()) {
-      std::vector<std::string> labels;  // each profile's filters side by side, as parse_run labels
-      for (const auto& [name, config] : t->items())
-        for (const std::string& f : data.filters) labels.push_back(name + " " + f);
-      data.filters = labels;
+      trackers.clear();
+      for (const auto& [name, config] : t->items()) trackers.push_back(name);
     }
+    for (const std::string& tracker : trackers)
+      for (const std::string& f : filters) data.filters.push_back({tracker, f});
     data.modes = data.manifest.at("modes").get<std::vector<std::string>>();
     data.backends = data.manifest.at("backends").get<std::vector<std::string>>();
     data.scans = data.manifest.at("scans").get<std::vector<int>>();

@@ -22,8 +22,18 @@ struct RecordingData {
   Series ground_truth;
 };
 
+/// A row of the tables and a line or panel of the figures: a filter, under its tracker profile
+/// when profiles were swept (--trackers).
+struct TrackerFilter {
+  std::string tracker;  // the profile's name; "" without --trackers
+  std::string filter;   // "kf", "ekf", "cv", "cv-ekf"
+  /// "robust kf" beside "paper kf"; "kf" alone without profiles.
+  std::string label() const { return tracker.empty() ? filter : tracker + " " + filter; }
+  friend bool operator==(const TrackerFilter&, const TrackerFilter&) = default;
+};
+
 struct RunData {
-  std::string hash, recording, filter, mode, backend;
+  std::string hash, recording, tracker, filter, mode, backend;  // tracker: as TrackerFilter's
   int scans = 0;
   double radius_m = 0;
   double ape_mean = 0, ape_median = 0, ape_rmse = 0, ape_std = 0, ape_max = 0;
@@ -38,6 +48,8 @@ struct RunData {
   // The exact-backend shortcut (engine/runner.hpp): frames the run's own backend computed and,
   // of those, compared with brute force; the others are brute force's.
   std::size_t frames = 0, frames_computed = 0, frames_compared = 0;
+
+  TrackerFilter tracker_filter() const { return {tracker, filter}; }
 };
 
 struct LatencyData {
@@ -53,7 +65,8 @@ struct TimingData {
 
 struct SweepData {
   nlohmann::json manifest, info;
-  std::vector<std::string> filters, modes, backends;
+  std::vector<TrackerFilter> filters;  // each swept profile's filters side by side
+  std::vector<std::string> modes, backends;
   std::vector<int> scans;
   std::vector<double> radii;
   double loss_distance_m = 0.5, loss_min_s = 0.5;
@@ -63,12 +76,13 @@ struct SweepData {
   std::vector<TimingData> timings;
 
   /// The run of one combination, if finished.
-  const RunData* find(const std::string& recording, const std::string& filter, int scans,
+  const RunData* find(const std::string& recording, const TrackerFilter& filter, int scans,
                       const std::string& mode, const std::string& backend, double radius) const;
   const TimingData* timing(const std::string& recording, int scans, const std::string& mode,
                            const std::string& backend) const;
   /// brute when swept, else the first backend: the one accuracy tables and figures use.
   std::string reference_backend() const;
+  std::vector<std::string> filter_labels() const;  // TrackerFilter::label() of each
 };
 
 SweepData load_sweep(const std::filesystem::path& dir);

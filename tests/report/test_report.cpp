@@ -32,10 +32,10 @@ TEST(Report, WritesEveryFileOfTheReport) {
   spec.recordings = {root / "flight"};
   spec.scans = {2, 5};
   spec.sliding = {false, true};
-  spec.backends = {"brute"};
-  for (const auto& b : search_backend_names())
-    if (b != "brute" && !make_search(b)->exact()) {
-      spec.backends.push_back(b);  // one approximate backend for the accuracy comparison
+  spec.backends = {std::string(kReferenceBackend)};
+  for (const SearchBackendEntry* b : search_backends())
+    if (!b->exact) {
+      spec.backends.emplace_back(b->name);  // one approximate backend for the accuracy comparison
       break;
     }
   engine::SweepOptions options;

@@ -1,4 +1,7 @@
-// RecordingImport: the back end every importer feeds (importers.hpp).
+// What importers.hpp declares for every importer: RecordingImport, the back end each one feeds,
+// read_extrinsic and file_xxh3. The importers themselves are import_<format>.cpp.
+#include "uavtrack/io/importers.hpp"
+
 #include <xxhash.h>
 
 #include <Eigen/Geometry>
@@ -12,7 +15,6 @@
 
 #include "text_file.hpp"
 #include "uavtrack/core/error.hpp"
-#include "uavtrack/io/importers.hpp"
 #include "uavtrack/io/recut.hpp"
 
 namespace uavtrack {

@@ -33,6 +33,15 @@ nlohmann::json read_file(const std::filesystem::path& path) {
   return parse(read_text(path), path);
 }
 
+std::vector<std::string> file_stems(const std::filesystem::path& dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec))
+    if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 std::string Bound::rule() const {
   if (high == std::numeric_limits<double>::infinity()) {
     if (low_open) return low == 0 ? "must be positive" : "must be above " + number_text(low);

@@ -204,12 +204,7 @@ fs::path default_datasets_dir() {
 }
 
 std::vector<std::string> list_presets(const fs::path& datasets_dir) {
-  std::vector<std::string> names;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(datasets_dir / "presets", ec))
-    if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
+  return json_io::file_stems(datasets_dir / "presets");
 }
 
 fs::path find_preset(const std::string& name_or_file, const fs::path& datasets_dir) {
@@ -241,8 +236,7 @@ PreparedSimulation prepare_simulation(const fs::path& preset_file,
                                                  ? fs::path(*overrides.uav)
                                                  : datasets / "uavs" / (*overrides.uav + ".json"))
                                           : resolve(*root.uav, datasets, "uavs", base);
-  const Source uav_file =
-      read_source(uav_path, overrides.uav ? kOverride : preset_file, "uav");
+  const Source uav_file = read_source(uav_path, overrides.uav ? kOverride : preset_file, "uav");
 
   // The flight.
   const TrajectoryFile& t = root.trajectory;

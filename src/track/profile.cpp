@@ -1,8 +1,6 @@
 // Tracker profiles and config files (see profile.hpp).
 #include "uavtrack/track/profile.hpp"
 
-#include <algorithm>
-
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/io/json_reader.hpp"
 
@@ -15,12 +13,7 @@ TrackerConfig read_tracker_config(const fs::path& path, TrackerConfig base) {
 }
 
 std::vector<std::string> list_tracker_profiles(const fs::path& datasets_dir) {
-  std::vector<std::string> names;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(datasets_dir / "trackers", ec))
-    if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
+  return json_io::file_stems(datasets_dir / "trackers");
 }
 
 TrackerConfig tracker_profile(const std::string& name, const fs::path& datasets_dir) {

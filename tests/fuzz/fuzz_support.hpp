@@ -63,7 +63,7 @@ inline std::pair<std::string_view, std::string_view> split_at_nul(std::string_vi
 }
 
 /// The importers' real back end (reordering, re-cutting into scans, range checks, the writer)
-/// behind a fuzzed parser, so import_sink.cpp and recut.cpp run under the fuzzer too.
+/// behind a fuzzed parser, so importers.cpp and recut.cpp run under the fuzzer too.
 class ImportSink {
  public:
   ImportSink(std::string_view source_bytes, bool recut) {

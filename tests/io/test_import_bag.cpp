@@ -405,9 +405,10 @@ TEST(ImportBag, AmbiguousTopicsNeedAChoice) {
   const fs::path out = fresh_dir("rec");
   try {
     import_bag(bag, out, {});
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("/a/points, /b/points"), std::string::npos) << e.what();
+    FAIL() << "expected a SettingError";
+  } catch (const SettingError& e) {  // the field, which the CLI maps to --lidar-topic
+    EXPECT_EQ(e.field(), "lidar_topic");
+    EXPECT_NE(e.problem().find("/a/points, /b/points"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(out));
   BagImportOptions options;

@@ -45,6 +45,9 @@ namespace json_io {
 nlohmann::json parse(std::string_view text, const std::filesystem::path& source);
 /// read_text + parse.
 nlohmann::json read_file(const std::filesystem::path& path);
+/// The names without ".json" of the JSON files in `dir` (presets, tracker profiles), sorted;
+/// none when `dir` cannot be read.
+std::vector<std::string> file_stems(const std::filesystem::path& dir);
 
 /// "S is T or const T": lets one `fields` template serve the reader and the writer.
 template <class S, class T>

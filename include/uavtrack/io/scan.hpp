@@ -36,6 +36,10 @@ struct ScanView {
   std::size_t size() const { return x.size(); }
   bool empty() const { return x.empty(); }
   double start_s() const { return static_cast<double>(start_ns) * 1e-9; }
+  /// When point i was measured, in seconds on the recording's clock.
+  double point_time_s(std::size_t i) const {
+    return start_s() + static_cast<double>(offset_ns[i]) * 1e-9;
+  }
   PointRecord point(std::size_t i) const {
     return {x[i], y[i], z[i], reflectivity[i], tag[i], line[i], offset_ns[i]};
   }

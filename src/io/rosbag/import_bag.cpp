@@ -44,16 +44,18 @@ std::string join(const std::vector<std::string>& names) {
 }
 
 /// The requested topic (checked), else the only one of the accepted types; a preferred type
-/// breaks ties (a Livox CustomMsg over other clouds). Empty when none and not required.
+/// breaks ties (a Livox CustomMsg over other clouds). Empty when none and not required. A wrong
+/// or ambiguous choice is a SettingError naming `field` (BagImportOptions' member).
 std::string choose_topic(const std::map<std::string, std::string>& topics,
                          const std::string& wanted, bool (*accept)(const std::string&),
                          bool (*prefer)(const std::string&), const fs::path& bag, const char* what,
-                         const char* option, bool required) {
+                         const char* field, bool required) {
+  const std::string in = " in " + bag.string();
   if (!wanted.empty()) {
     const auto it = topics.find(wanted);
-    if (it == topics.end()) throw InputError(bag, option, "no topic " + wanted + " in the bag");
+    if (it == topics.end()) throw SettingError(field, "no topic " + wanted + in);
     if (!accept(it->second))
-      throw InputError(bag, option, wanted + " is a " + it->second + ", not a " + what);
+      throw SettingError(field, wanted + " is a " + it->second + ", not a " + what + in);
     return wanted;
   }
   std::vector<std::string> all, preferred;
@@ -68,9 +70,8 @@ std::string choose_topic(const std::map<std::string, std::string>& topics,
     if (required) throw InputError(bag, "topics", std::string("no ") + what + " topic");
     return {};
   }
-  throw InputError(
-      bag, "topics",
-      std::string("several ") + what + " topics (" + join(all) + "): choose with " + option);
+  throw SettingError(
+      field, std::string("several ") + what + " topics" + in + " (" + join(all) + "): choose one");
 }
 
 }  // namespace
@@ -91,11 +92,11 @@ ImportSummary import_bag(const fs::path& path, const fs::path& output,
     throw InputError(path, "index", e.what());
   }
   const std::string lidar = choose_topic(topics, options.lidar_topic, is_cloud, is_custom_msg, path,
-                                         "point cloud", "--lidar-topic", true);
+                                         "point cloud", "lidar_topic", true);
   const std::string gt = choose_topic(
       topics, options.gt_topic, is_pose,
       [](const std::string& t) { return t == "geometry_msgs/PoseStamped"; }, path,
-      "ground-truth pose", "--gt-topic", false);
+      "ground-truth pose", "gt_topic", false);
 
   RecordingImport import(output, path, options.settings);
   std::map<std::string, CustomMsgDecoder> decoders;  // by md5 + definition: one per layout

@@ -44,10 +44,11 @@ std::optional<std::filesystem::path> optional_path(const std::string& s) {
   return s;
 }
 
-/// Runs an importer and prints its summary.
+/// Runs an importer and prints its summary; `flags`: the importer's own settings' flags.
 template <typename Import>
-int run_import(const CommonOptions& o, Import&& import) {
-  const ImportSummary summary = naming_flags({{"scan_period_s", "--scan-period"}}, import);
+int run_import(const CommonOptions& o, Import&& import, FlagOfField flags = {}) {
+  flags.emplace("scan_period_s", "--scan-period");
+  const ImportSummary summary = naming_flags(flags, import);
   std::cout << o.output << ": " << summary.summary() << "\n";
   return 0;
 }
@@ -67,7 +68,8 @@ CommandRegistration reg{
         sub->add_option("--gt-topic", topics->second, "Ground-truth pose topic (default: by type)");
         on_run(sub, [o, topics] {
           BagImportOptions options{topics->first, topics->second, settings_of(*o)};
-          return run_import(*o, [&] { return import_bag(o->input, o->output, options); });
+          return run_import(*o, [&] { return import_bag(o->input, o->output, options); },
+                            {{"lidar_topic", "--lidar-topic"}, {"gt_topic", "--gt-topic"}});
         });
       }
       {

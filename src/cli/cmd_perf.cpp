@@ -15,7 +15,6 @@
 #include "uavtrack/engine/machine.hpp"
 #include "uavtrack/eval/trackable_recording.hpp"
 #include "uavtrack/io/atomic_file.hpp"
-#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/recording.hpp"
 #include "uavtrack/perf/markdown.hpp"
 #include "uavtrack/perf/trend.hpp"
@@ -51,7 +50,7 @@ constexpr int kExitRegression = 3;
 
 struct ReplayOptions {
   std::string recording;
-  std::string backend = "brute";
+  std::string backend{kReferenceBackend};
   std::string filter = "kf";
   int scans = 10;
   bool sliding = false;

@@ -128,12 +128,7 @@ int run(const RunOptions& o) {
                          " scans are fewer than N = " + std::to_string(config.integration.scans));
   ApeOptions ape_options;
   ape_options.t_max_diff = o.t_max_diff;
-  TrackedRun run;
-  try {
-    run = std::move(tracked.run(std::span(&config, 1), ape_options).front());
-  } catch (const std::invalid_argument& error) {
-    throw InputError(o.recording, "ground truth", error.what());
-  }
+  TrackedRun run = std::move(tracked.run(std::span(&config, 1), ape_options).front());
   const std::vector<FrameResult>& frames = run.frames;
   const RunEvaluation& e = run.evaluation;
 

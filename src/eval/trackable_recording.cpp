@@ -1,6 +1,9 @@
 #include "uavtrack/eval/trackable_recording.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+
+#include "uavtrack/core/error.hpp"
 
 namespace uavtrack {
 namespace {
@@ -23,8 +26,12 @@ std::vector<TrackedRun> TrackableRecording::run(std::span<const TrackerConfig> c
                                                 const QualityOptions& quality) const {
   std::vector<TrackedRun> runs;
   for (auto& frames : track_group(scans(), start_, configs)) {
-    RunEvaluation evaluation =
-        evaluate_run(frames, recording_.meta(), recording_.ground_truth(), ape, quality);
+    RunEvaluation evaluation;
+    try {
+      evaluation = evaluate_run(frames, recording_.meta(), recording_.ground_truth(), ape, quality);
+    } catch (const std::invalid_argument& why) {  // nothing to evaluate against: bad input
+      throw InputError(recording_.path(), "ground truth", why.what());
+    }
     runs.push_back({std::move(frames), std::move(evaluation)});
   }
   return runs;

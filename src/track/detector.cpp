@@ -45,7 +45,7 @@ std::vector<Candidate> detect_targets(std::span<const ScanView> window,
       next.push_back(inserted ? npos : cell.first_point);
       cell.first_point = points.size();
       points.push_back(p);
-      times.push_back(scan.start_s() + static_cast<double>(scan.offset_ns[i]) * 1e-9);
+      times.push_back(scan.point_time_s(i));
     }
   }
 

@@ -23,7 +23,7 @@ namespace uavtrack::detail {
 namespace {
 
 double point_time(const ScanView& scan, std::size_t i) {
-  return scan.start_s() + static_cast<double>(scan.offset_ns[i]) * 1e-9;
+  return scan.point_time_s(i);
 }
 
 struct Found {

@@ -29,7 +29,9 @@ class TrackableRecording {
   void set_position_known(bool known) { start_.position_known = known; }
 
   /// Every configuration over one window stream (track_group's rules), each run evaluated
-  /// against the recording's ground truth (evaluate_run's exceptions).
+  /// against the recording's ground truth; a run that cannot be (evaluate_run's
+  /// std::invalid_argument: nothing associated, nothing tracked) is an InputError
+  /// "<recording>: ground truth: <why>".
   std::vector<TrackedRun> run(std::span<const TrackerConfig> configs, const ApeOptions& ape = {},
                               const QualityOptions& quality = {}) const;
 

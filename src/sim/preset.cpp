@@ -204,12 +204,7 @@ fs::path default_datasets_dir() {
 }
 
 std::vector<std::string> list_presets(const fs::path& datasets_dir) {
-  std::vector<std::string> names;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(datasets_dir / "presets", ec))
-    if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
+  return json_io::file_stems(datasets_dir / "presets");
 }
 
 fs::path find_preset(const std::string& name_or_file, const fs::path& datasets_dir) {

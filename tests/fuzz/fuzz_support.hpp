@@ -73,7 +73,7 @@ inline BagImportOptions bag_options(std::size_t size) {
 }
 
 /// The importers' real back end (reordering, re-cutting into scans, range checks, the writer)
-/// behind a fuzzed parser, so import_sink.cpp and recut.cpp run under the fuzzer too.
+/// behind a fuzzed parser, so importers.cpp and recut.cpp run under the fuzzer too.
 class ImportSink {
  public:
   ImportSink(std::string_view source_bytes, bool recut) {

@@ -1,5 +1,5 @@
 // The tracking core, apart from the neighbour search (search_bench.cpp covers the backends):
-//   Filter/<kf|ekf|cv>          one predict + update step
+//   filter_step/<kf|ekf|cv|imm>  one predict + update step
 //   TrackGroup/<backend>/N:<n>/configs:<c>  c configurations over ONE shared window stream
 //   TrackSeparate/<backend>/N:<n>/configs:<c>  the same c configurations as c track() calls
 //   TrackProfile/<paper|robust>/N:<n>  one configuration of that profile (KF, brute force)
@@ -122,6 +122,7 @@ BENCHMARK_CAPTURE(track_profile, robust, "robust")->ArgName("N")->Arg(2)->Arg(10
 BENCHMARK_CAPTURE(filter_step, kf, FilterKind::kf);
 BENCHMARK_CAPTURE(filter_step, ekf, FilterKind::ekf);
 BENCHMARK_CAPTURE(filter_step, cv, FilterKind::cv);
+BENCHMARK_CAPTURE(filter_step, imm, FilterKind::imm);
 
 void group_args(benchmark::internal::Benchmark* b) {
   b->ArgNames({"N", "configs"});

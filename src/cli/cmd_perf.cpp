@@ -248,7 +248,7 @@ CommandRegistration reg{
       auto r = std::make_shared<ReplayOptions>();
       replay->add_option("--rec", r->recording, "Recording directory")->required();
       replay->add_option("--backend", r->backend, "Search backend")->capture_default_str();
-      replay->add_option("--filter", r->filter, "kf | ekf | cv")->capture_default_str();
+      replay->add_option("--filter", r->filter, "kf | ekf | cv | cv-ekf | imm")->capture_default_str();
       replay->add_option("--scans", r->scans, "N: scans per frame")
           ->capture_default_str()
           ->check(CLI::PositiveNumber);

@@ -166,7 +166,7 @@ CommandRegistration reg{
       sub->add_flag("--no-initial-position", o->no_initial_position,
                     "Ignore the recording's start position: the tracker acquires the target "
                     "itself (needs a profile with loss handling, e.g. robust)");
-      sub->add_option("--filter", o->filter, "kf | ekf | cv | cv-ekf (default kf)");
+      sub->add_option("--filter", o->filter, "kf | ekf | cv | cv-ekf | imm (default kf)");
       o->scans_opt =
           sub->add_option("--scans", o->scans, "N scans integrated per frame (default 2)");
       sub->add_flag("--sliding", o->sliding,

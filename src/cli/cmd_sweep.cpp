@@ -153,7 +153,7 @@ CommandRegistration reg{
       sub->add_option("REC", o->recordings, "Recording directories");
       sub->add_option("--config", o->config, "JSON sweep config (axes and tracker parameters)")
           ->check(CLI::ExistingFile);
-      sub->add_option("--filters", o->filters, "Filters: kf,ekf,cv,cv-ekf")->delimiter(',');
+      sub->add_option("--filters", o->filters, "Filters: kf,ekf,cv,cv-ekf,imm")->delimiter(',');
       sub->add_option("--trackers", o->trackers,
                       "Tracker profiles swept side by side (datasets/trackers: paper,robust); "
                       "robust runs on the exact backends only")

@@ -86,19 +86,27 @@ ExtendedKalmanFilter::Matrix ExtendedKalmanFilter::jacobian(const State& x, doub
 
 ExtendedKalmanFilter::Matrix ExtendedKalmanFilter::process_noise(const EkfParams& params,
                                                                  const State& x, double dt) {
-  // Noise inputs [longitudinal acc, yaw acc, vertical acc], each held over the interval.
-  Eigen::Matrix<double, 7, 3> G = Eigen::Matrix<double, 7, 3>::Zero();
+  // Noise inputs [longitudinal acc, cross-track acc, yaw acc, vertical acc], each held over the
+  // interval. A cross-track acceleration moves the position sideways and turns the velocity:
+  // by a dt / v at speed; v / (v^2 + v0^2) keeps that finite at hover, where the heading is
+  // undetermined and the position term alone carries it.
+  Eigen::Matrix<double, 7, 4> G = Eigen::Matrix<double, 7, 4>::Zero();
   const double half_dt2 = dt * dt / 2;
-  G(kPx, 0) = half_dt2 * std::cos(x[kYaw]);
-  G(kPy, 0) = half_dt2 * std::sin(x[kYaw]);
+  const double cy = std::cos(x[kYaw]), sy = std::sin(x[kYaw]);
+  const double v = x[kV], v0 = params.heading_speed;
+  G(kPx, 0) = half_dt2 * cy;
+  G(kPy, 0) = half_dt2 * sy;
   G(kV, 0) = dt;
-  G(kYaw, 1) = half_dt2;
-  G(kYawRate, 1) = dt;
-  G(kPz, 2) = half_dt2;
-  G(kVz, 2) = dt;
-  const Eigen::Vector3d variances(params.sigma_a * params.sigma_a,
-                                  params.sigma_yaw_acc * params.sigma_yaw_acc,
-                                  params.sigma_vz_acc * params.sigma_vz_acc);
+  G(kPx, 1) = -half_dt2 * sy;
+  G(kPy, 1) = half_dt2 * cy;
+  G(kYaw, 1) = dt * v / (v * v + v0 * v0);
+  G(kYaw, 2) = half_dt2;
+  G(kYawRate, 2) = dt;
+  G(kPz, 3) = half_dt2;
+  G(kVz, 3) = dt;
+  auto sq = [](double s) { return s * s; };
+  const Eigen::Vector4d variances(sq(params.sigma_a), sq(params.sigma_cross_acc),
+                                  sq(params.sigma_yaw_acc), sq(params.sigma_vz_acc));
   return G * variances.asDiagonal() * G.transpose();
 }
 
@@ -115,19 +123,27 @@ Eigen::Vector3d ExtendedKalmanFilter::predict(double stamp_s) {
 }
 
 void ExtendedKalmanFilter::update(const Eigen::Vector3d& z) {
-  if (!has_heading_) {
-    // At rest (v = 0) the heading has no effect on the motion, so the Jacobian's heading column
-    // vanishes and no measurement could ever turn it: a target leaving at right angles to the
-    // initial yaw would never gain speed. The first measurement's horizontal displacement from
-    // the start gives the heading (two-point initialisation); speed stays the filter's job.
-    const Eigen::Vector2d d = z.head<2>() - start_.head<2>();
-    if (d.norm() > params_.sigma_z) {
-      x_[kYaw] = std::atan2(d.y(), d.x());
-      has_heading_ = true;
-    }
-  }
+  align_heading(z);
   position_update(x_, P_, z, params_.sigma_z);
   x_[kYaw] = wrap_angle(x_[kYaw]);
+}
+
+void ExtendedKalmanFilter::align_heading(const Eigen::Vector3d& z) {
+  // Below heading_speed the heading barely affects the motion, so the Jacobian's heading column
+  // (proportional to v) nearly vanishes and no measurement could turn it: a target leaving at
+  // right angles to it would never gain speed. A horizontal displacement the model did not
+  // predict sets it instead: from the start, the first one beyond sigma_z (two-point
+  // initialisation); later, an innovation beyond 3 sigma_z while slow. Once there is a heading
+  // it is an axis: the direction nearer the current yaw is taken and v's sign says which way,
+  // so a reversal passes through v = 0 and never flips the heading by pi.
+  if (has_heading_ && std::abs(x_[kV]) >= params_.heading_speed) return;
+  const Eigen::Vector2d from = has_heading_ ? Eigen::Vector2d(x_.head<2>()) : start_.head<2>();
+  const Eigen::Vector2d d = z.head<2>() - from;
+  if (d.norm() <= (has_heading_ ? 3.0 : 1.0) * params_.sigma_z) return;
+  double yaw = std::atan2(d.y(), d.x());
+  if (has_heading_ && std::cos(yaw - x_[kYaw]) < 0) yaw += std::numbers::pi;
+  x_[kYaw] = wrap_angle(yaw);
+  has_heading_ = true;
 }
 
 Eigen::Vector3d ExtendedKalmanFilter::extrapolate(double stamp_s) const {

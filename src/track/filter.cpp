@@ -2,6 +2,7 @@
 #include "uavtrack/track/cv.hpp"
 #include "uavtrack/track/cv_ekf.hpp"
 #include "uavtrack/track/ekf.hpp"
+#include "uavtrack/track/imm.hpp"
 #include "uavtrack/track/kf.hpp"
 
 namespace uavtrack {
@@ -14,6 +15,11 @@ std::unique_ptr<Filter> make_kf(const KfParams& params, double stamp_s,
 std::unique_ptr<Filter> make_ekf(const EkfParams& params, double stamp_s,
                                  const Eigen::Vector3d& position) {
   return std::make_unique<ExtendedKalmanFilter>(params, stamp_s, position);
+}
+
+std::unique_ptr<Filter> make_imm(const ImmParams& params, double stamp_s,
+                                 const Eigen::Vector3d& position) {
+  return std::make_unique<InteractingMultipleModel>(params, stamp_s, position);
 }
 
 std::unique_ptr<Filter> make_cv(double stamp_s, const Eigen::Vector3d& position) {
@@ -31,6 +37,8 @@ std::unique_ptr<Filter> make_filter(const TrackerConfig& config, double stamp_s,
       return make_cv(stamp_s, position);
     case FilterKind::cv_ekf:
       return std::make_unique<CvExtendedKalmanFilter>(config.kf, stamp_s, position);
+    case FilterKind::imm:
+      return make_imm(config.imm, stamp_s, position);
   }
   return nullptr;
 }

@@ -22,12 +22,12 @@ TEST(Docs, TrackingConfigExampleShowsTheDefaults) {
       nlohmann::json::parse(doc.substr(body, doc.find("```", body) - body));
   const nlohmann::json defaults = to_json(TrackerConfig{});
   int compared = 0;
-  for (const char* filter : {"kf", "ekf"})
+  for (const char* filter : {"kf", "ekf", "imm"})
     for (const auto& [key, value] : example.at(filter).items()) {
       EXPECT_EQ(value, defaults.at(filter).at(key)) << filter << "." << key;
       ++compared;
     }
-  EXPECT_GE(compared, 10);
+  EXPECT_GE(compared, 23);
 }
 
 }  // namespace

@@ -90,10 +90,14 @@ TEST(Config, WrongTypesAndValuesAreUsageErrors) {
   EXPECT_NE(usage_error(nlohmann::json::parse("[1]")), "");
   EXPECT_NE(usage_error(nlohmann::json::parse(R"({"ekf": {"sigma_z": -1}})")).find("ekf.sigma_z"),
             std::string::npos);
+  EXPECT_NE(usage_error(nlohmann::json::parse(R"({"imm": {"initial_calm_prob": 1.5}})"))
+                .find("imm.initial_calm_prob"),
+            std::string::npos);
 }
 
 TEST(Config, FilterNames) {
-  for (const FilterKind k : {FilterKind::kf, FilterKind::ekf, FilterKind::cv})
+  for (const FilterKind k :
+       {FilterKind::kf, FilterKind::ekf, FilterKind::cv, FilterKind::cv_ekf, FilterKind::imm})
     EXPECT_EQ(parse_filter(to_string(k)), k);
   EXPECT_THROW(parse_filter("KF"), UsageError);
   EXPECT_THROW(parse_miss_policy("coast"), UsageError);

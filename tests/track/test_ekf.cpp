@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
+#include <vector>
 
 #include "uavtrack/track/ekf.hpp"
 
@@ -82,6 +85,103 @@ TEST(Ekf, PropagatesTheStateNotOnlyTheCovariance) {
   const Eigen::Vector3d predicted = ekf.predict(2.5);  // 0.5 s without a measurement
   EXPECT_NEAR(predicted.y() - before.y(), 1.0, 0.1);
   EXPECT_NEAR(predicted.x() - before.x(), 0.0, 0.1);
+}
+
+TEST(Ekf, ProcessNoiseAtHoverIsTheSameInEveryHorizontalDirection) {
+  // Longitudinal and cross-track accelerations are equally likely at hover: whatever the
+  // heading, the position noise of one interval is sigma^2 dt^4 / 4 both ways.
+  EkfParams p;
+  const double dt = 0.2, expected = p.sigma_a * p.sigma_a * std::pow(dt, 4) / 4;
+  for (const double yaw : {0.0, 0.7, -2.0}) {
+    Ekf::State x = Ekf::State::Zero();
+    x[Ekf::kYaw] = yaw;
+    const Ekf::Matrix Q = Ekf::process_noise(p, x, dt);
+    EXPECT_NEAR(Q(Ekf::kPx, Ekf::kPx), expected, 1e-15) << yaw;
+    EXPECT_NEAR(Q(Ekf::kPy, Ekf::kPy), expected, 1e-15) << yaw;
+    EXPECT_NEAR(Q(Ekf::kPx, Ekf::kPy), 0.0, 1e-15) << yaw;
+    EXPECT_NEAR(Q(Ekf::kYaw, Ekf::kYaw), p.sigma_yaw_acc * p.sigma_yaw_acc * std::pow(dt, 4) / 4,
+                1e-15);
+    EXPECT_LT((Q - Q.transpose()).cwiseAbs().maxCoeff(), 1e-18);
+  }
+}
+
+TEST(Ekf, CrossTrackNoiseTurnsTheHeadingAtSpeed) {
+  // A cross-track acceleration a over dt turns a velocity v by a dt / v: at 4 m/s a 5 m/s^2
+  // manoeuvre is 1.25 rad/s of heading change, far more than the yaw acceleration's noise.
+  EkfParams p;
+  Ekf::State x = Ekf::State::Zero();
+  x[Ekf::kV] = -4.0;  // the sign does not matter
+  const double dt = 0.1, v0 = p.heading_speed;
+  const double turn = p.sigma_cross_acc * dt * 4.0 / (16.0 + v0 * v0);
+  const Ekf::Matrix Q = Ekf::process_noise(p, x, dt);
+  EXPECT_NEAR(Q(Ekf::kYaw, Ekf::kYaw), turn * turn + std::pow(p.sigma_yaw_acc * dt * dt / 2, 2),
+              1e-15);
+  EXPECT_GT(Q(Ekf::kYaw, Ekf::kYaw), 100 * std::pow(p.sigma_yaw_acc * dt * dt / 2, 2));
+  x[Ekf::kV] = 0.0;  // at hover the heading is undetermined: the position term alone
+  EXPECT_EQ(Ekf::process_noise(p, x, dt)(Ekf::kYaw, Ekf::kPy), 0.0);
+}
+
+TEST(Ekf, LateralCovarianceGrowsAtHover) {
+  Ekf ekf({}, 0.0, {0, 0, 0});  // at rest, heading 0: y is cross-track
+  const double start = ekf.covariance()(Ekf::kPy, Ekf::kPy);
+  for (int k = 1; k <= 50; ++k) {
+    ekf.predict(0.02 * k);
+    ekf.miss(MissPolicy::predict);
+  }
+  EXPECT_GT(ekf.covariance()(Ekf::kPy, Ekf::kPy), start);
+  // Over one long interval the gate widens sideways by the cross-track acceleration.
+  const EkfParams p;
+  EXPECT_GT(ekf.position_covariance(1.5)(1, 1) - ekf.covariance()(Ekf::kPy, Ekf::kPy),
+            0.99 * p.sigma_cross_acc * p.sigma_cross_acc * std::pow(0.5, 4) / 4);
+}
+
+// Measurements of a target moving from `origin` along the direction `yaw` as s(t), every 20 ms,
+// 3 cm noise.
+template <class Path>
+void feed_line(Ekf& ekf, const Eigen::Vector3d& origin, double yaw, Path s, double t0, double t1,
+               std::mt19937& rng, double* max_error, std::vector<double>* speeds = nullptr) {
+  std::normal_distribution<double> noise(0.0, 0.03);
+  const Eigen::Vector3d dir(std::cos(yaw), std::sin(yaw), 0);
+  for (double t = t0 + 0.02; t <= t1 + 1e-9; t += 0.02) {
+    ekf.predict(t);
+    const Eigen::Vector3d truth = origin + s(t) * dir;
+    ekf.update(truth + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+    if (t > t0 + 0.3) *max_error = std::max(*max_error, (ekf.position() - truth).norm());
+    if (speeds) speeds->push_back(ekf.state()[Ekf::kV]);
+  }
+}
+
+TEST(Ekf, AStraightReversalPassesThroughZeroSpeed) {
+  // Back and forth along one line (2.5 m/s peak, reversals at 1.3 s and 3.9 s): the speed
+  // changes sign and the heading stays on the line's first direction, never flipped by pi.
+  const double yaw = 0.6;
+  Ekf ekf({}, 0.0, Eigen::Vector3d(0, 0, 1));
+  std::mt19937 rng(5);
+  double max_error = 0;
+  std::vector<double> speeds;
+  feed_line(
+      ekf, {0, 0, 1}, yaw, [](double t) { return 2.5 * std::sin(1.2 * t) / 1.2; }, 0.0, 5.0, rng,
+      &max_error, &speeds);
+  EXPECT_LT(max_error, 0.15);
+  EXPECT_GT(*std::max_element(speeds.begin(), speeds.end()), 2.0);
+  EXPECT_LT(*std::min_element(speeds.begin(), speeds.end()), -2.0);
+  EXPECT_LT(std::abs(std::remainder(ekf.state()[Ekf::kYaw] - yaw, 2 * std::numbers::pi)), 0.2);
+}
+
+TEST(Ekf, LeavesAHoverSideways) {
+  // Along x at 2 m/s, stop, hover, then away along y: at hover the heading (x) has no effect, so
+  // the filter re-aligns it to the unpredicted displacement instead of losing the target.
+  Ekf ekf({}, 0.0, Eigen::Vector3d(0, 0, 1));
+  std::mt19937 rng(9);
+  double max_error = 0;
+  feed_line(
+      ekf, {0, 0, 1}, 0.0, [](double t) { return t < 1 ? 2 * t : 2.0; }, 0.0, 3.0, rng, &max_error);
+  feed_line(
+      ekf, {2, 0, 1}, std::numbers::pi / 2, [](double t) { return 2 * (t - 3.0); }, 3.0, 5.0, rng,
+      &max_error);
+  EXPECT_LT(max_error, 0.25);
+  EXPECT_NEAR(std::abs(ekf.state()[Ekf::kV]), 2.0, 0.2);
+  EXPECT_NEAR(std::abs(std::cos(ekf.state()[Ekf::kYaw])), 0.0, 0.1);
 }
 
 TEST(Ekf, MissHoldKeepsThePosition) {

@@ -59,7 +59,8 @@ INSTANTIATE_TEST_SUITE_P(
                     Case{FilterKind::cv, 2, false}, Case{FilterKind::kf, 5, false},
                     Case{FilterKind::ekf, 5, false}, Case{FilterKind::cv, 5, false},
                     Case{FilterKind::kf, 5, true}, Case{FilterKind::ekf, 5, true},
-                    Case{FilterKind::cv, 5, true}),
+                    Case{FilterKind::cv, 5, true}, Case{FilterKind::imm, 2, false},
+                    Case{FilterKind::imm, 5, false}, Case{FilterKind::imm, 5, true}),
     [](const auto& info) {
       return to_string(info.param.filter) + "_N" + std::to_string(info.param.scans) +
              (info.param.sliding ? "_sliding" : "_tumbling");

@@ -19,14 +19,16 @@
 namespace uavtrack {
 
 // cv_ekf: the EKF's machinery with the KF's model (equals kf; see cv_ekf.hpp).
-enum class FilterKind { kf, ekf, cv, cv_ekf };
+// imm: interacting multiple models, a calm and a manoeuvring constant-velocity KF (imm.hpp).
+enum class FilterKind { kf, ekf, cv, cv_ekf, imm };
 FilterKind parse_filter(
-    const std::string& name);  // "kf" | "ekf" | "cv" | "cv-ekf", else UsageError
+    const std::string& name);  // "kf" | "ekf" | "cv" | "cv-ekf" | "imm", else UsageError
 std::string to_string(FilterKind kind);
 inline constexpr json_io::Name<FilterKind> kFilterNames[] = {{FilterKind::kf, "kf"},
                                                              {FilterKind::ekf, "ekf"},
                                                              {FilterKind::cv, "cv"},
-                                                             {FilterKind::cv_ekf, "cv-ekf"}};
+                                                             {FilterKind::cv_ekf, "cv-ekf"},
+                                                             {FilterKind::imm, "imm"}};
 constexpr std::span<const json_io::Name<FilterKind>> names(FilterKind) {
   return kFilterNames;
 }
@@ -42,9 +44,15 @@ struct KfParams {
   double initial_vel_sigma = 1.0;  // m/s (starts at rest)
 };
 
-/// EKF over a CTRV-type state [px, py, pz, v, yaw, yaw_rate, vz] (v: horizontal speed along yaw).
+/// EKF over a CTRV state [px, py, pz, v, yaw, yaw_rate, vz] (v: signed horizontal speed along
+/// the heading yaw).
 struct EkfParams {
   double sigma_a = 5.0;                 // m/s^2, longitudinal acceleration noise (as KfParams)
+  double sigma_cross_acc = 5.0;         // m/s^2, cross-track acceleration noise: a quadrotor
+                                        // tilts as hard sideways as forwards (as sigma_a)
+  double heading_speed = 0.5;           // m/s, below this speed the heading is undetermined:
+                                        // cross-track noise turns it by a dt v / (v^2 + this^2)
+                                        // and a measurement may re-align it (ekf.cpp)
   double sigma_yaw_acc = 1.0;           // rad/s^2
   double sigma_vz_acc = 1.0;            // m/s^2
   double sigma_z = 0.1;                 // m, as KfParams::sigma_z
@@ -53,6 +61,21 @@ struct EkfParams {
   double initial_yaw_sigma = 3.14;      // rad (heading unknown at start)
   double initial_yaw_rate_sigma = 0.5;  // rad/s
   double initial_vz_sigma = 0.5;        // m/s
+};
+
+/// IMM of two constant-velocity KFs (KfParams' model) that differ in their white acceleration:
+/// `calm` (hover, cruise) and `manoeuvre` (hard turns, stops). The mode is a continuous-time
+/// Markov chain with these mean durations, so the switching probability over a frame follows
+/// from dt and the same defaults hold at every N.
+struct ImmParams {
+  double sigma_a_calm = 1.0;       // m/s^2: a quadrotor holding a line or a point against gusts
+  double sigma_a_manoeuvre = 8.0;  // m/s^2: tilting 40 deg, g tan(40 deg) = 8.2 m/s^2
+  double calm_mean_s = 2.0;        // s, mean time in the calm mode before a manoeuvre
+  double manoeuvre_mean_s = 1.0;   // s, mean duration of a manoeuvre
+  double sigma_z = 0.1;            // m, as KfParams::sigma_z
+  double initial_pos_sigma = 0.1;  // m (the start position is known)
+  double initial_vel_sigma = 1.0;  // m/s (starts at rest)
+  double initial_calm_prob = 0.5;  // the mode at the start is not known
 };
 
 struct IntegrationConfig {
@@ -116,6 +139,7 @@ struct TrackerConfig {
   double radius_m = 0.5;  // search radius around the predicted position (target 0.5 m + margin)
   KfParams kf;
   EkfParams ekf;
+  ImmParams imm;
   MissPolicy miss = MissPolicy::predict;
   std::string backend = "brute";
   SearchParams search;
@@ -144,6 +168,8 @@ template <class V, json_io::Either<EkfParams> S>
 void fields(V& v, S& ekf) {
   using json_io::positive;
   v("sigma_a", ekf.sigma_a, positive);
+  v("sigma_cross_acc", ekf.sigma_cross_acc, positive);
+  v("heading_speed", ekf.heading_speed, positive);
   v("sigma_yaw_acc", ekf.sigma_yaw_acc, positive);
   v("sigma_vz_acc", ekf.sigma_vz_acc, positive);
   v("sigma_z", ekf.sigma_z, positive);
@@ -152,6 +178,19 @@ void fields(V& v, S& ekf) {
   v("initial_yaw_sigma", ekf.initial_yaw_sigma, positive);
   v("initial_yaw_rate_sigma", ekf.initial_yaw_rate_sigma, positive);
   v("initial_vz_sigma", ekf.initial_vz_sigma, positive);
+}
+
+template <class V, json_io::Either<ImmParams> S>
+void fields(V& v, S& imm) {
+  using json_io::positive;
+  v("sigma_a_calm", imm.sigma_a_calm, positive);
+  v("sigma_a_manoeuvre", imm.sigma_a_manoeuvre, positive);
+  v("calm_mean_s", imm.calm_mean_s, positive);
+  v("manoeuvre_mean_s", imm.manoeuvre_mean_s, positive);
+  v("sigma_z", imm.sigma_z, positive);
+  v("initial_pos_sigma", imm.initial_pos_sigma, positive);
+  v("initial_vel_sigma", imm.initial_vel_sigma, positive);
+  v("initial_calm_prob", imm.initial_calm_prob, json_io::within(0.0, 1.0));
 }
 
 template <class V, json_io::Either<IntegrationConfig> S>
@@ -210,6 +249,7 @@ void fields(V& v, S& c) {
   v("radius_m", c.radius_m, json_io::positive);
   v("kf", c.kf);
   v("ekf", c.ekf);
+  v("imm", c.imm);
   v("miss", c.miss);
   v("backend", c.backend);
   v("search", c.search);

@@ -1,6 +1,7 @@
 #pragma once
-// Extended Kalman filter over a CTRV-type model: state [px, py, pz, v, yaw, yaw_rate, vz], where
-// v is the horizontal speed along the heading yaw, turning at yaw_rate; vz is the climb rate.
+// Extended Kalman filter over a CTRV model: state [px, py, pz, v, yaw, yaw_rate, vz], where v is
+// the signed horizontal speed along the heading yaw (negative: flying backwards along it),
+// turning at yaw_rate; vz is the climb rate.
 // The state itself is propagated through the nonlinear motion (not only the covariance through
 // the Jacobian); the measurement is the position, so the update is linear.
 #include <Eigen/Core>
@@ -32,10 +33,12 @@ class ExtendedKalmanFilter final : public Filter {
   static State motion(const State& x, double dt);
   /// d motion / d x at x.
   static Matrix jacobian(const State& x, double dt);
-  /// Longitudinal, yaw and vertical white accelerations mapped into the state.
+  /// Longitudinal, cross-track, yaw and vertical white accelerations mapped into the state.
   static Matrix process_noise(const EkfParams& params, const State& x, double dt);
 
  private:
+  void align_heading(const Eigen::Vector3d& measurement);
+
   EkfParams params_;
   double stamp_s_;
   State x_;

@@ -1,7 +1,8 @@
 #pragma once
-// The filters behind the tracking loop, one per file (kf.cpp, ekf.cpp, cv.cpp). Per frame the
-// loop calls predict(stamp) for the search centre, then update(measurement) when points were
-// found or miss(policy) when none were; position() is the frame's estimate.
+// The filters behind the tracking loop, one per file (kf.cpp, ekf.cpp, cv.cpp, cv_ekf.cpp,
+// imm.cpp). Per frame the loop calls predict(stamp) for the search centre, then
+// update(measurement) when points were found or miss(policy) when none were; position() is the
+// frame's estimate.
 #include <Eigen/Core>
 #include <memory>
 
@@ -39,6 +40,8 @@ std::unique_ptr<Filter> make_filter(const TrackerConfig& config, double stamp_s,
 std::unique_ptr<Filter> make_kf(const KfParams& params, double stamp_s,
                                 const Eigen::Vector3d& position);
 std::unique_ptr<Filter> make_ekf(const EkfParams& params, double stamp_s,
+                                 const Eigen::Vector3d& position);
+std::unique_ptr<Filter> make_imm(const ImmParams& params, double stamp_s,
                                  const Eigen::Vector3d& position);
 std::unique_ptr<Filter> make_cv(double stamp_s, const Eigen::Vector3d& position);
 

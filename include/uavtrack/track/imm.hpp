@@ -1,0 +1,73 @@
+#pragma once
+// Interacting Multiple Model filter (Blom and Bar-Shalom) over two constant-velocity Kalman
+// filters that differ only in their white acceleration: `calm` (hover, cruise) and `manoeuvre`
+// (turns, stops, reversals). Per interval the mode probabilities move along a Markov chain; each
+// model starts from the mixture of all models weighted by how likely it is to have come from each
+// (mixing) and predicts with its own noise; a measurement updates every model and re-weights the
+// modes by its likelihood under each. The estimate is the mixture's mean. Each model is the KF's
+// (KalmanFilter::transition, process_noise, initial_covariance; position_update.hpp).
+#include <Eigen/Core>
+#include <array>
+
+#include "uavtrack/track/filter.hpp"
+#include "uavtrack/track/kf.hpp"
+
+namespace uavtrack {
+
+class InteractingMultipleModel final : public Filter {
+ public:
+  static constexpr int kModes = 2;
+  enum Mode { kCalm, kManoeuvre };
+  using State = KalmanFilter::State;
+  using Matrix = KalmanFilter::Matrix;
+  using Probabilities = Eigen::Matrix<double, kModes, 1>;
+  using Transition = Eigen::Matrix<double, kModes, kModes>;  // (i, j): P(j next | i now)
+  struct Model {
+    State x;
+    Matrix P;
+  };
+  using Models = std::array<Model, kModes>;
+
+  InteractingMultipleModel(const ImmParams& params, double stamp_s,
+                           const Eigen::Vector3d& position);
+
+  Eigen::Vector3d predict(double stamp_s) override;
+  void update(const Eigen::Vector3d& measurement) override;
+  void miss(MissPolicy policy) override;
+  Eigen::Vector3d position() const override { return mean().head<3>(); }
+  double stamp() const override { return stamp_s_; }
+  Eigen::Vector3d extrapolate(double stamp_s) const override;
+  Eigen::Matrix3d position_covariance(double stamp_s) const override;
+
+  const Probabilities& mode_probabilities() const { return mu_; }
+  const Model& model(Mode mode) const { return models_[mode]; }
+  /// The mixture's mean and covariance (moment-matched).
+  State mean() const;
+  Matrix covariance() const;
+
+  /// The mode chain over dt: a continuous-time Markov chain whose modes last calm_mean_s and
+  /// manoeuvre_mean_s on average, so T(dt1 + dt2) = T(dt1) T(dt2) and the switching does not
+  /// depend on the frame rate.
+  static Transition transition(const ImmParams& params, double dt);
+  /// sum_i w_i N(x_i, P_i) as one Gaussian: mean sum w_i x_i, covariance sum w_i (P_i + d d^T).
+  static Model mixture(const Models& models, const Probabilities& weights);
+  static State mixture_mean(const Models& models, const Probabilities& weights);
+
+ private:
+  struct Prediction {
+    Models models;
+    Probabilities mu;
+  };
+  /// Mixing and each model's prediction over dt (the state unchanged).
+  Prediction predicted(double dt) const;
+
+  ImmParams params_;
+  std::array<double, kModes> sigma_a_;
+  double stamp_s_;
+  Models models_;
+  Probabilities mu_;
+  Models before_predict_;
+  Probabilities mu_before_predict_;
+};
+
+}  // namespace uavtrack

@@ -51,8 +51,9 @@ TEST(Imm, WithTwoIdenticalModelsItIsTheKf) {
   Imm imm(same_as_kf(kf_params), 0.0, {1, 2, 3});
   std::mt19937 rng(3);
   std::normal_distribution<double> noise(0.0, 0.1);
+  double t = 0;
   for (int k = 1; k <= 200; ++k) {
-    const double t = 0.02 * k + (k % 7 == 0 ? 0.05 : 0.0);
+    t += k % 7 == 0 ? 0.07 : 0.02;  // frames of uneven length
     EXPECT_LT((kf.predict(t) - imm.predict(t)).norm(), 1e-9) << k;
     if (k % 3 == 0) {
       kf.miss(k % 2 == 0 ? MissPolicy::hold : MissPolicy::predict);

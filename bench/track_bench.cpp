@@ -122,6 +122,7 @@ BENCHMARK_CAPTURE(track_profile, robust, "robust")->ArgName("N")->Arg(2)->Arg(10
 BENCHMARK_CAPTURE(filter_step, kf, FilterKind::kf);
 BENCHMARK_CAPTURE(filter_step, ekf, FilterKind::ekf);
 BENCHMARK_CAPTURE(filter_step, cv, FilterKind::cv);
+BENCHMARK_CAPTURE(filter_step, cv_naive, FilterKind::cv_naive);
 
 void group_args(benchmark::internal::Benchmark* b) {
   b->ArgNames({"N", "configs"});

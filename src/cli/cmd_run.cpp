@@ -13,6 +13,7 @@
 
 #include "command.hpp"
 #include "uavtrack/core/error.hpp"
+#include "uavtrack/engine/sweep.hpp"
 #include "uavtrack/eval/trackable_recording.hpp"
 #include "uavtrack/io/atomic_file.hpp"
 #include "uavtrack/sim/preset.hpp"
@@ -24,8 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RunOptions {
-  std::string recording, output, tracker = "paper", config_file, filter, backend, miss;
-  int scans = 0;
+  std::string recording, output, tracker = "paper", config_file, filter, backend, miss, scans;
   bool sliding = false;
   bool no_initial_position = false;
   double radius = 0;
@@ -39,7 +39,15 @@ TrackerConfig make_config(const RunOptions& o) {
   TrackerConfig c = tracker_profile(o.tracker, sim::default_datasets_dir());
   if (!o.config_file.empty()) c = read_tracker_config(o.config_file, c);
   if (!o.filter.empty()) c.filter = parse_filter(o.filter);
-  if (o.scans_opt->count() > 0) c.integration.scans = o.scans;
+  if (o.scans_opt->count() > 0) {
+    const int n = naming_flags({{"scans", "--scans"}}, [&] { return engine::parse_scans(o.scans); });
+    if (n == engine::kAdaptiveScans) {
+      if (!c.integration.adaptive) c.integration.adaptive.emplace();  // else the profile's
+    } else {
+      c.integration.scans = n;
+      c.integration.adaptive.reset();
+    }
+  }
   if (o.sliding) c.integration.sliding = true;
   if (o.radius_opt->count() > 0) c.radius_m = o.radius;
   if (!o.backend.empty()) c.backend = o.backend;
@@ -122,10 +130,11 @@ int run(const RunOptions& o) {
                      "the recording has none (groundtruth.tum), so the run cannot be evaluated");
   // Fewer scans than N give no frame in either integration mode.
   const std::size_t scans = tracked.scans().size();
-  if (scans < static_cast<std::size_t>(config.integration.scans))
+  const int fewest = config.integration.adaptive ? config.integration.adaptive->min_scans
+                                                 : config.integration.scans;
+  if (scans < static_cast<std::size_t>(fewest))
     throw InputError(o.recording, "scans",
-                     std::to_string(scans) +
-                         " scans are fewer than N = " + std::to_string(config.integration.scans));
+                     std::to_string(scans) + " scans are fewer than N = " + std::to_string(fewest));
   ApeOptions ape_options;
   ape_options.t_max_diff = o.t_max_diff;
   TrackedRun run;
@@ -166,9 +175,10 @@ CommandRegistration reg{
       sub->add_flag("--no-initial-position", o->no_initial_position,
                     "Ignore the recording's start position: the tracker acquires the target "
                     "itself (needs a profile with loss handling, e.g. robust)");
-      sub->add_option("--filter", o->filter, "kf | ekf | cv | cv-ekf (default kf)");
-      o->scans_opt =
-          sub->add_option("--scans", o->scans, "N scans integrated per frame (default 2)");
+      sub->add_option("--filter", o->filter, "kf | ekf | cv | cv-ekf | cv-naive (default kf)");
+      o->scans_opt = sub->add_option(
+          "--scans", o->scans,
+          "N scans integrated per frame (default 2), or 'adaptive': N chosen per frame");
       sub->add_flag("--sliding", o->sliding,
                     "A frame at every scan over the last N (default tumbling)");
       o->radius_opt =

@@ -19,8 +19,7 @@ namespace {
 
 struct SweepCliOptions {
   std::string config, output, shard = "1/1", progress = "auto", verify_frames = "100";
-  std::vector<std::string> recordings, filters, trackers, modes, backends;
-  std::vector<int> scans;
+  std::vector<std::string> recordings, filters, trackers, modes, backends, scans;
   std::vector<double> radii;
   bool sliding = false, quiet = false, no_timing = false, reuse_other_code = false;
   int threads = 0;
@@ -49,7 +48,12 @@ engine::SweepSpec build_spec(const SweepCliOptions& o, const CLI::App& sub) {
     spec.filters.clear();
     for (const auto& f : o.filters) spec.filters.push_back(parse_filter(f));
   }
-  if (sub.count("--scans")) spec.scans = o.scans;
+  if (sub.count("--scans")) {
+    spec.scans.clear();
+    for (const auto& n : o.scans)
+      spec.scans.push_back(
+          naming_flags({{"scans", "--scans"}}, [&] { return engine::parse_scans(n); }));
+  }
   if (sub.count("--backends")) spec.backends = engine::expand_backends(o.backends);
   if (sub.count("--radii")) spec.radii = o.radii;
   if (sub.count("--modes")) {
@@ -153,12 +157,14 @@ CommandRegistration reg{
       sub->add_option("REC", o->recordings, "Recording directories");
       sub->add_option("--config", o->config, "JSON sweep config (axes and tracker parameters)")
           ->check(CLI::ExistingFile);
-      sub->add_option("--filters", o->filters, "Filters: kf,ekf,cv,cv-ekf")->delimiter(',');
+      sub->add_option("--filters", o->filters, "Filters: kf,ekf,cv,cv-ekf,cv-naive")
+          ->delimiter(',');
       sub->add_option("--trackers", o->trackers,
                       "Tracker profiles swept side by side (datasets/trackers: paper,robust); "
                       "robust runs on the exact backends only")
           ->delimiter(',');
-      sub->add_option("--scans", o->scans, "Integration rates N, e.g. 2,5,10,20,50")
+      sub->add_option("--scans", o->scans,
+                      "Integration rates N, e.g. 2,5,10,20,50; 'adaptive': N chosen per frame")
           ->delimiter(',');
       sub->add_option("--modes", o->modes, "Integration modes: tumbling,sliding")
           ->delimiter(',')

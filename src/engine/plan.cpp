@@ -16,6 +16,32 @@ std::string mode_name(bool sliding) {
   return sliding ? "sliding" : "tumbling";
 }
 
+int parse_scans(const std::string& text) {
+  if (text == "adaptive") return kAdaptiveScans;
+  int n = 0;
+  std::size_t used = 0;
+  try {
+    n = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || n < 1)
+    throw SettingError("scans", "expected N >= 1 or 'adaptive', got '" + text + "'");
+  return n;
+}
+
+std::string scans_label(int scans) {
+  return scans == kAdaptiveScans ? "adaptive" : std::to_string(scans);
+}
+
+nlohmann::json scans_json(int scans) {
+  return scans == kAdaptiveScans ? nlohmann::json("adaptive") : nlohmann::json(scans);
+}
+
+int scans_of(const TrackerConfig& config) {
+  return config.integration.adaptive ? kAdaptiveScans : config.integration.scans;
+}
+
 std::string hash_json(const nlohmann::json& j) {
   const std::string text = j.dump();
   char hex[17];
@@ -83,6 +109,27 @@ std::vector<SweepSpec::Profile> profiles(const SweepSpec& spec) {
   return spec.trackers;
 }
 
+// N (integration.adaptive dropped), or adaptive integration with the profile's parameters (the
+// defaults when it has none).
+void set_scans(TrackerConfig& config, int n, bool sliding) {
+  config.integration.sliding = sliding;
+  if (n == kAdaptiveScans) {
+    if (!config.integration.adaptive) config.integration.adaptive.emplace();
+  } else {
+    config.integration.scans = n;
+    config.integration.adaptive.reset();
+  }
+}
+
+// Each adaptive combination chooses its own frames: a group of its own, named by its hash.
+void split_adaptive(Plan& plan, Group group) {
+  for (std::size_t m : group.members) {
+    Group own{group.recording, group.scans, group.sliding, group.backend, {m}, {}};
+    own.hash = hash_json({{"group", group.hash}, {"member", plan.combinations[m].hash}});
+    plan.groups.push_back(std::move(own));
+  }
+}
+
 }  // namespace
 
 std::vector<SweepSpec::Profile> load_profiles(const std::vector<std::string>& names) {
@@ -101,6 +148,7 @@ Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordin
     for (bool sliding : spec.sliding)
       for (int n : spec.scans)
         for (const std::string& backend : spec.backends) {
+          if (n == kAdaptiveScans && sliding) continue;  // adaptive integration is tumbling
           Group group{r, n, sliding, backend, {}, {}};
           group.hash = hash_json({{"code", code},
                                   {"recording", recordings[r].id},
@@ -114,7 +162,7 @@ Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordin
               for (double radius : spec.radii) {
                 TrackerConfig config = profile.config;
                 config.filter = filter;
-                config.integration = {n, sliding};
+                set_scans(config, n, sliding);
                 config.backend = backend;
                 config.radius_m = radius;
                 if (config.robust() && !exact) continue;  // it needs the points themselves
@@ -125,7 +173,11 @@ Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordin
                 group.members.push_back(plan.combinations.size());
                 plan.combinations.push_back({r, config, profile.name, hash, hash_json(key)});
               }
-          plan.groups.push_back(std::move(group));
+          if (n == kAdaptiveScans) {
+            split_adaptive(plan, std::move(group));
+          } else {
+            plan.groups.push_back(std::move(group));
+          }
         }
   return plan;
 }
@@ -181,13 +233,14 @@ void validate(const SweepSpec& spec) {
   for (const SweepSpec::Profile& p : spec.trackers) trackers.push_back(p.name);
   if (!trackers.empty()) require_unique(trackers, "trackers");
   for (int n : spec.scans)
-    if (n < 1) throw SettingError("scans", "N must be >= 1, got " + std::to_string(n));
+    if (n < 1 && n != kAdaptiveScans)
+      throw SettingError("scans", "N must be >= 1, got " + std::to_string(n));
   for (double r : spec.radii)
     if (!(r > 0)) throw SettingError("radii", "a radius must be > 0");
   const auto known = search_backend_names();
   for (const std::string& b : spec.backends) make_search(b);  // UsageError listing known names
   TrackerConfig probe = spec.base;
-  probe.integration.scans = spec.scans.front();
+  set_scans(probe, spec.scans.front(), false);
   probe.radius_m = spec.radii.front();
   probe.backend = spec.backends.front();
   uavtrack::validate(probe);
@@ -196,6 +249,8 @@ void validate(const SweepSpec& spec) {
 
 nlohmann::json manifest(const SweepSpec& spec, const Plan& plan) {
   nlohmann::json filters = nlohmann::json::array(), modes = nlohmann::json::array();
+  nlohmann::json scans_axis = nlohmann::json::array();
+  for (int n : spec.scans) scans_axis.push_back(scans_json(n));
   for (FilterKind f : spec.filters) filters.push_back(to_string(f));
   for (bool s : spec.sliding) modes.push_back(mode_name(s));
   nlohmann::json recordings = nlohmann::json::array();
@@ -211,7 +266,7 @@ nlohmann::json manifest(const SweepSpec& spec, const Plan& plan) {
       {"format", 2},
       {"code", plan.code},
       {"filters", filters},
-      {"scans", spec.scans},
+      {"scans", scans_axis},
       {"modes", modes},
       {"backends", spec.backends},
       {"radii", spec.radii},

@@ -91,6 +91,10 @@ void run_group(const Context& ctx, std::size_t g) {
 // The scans covering the first `frames` frames of a window stream.
 std::span<const ScanView> prefix(std::span<const ScanView> scans, const Group& g,
                                  std::size_t frames) {
+  if (g.scans == kAdaptiveScans) {  // frames of state-dependent length: enough for the longest
+    const auto longest = static_cast<std::size_t>(kMaxAdaptiveScans);
+    return frames >= scans.size() / longest ? scans : scans.first(frames * longest);
+  }
   const WindowStream stream(scans, {g.scans, g.sliding});
   if (frames >= stream.frame_count()) return scans;  // every frame (kVerifyAllFrames too)
   if (frames == 0) return scans.first(0);
@@ -155,7 +159,7 @@ void run_shared(const Context& ctx, std::optional<std::size_t> brute_group,
     {
       std::lock_guard lock(ctx.log_mutex);
       ctx.log << "\nwarning: exact backend " << group.backend << " differs from brute force at "
-              << "frame " << *differs << " (N=" << group.scans << ", " << mode_name(group.sliding)
+              << "frame " << *differs << " (N=" << scans_label(group.scans) << ", " << mode_name(group.sliding)
               << "); running it in full\n";
     }
     run_group(ctx, g);
@@ -186,8 +190,9 @@ std::vector<Task> make_tasks(const Plan& plan, const std::vector<std::size_t>& g
   auto exact = [](const std::string& backend) { return make_search(backend)->exact(); };
   for (std::size_t g : groups) {
     const Group& group = plan.groups[g];
+    // An adaptive group's frames are its own: no window stream to share with other backends.
     const bool share = options.exact_backends == ExactBackends::share && group.backend != "brute" &&
-                       exact(group.backend);
+                       group.scans != kAdaptiveScans && exact(group.backend);
     if (!share) continue;
     if (todo[g].empty()) continue;
     const auto key = std::make_tuple(group.recording, group.scans, group.sliding);
@@ -206,7 +211,8 @@ std::vector<Task> make_tasks(const Plan& plan, const std::vector<std::size_t>& g
       continue;
     }
     const bool shared_exact = options.exact_backends == ExactBackends::share &&
-                              group.backend != "brute" && exact(group.backend);
+                              group.backend != "brute" && group.scans != kAdaptiveScans &&
+                              exact(group.backend);
     if (!shared_exact) tasks.push_back({g, std::nullopt, {}, task_cost(group, false)});
   }
   std::stable_sort(tasks.begin(), tasks.end(),
@@ -250,7 +256,7 @@ void report_reuse(std::ostream& log, const Plan& plan, const std::vector<ReusedR
   for (const ReusedRun& r : reused) {
     const Combination& c = plan.combinations[r.combination];
     log << "  reused " << c.hash << " (" << to_string(c.config.filter)
-        << " N=" << c.config.integration.scans << " " << mode_name(c.config.integration.sliding)
+        << " N=" << scans_label(scans_of(c.config)) << " " << mode_name(c.config.integration.sliding)
         << " " << c.config.backend << " r=" << c.config.radius_m << ") from code " << r.from_code
         << "\n";
   }

@@ -35,7 +35,6 @@ struct SpecFile {
   std::optional<std::vector<std::string>> recordings;  // relative to the file's folder
   std::optional<std::vector<FilterKind>> filters;
   std::optional<std::vector<std::string>> trackers;  // profile names or config files
-  std::optional<std::vector<int>> scans;
   std::optional<std::vector<Mode>> modes;
   std::optional<std::vector<std::string>> backends;  // "all" allowed
   std::optional<std::vector<double>> radii;
@@ -49,13 +48,27 @@ void fields(V& v, S& f) {
   v("recordings", f.recordings);
   v("filters", f.filters);
   v("trackers", f.trackers);
-  v("scans", f.scans);
   v("modes", f.modes);
   v("backends", f.backends);
   v("radii", f.radii);
   v("tracker", f.tracker);
   v("ape", f.ape);
   v("quality", f.quality);
+}
+
+std::vector<int> read_scans(const nlohmann::json& axis, const std::filesystem::path& source) {
+  if (!axis.is_array())
+    throw InputError(source, "scans", std::string("expected an array, found ") + axis.type_name());
+  std::vector<int> scans;
+  for (std::size_t k = 0; k < axis.size(); ++k) {
+    const nlohmann::json& n = axis[k];
+    try {
+      scans.push_back(parse_scans(n.is_string() ? n.get<std::string>() : n.dump()));
+    } catch (const SettingError& e) {
+      throw InputError(source, "scans[" + std::to_string(k) + "]", e.problem());
+    }
+  }
+  return scans;
 }
 
 }  // namespace
@@ -66,7 +79,14 @@ SweepSpec spec_from_json(const nlohmann::json& j, const std::filesystem::path& s
   file.tracker = spec.base;
   file.ape = spec.ape;
   file.quality = spec.quality;
-  json_io::read(j, source, file);
+  // The scans axis mixes numbers and "adaptive", which the field reader has no type for.
+  nlohmann::json rest = j;
+  std::optional<std::vector<int>> scans;
+  if (j.is_object() && j.contains("scans")) {
+    scans = read_scans(j["scans"], source);
+    rest.erase("scans");
+  }
+  json_io::read(rest, source, file);
   if (file.recordings) {
     spec.recordings.clear();
     for (const std::string& r : *file.recordings)
@@ -74,7 +94,7 @@ SweepSpec spec_from_json(const nlohmann::json& j, const std::filesystem::path& s
   }
   if (file.filters) spec.filters = *file.filters;
   if (file.trackers) spec.trackers = load_profiles(*file.trackers);
-  if (file.scans) spec.scans = *file.scans;
+  if (scans) spec.scans = *scans;
   if (file.modes) {
     spec.sliding.clear();
     for (const Mode m : *file.modes) spec.sliding.push_back(m == Mode::sliding);

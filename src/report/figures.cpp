@@ -56,8 +56,13 @@ Range log_range(double lo, double hi) {
           std::pow(10.0, std::ceil(std::log10(hi) + 0.05))};
 }
 
+// Over the fixed N only: adaptive integration has no place on an N axis.
 Range n_range(const std::vector<int>& scans) {
-  const auto [lo, hi] = std::minmax_element(scans.begin(), scans.end());
+  std::vector<int> fixed;
+  for (int n : scans)
+    if (n != engine::kAdaptiveScans) fixed.push_back(n);
+  if (fixed.empty()) fixed.push_back(1);
+  const auto [lo, hi] = std::minmax_element(fixed.begin(), fixed.end());
   return {*lo / 1.35, *hi * 1.35};
 }
 
@@ -72,6 +77,7 @@ Png finish(Figure& figure, std::string file, std::string title, std::string capt
 }  // namespace
 
 std::string run_label(const std::string& filter, int scans) {
+  if (scans == engine::kAdaptiveScans) return upper(filter) + " adaptive";
   return upper(filter) + " I" + std::to_string(scans);
 }
 
@@ -212,7 +218,7 @@ Png trajectory_figure(const SweepData& data, const RunData& run, const Recording
     ax.colour_bar(colours, "APE [m] (saturates at 2)");
   }
   const std::string file = "figures/trajectories/" + slug(rec.name) + "_" + run.filter + "_n" +
-                           std::to_string(run.scans) + "_" + run.mode + ".png";
+                           engine::scans_label(run.scans) + "_" + run.mode + ".png";
   return finish(figure, file, rec.name + " " + run_label(run.filter, run.scans) + " " + run.mode,
                 "Ground truth (grey) and estimate coloured by APE; red crosses: starts of a loss "
                 "of track (APE above the loss distance for longer than the loss time).");
@@ -252,7 +258,7 @@ Png error_over_time_figure(const SweepData& data, const RecordingData& rec, doub
         for (double& v : t) v -= t0;
         const LineStyle style{category_colour(k), 1.2};
         ax.line(t, r->error, style);
-        legend.push_back({"N = " + std::to_string(data.scans[k]), style});
+        legend.push_back({"N = " + engine::scans_label(data.scans[k]), style});
       }
       legend.push_back({"loss distance", {palette::kGrey, 1.0, Marker::none, 0, true}});
       if (f == 0 && m == 0) ax.legend(legend, Axes::Corner::bottom_right);
@@ -291,7 +297,8 @@ std::optional<Png> latency_figure(const SweepData& data, const std::string& reco
       for (std::size_t b = 0; b < data.backends.size(); ++b) {
         std::vector<double> xs, ys;
         for (int n : data.scans)
-          if (const TimingData* t = data.timing(recording, n, data.modes[m], data.backends[b])) {
+          if (const TimingData* t = data.timing(recording, n, data.modes[m], data.backends[b]);
+              t && n != engine::kAdaptiveScans) {
             const LatencyData& l = t->total;
             xs.push_back(n);
             ys.push_back((p == 0 ? l.p50 : p == 1 ? l.p95 : l.p99) * 1e3);
@@ -344,7 +351,7 @@ std::optional<Png> backend_accuracy_figure(const SweepData& data, const std::str
               data.find(recording, data.filters[f], n, data.modes[m], approximate[b], radius);
           const RunData* base =
               data.find(recording, data.filters[f], n, data.modes[m], ref, radius);
-          if (r && base) {
+          if (r && base && n != engine::kAdaptiveScans) {
             xs.push_back(n);
             ys.push_back(r->ape_mean - base->ape_mean);
           }

@@ -112,11 +112,11 @@ void accuracy_tables(Document& doc, const SweepData& data) {
             for (const std::string& id : ids)
               if (const RunData* r = data.find(id, f, n, mode, backend, radius)) runs.push_back(r);
             if (runs.empty()) {
-              rows.push_back({upper(f), std::to_string(n), "not run", "", "", "", "", "", "", ""});
+              rows.push_back({upper(f), engine::scans_label(n), "not run", "", "", "", "", "", "", ""});
               continue;
             }
             const Pooled p = pool(runs, data);
-            rows.push_back({upper(f), std::to_string(n), fixed(p.mean, 4),
+            rows.push_back({upper(f), engine::scans_label(n), fixed(p.mean, 4),
                             mode == "tumbling" ? paper_mean(f, n) : "—", fixed(p.median, 4),
                             fixed(p.rmse, 4), percent(p.coverage), percent(p.in_view),
                             std::to_string(p.losses), std::to_string(p.frames)});
@@ -165,7 +165,7 @@ void backend_tables(Document& doc, const SweepData& data, const RecordingData& r
     for (const std::string& b : data.backends)
       for (int n : data.scans)
         if (const TimingData* t = data.timing(rec.id, n, mode, b))
-          rows.push_back({b, mode, std::to_string(n), fixed(t->total.p50 * 1e3, 3),
+          rows.push_back({b, mode, engine::scans_label(n), fixed(t->total.p50 * 1e3, 3),
                           fixed(t->total.p95 * 1e3, 3), fixed(t->total.p99 * 1e3, 3),
                           fixed(t->integrate.p50 * 1e3, 3), fixed(t->search.p50 * 1e3, 4),
                           std::to_string(t->frames)});
@@ -240,7 +240,7 @@ void results_files(const SweepData& data, const fs::path& dir) {
     const TimingData* t = data.timing(r.recording, r.scans, r.mode, r.backend);
     const double p50 = t ? t->total.p50 * 1e3 : NAN, p95 = t ? t->total.p95 * 1e3 : NAN,
                  p99 = t ? t->total.p99 * 1e3 : NAN;
-    csv << csv_field(name) << "," << r.filter << "," << r.scans << "," << r.mode << "," << r.backend
+    csv << csv_field(name) << "," << r.filter << "," << engine::scans_label(r.scans) << "," << r.mode << "," << r.backend
         << "," << num(r.radius_m) << "," << num(r.ape_mean) << "," << num(r.ape_median) << ","
         << num(r.ape_rmse) << "," << num(r.ape_std) << "," << num(r.ape_max) << "," << r.matched
         << "," << num(r.coverage) << "," << num(r.coverage_in_view) << "," << r.reacquisitions
@@ -252,7 +252,7 @@ void results_files(const SweepData& data, const fs::path& dir) {
     nlohmann::json row = {{"recording", name},
                           {"recording_id", r.recording},
                           {"filter", r.filter},
-                          {"scans", r.scans},
+                          {"scans", engine::scans_json(r.scans)},
                           {"mode", r.mode},
                           {"backend", r.backend},
                           {"radius_m", r.radius_m},
@@ -283,9 +283,11 @@ void results_files(const SweepData& data, const fs::path& dir) {
       {"kf", nlohmann::json::object()}, {"ekf", nlohmann::json::object()}, {"cv", kPaperCv}};
   for (const auto& [filter, values] : kPaperMean)
     for (const auto& [n, v] : values) paper[filter][std::to_string(n)] = v;
+  nlohmann::json scans_axis = nlohmann::json::array();
+  for (int n : data.scans) scans_axis.push_back(engine::scans_json(n));
   const nlohmann::json results = {{"sweep",
                                    {{"filters", data.filters},
-                                    {"scans", data.scans},
+                                    {"scans", scans_axis},
                                     {"modes", data.modes},
                                     {"backends", data.backends},
                                     {"radii", data.radii},
@@ -324,11 +326,13 @@ void summary(Document& doc, const SweepData& data, const ReportOptions& options)
     for (std::size_t i = 0; i < values.size(); ++i) out << (i ? ", " : "") << values[i];
     return out.str();
   };
+  std::vector<std::string> scans_labels;
+  for (int n : data.scans) scans_labels.push_back(engine::scans_label(n));
   doc.table({"item", "value"},
             {{"sweep folder", options.sweep_dir.string()},
              {"recordings", recordings},
              {"filters", joined(data.filters)},
-             {"N (scans per frame)", joined(data.scans)},
+             {"N (scans per frame)", joined(scans_labels)},
              {"modes", joined(data.modes)},
              {"backends", joined(data.backends)},
              {"radii [m]", joined(data.radii)},

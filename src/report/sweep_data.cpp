@@ -30,6 +30,12 @@ LatencyData latency(const nlohmann::json& j) {
           j.at("max").get<double>()};
 }
 
+// N, or "adaptive" (engine::kAdaptiveScans).
+int scans_value(const nlohmann::json& j) {
+  if (j.is_string() && j.get<std::string>() == "adaptive") return engine::kAdaptiveScans;
+  return j.get<int>();
+}
+
 RunData parse_run(const nlohmann::json& j) {
   RunData r;
   r.hash = j.at("hash");
@@ -39,7 +45,7 @@ RunData parse_run(const nlohmann::json& j) {
   if (j.contains("tracker")) r.filter = j.at("tracker").get<std::string>() + " " + r.filter;
   r.mode = j.at("mode");
   r.backend = j.at("backend");
-  r.scans = j.at("scans");
+  r.scans = scans_value(j.at("scans"));
   r.radius_m = j.at("radius_m");
   const auto& a = j.at("ape");
   r.ape_mean = a.at("mean");
@@ -111,7 +117,7 @@ SweepData load_sweep(const fs::path& dir) {
     }
     data.modes = data.manifest.at("modes").get<std::vector<std::string>>();
     data.backends = data.manifest.at("backends").get<std::vector<std::string>>();
-    data.scans = data.manifest.at("scans").get<std::vector<int>>();
+    for (const auto& n : data.manifest.at("scans")) data.scans.push_back(scans_value(n));
     data.radii = data.manifest.at("radii").get<std::vector<double>>();
     data.loss_distance_m = data.manifest.at("quality").at("distance_m");
     data.loss_min_s = data.manifest.at("quality").at("loss_min_s");
@@ -159,7 +165,7 @@ SweepData load_sweep(const fs::path& dir) {
         t.mode = j.at("mode");
         t.backend = j.at("backend");
         t.filter = j.at("filter");
-        t.scans = j.at("scans");
+        t.scans = scans_value(j.at("scans"));
         t.frames = j.at("frames_timed");
         const auto& l = j.at("latency_s");
         t.integrate = latency(l.at("integrate"));

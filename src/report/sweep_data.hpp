@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "uavtrack/engine/sweep.hpp"
+
 namespace uavtrack::report {
 
 struct Series {

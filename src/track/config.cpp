@@ -34,6 +34,13 @@ void validate(const TrackerConfig& c) {
   } catch (const UsageError& e) {
     throw UsageError(std::string("config: ") + e.what());
   }
+  if (const auto& a = c.integration.adaptive) {
+    if (c.integration.sliding)
+      throw UsageError("config: integration.adaptive: adaptive integration is tumbling only");
+    if (a->min_scans > a->max_scans)
+      throw UsageError("config: integration.adaptive: min_scans " + std::to_string(a->min_scans) +
+                       " is above max_scans " + std::to_string(a->max_scans));
+  }
 }
 
 TrackerConfig config_from_json(const nlohmann::json& j, const std::filesystem::path& source,

@@ -1,51 +1,75 @@
-// Tracking by detection (see cv.hpp).
+// The paper's tracking by detection (see cv.hpp).
 #include "uavtrack/track/cv.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace uavtrack {
 
-ConstantVelocityTracker::ConstantVelocityTracker(double stamp_s, const Eigen::Vector3d& position)
-    : stamp_s_(stamp_s),
-      measured_s_(stamp_s),
-      measured_(position),
-      anchor_s_(stamp_s),
-      anchor_(position),
-      estimate_(position),
-      previous_estimate_(position) {}
+DetectionTracker::DetectionTracker(const CvParams& params, double stamp_s,
+                                   const Eigen::Vector3d& position)
+    : params_(params), stamp_s_(stamp_s) {
+  detections_[0] = {stamp_s, position};
+}
 
-Eigen::Vector3d ConstantVelocityTracker::predict(double stamp_s) {
-  if (stamp_s < stamp_s_)
-    throw std::logic_error("ConstantVelocityTracker::predict: stamp goes back in time");
-  previous_estimate_ = estimate_;
+Eigen::Vector3d DetectionTracker::predict(double stamp_s) {
+  if (stamp_s < stamp_s_) throw std::logic_error("DetectionTracker::predict: stamp goes back");
   stamp_s_ = stamp_s;
-  estimate_ = anchor_ + velocity_ * (stamp_s - anchor_s_);
-  return estimate_;
+  return extrapolate(stamp_s);
 }
 
-void ConstantVelocityTracker::update(const Eigen::Vector3d& z) {
-  const double dt = stamp_s_ - measured_s_;
-  if (dt > 0) velocity_ = (z - measured_) / dt;
-  measured_ = anchor_ = estimate_ = z;
-  measured_s_ = anchor_s_ = stamp_s_;
+void DetectionTracker::update(const Eigen::Vector3d& z) {
+  newest_ = (newest_ + 1) % detections_.size();
+  detections_[newest_] = {stamp_s_, z};
+  count_ = std::min(count_ + 1, detections_.size());
+  fit_velocity();
 }
 
-Eigen::Vector3d ConstantVelocityTracker::extrapolate(double stamp_s) const {
-  return anchor_ + velocity_ * (stamp_s - anchor_s_);
+// Least squares over the newest detections back to the first one at least the baseline older
+// (all of the ring when it does not reach that far). Two detections: their difference.
+void DetectionTracker::fit_velocity() {
+  const std::size_t ring = detections_.size();
+  const double newest_t = detections_[newest_].t;
+  std::size_t used = 1;
+  while (used < count_ &&
+         newest_t - detections_[(newest_ + ring - used + 1) % ring].t < params_.velocity_baseline_s)
+    ++used;
+  double mean_t = 0;
+  Eigen::Vector3d mean_p = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < used; ++k) {
+    const Detection& d = detections_[(newest_ + ring - k) % ring];
+    mean_t += d.t;
+    mean_p += d.p;
+  }
+  mean_t /= static_cast<double>(used);
+  mean_p /= static_cast<double>(used);
+  double stt = 0;
+  Eigen::Vector3d stp = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < used; ++k) {
+    const Detection& d = detections_[(newest_ + ring - k) % ring];
+    stt += (d.t - mean_t) * (d.t - mean_t);
+    stp += (d.t - mean_t) * (d.p - mean_p);
+  }
+  if (!(stt > 0)) return;  // detections at one instant say nothing about the velocity
+  velocity_ = stp / stt;
+  const double speed = velocity_.norm();
+  if (speed > params_.max_speed_mps) velocity_ *= params_.max_speed_mps / speed;
 }
 
-Eigen::Matrix3d ConstantVelocityTracker::position_covariance(double stamp_s) const {
-  constexpr double kDetectionSigmaM = 0.1;   // a centroid of a few surface points
-  constexpr double kSpeedUncertainty = 2.0;  // m/s: a quadrotor's change of velocity per second
-  const double sigma = kDetectionSigmaM + kSpeedUncertainty * (stamp_s - measured_s_);
+Eigen::Vector3d DetectionTracker::extrapolate(double stamp_s) const {
+  const Detection& d = detections_[newest_];
+  return d.p + velocity_ * (stamp_s - d.t);
+}
+
+Eigen::Matrix3d DetectionTracker::position_covariance(double stamp_s) const {
+  constexpr double kDetectionSigmaM = 0.1;  // a centroid of a few surface points
+  const double sigma = kDetectionSigmaM + params_.radius_growth_mps * (stamp_s - last_detection_s());
   return Eigen::Matrix3d::Identity() * sigma * sigma;
 }
 
-void ConstantVelocityTracker::miss(MissPolicy policy) {
-  if (policy == MissPolicy::predict) return;  // the extrapolation is the estimate
-  // hold: the centre stays where it was and the next extrapolation starts from there.
-  anchor_ = estimate_ = previous_estimate_;
-  anchor_s_ = stamp_s_;
+double DetectionTracker::search_radius(double stamp_s, double base_m) const {
+  const double widened = base_m + params_.radius_growth_mps * (stamp_s - last_detection_s());
+  return std::min(widened, std::max(base_m, params_.max_radius_m));
 }
 
 }  // namespace uavtrack

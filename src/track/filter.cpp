@@ -1,5 +1,6 @@
 // make_filter: the one place that maps FilterKind to a filter.
 #include "uavtrack/track/cv.hpp"
+#include "uavtrack/track/cv_naive.hpp"
 #include "uavtrack/track/cv_ekf.hpp"
 #include "uavtrack/track/ekf.hpp"
 #include "uavtrack/track/kf.hpp"
@@ -16,7 +17,12 @@ std::unique_ptr<Filter> make_ekf(const EkfParams& params, double stamp_s,
   return std::make_unique<ExtendedKalmanFilter>(params, stamp_s, position);
 }
 
-std::unique_ptr<Filter> make_cv(double stamp_s, const Eigen::Vector3d& position) {
+std::unique_ptr<Filter> make_cv(const CvParams& params, double stamp_s,
+                                const Eigen::Vector3d& position) {
+  return std::make_unique<DetectionTracker>(params, stamp_s, position);
+}
+
+std::unique_ptr<Filter> make_cv_naive(double stamp_s, const Eigen::Vector3d& position) {
   return std::make_unique<ConstantVelocityTracker>(stamp_s, position);
 }
 
@@ -28,7 +34,9 @@ std::unique_ptr<Filter> make_filter(const TrackerConfig& config, double stamp_s,
     case FilterKind::ekf:
       return make_ekf(config.ekf, stamp_s, position);
     case FilterKind::cv:
-      return make_cv(stamp_s, position);
+      return make_cv(config.cv, stamp_s, position);
+    case FilterKind::cv_naive:
+      return make_cv_naive(stamp_s, position);
     case FilterKind::cv_ekf:
       return std::make_unique<CvExtendedKalmanFilter>(config.kf, stamp_s, position);
   }

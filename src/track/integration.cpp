@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "uavtrack/core/error.hpp"
@@ -55,6 +56,35 @@ void WindowStream::load(std::size_t frame, NeighborSearch& search) const {
     for (std::size_t i = first; i < first + n; ++i) search.add_scan(scans_[i]);
   }
   search.build();
+}
+
+}  // namespace uavtrack
+
+namespace uavtrack {
+
+void WindowCursor::load(std::size_t first, std::size_t end, NeighborSearch& search) {
+  if (first < first_ || end < end_ || first >= end || end > scans_.size())
+    throw std::logic_error("WindowCursor::load: windows must move forward within the scans");
+  const bool first_window = end_ == 0;
+  if (first < end_ && !first_window) {
+    for (std::size_t k = first_; k < first; ++k) search.evict_oldest();
+    for (std::size_t k = end_; k < end; ++k) search.add_scan(scans_[k]);
+  } else {
+    search.clear();
+    for (std::size_t k = first; k < end; ++k) search.add_scan(scans_[k]);
+  }
+  search.build();
+  // The running maximum over every scan so far (skipped ones too), as WindowStream's.
+  for (std::size_t k = end_; k < end; ++k)
+    newest_ns_ = k == 0 ? scan_end_ns(scans_[k]) : std::max(newest_ns_, scan_end_ns(scans_[k]));
+  stamp_ns_ = first_window ? newest_ns_ : std::max(newest_ns_, stamp_ns_ + 1);
+  first_ = first;
+  end_ = end;
+}
+
+double mean_scan_period_s(std::span<const ScanView> scans) {
+  if (scans.size() < 2) return 0.01;
+  return (scans.back().start_s() - scans.front().start_s()) / static_cast<double>(scans.size() - 1);
 }
 
 }  // namespace uavtrack

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "uavtrack/search/neighbor_search.hpp"
+#include "uavtrack/track/filter.hpp"
 #include "uavtrack/track/tracker.hpp"
 
 namespace uavtrack::detail {
@@ -27,10 +28,20 @@ struct FrameInput {
   std::span<const ScanView> arrived;  // the scans new since the previous frame
 };
 
+/// Where the lane expects the target, for adaptive integration's choice of the next N.
+struct Motion {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // sensor frame
+  double speed_mps = 0;
+};
+
+/// The motion model's position and speed at the filter's stamp.
+Motion motion_of(const Filter& filter);
+
 class Lane {
  public:
   virtual ~Lane() = default;
   virtual void step(const NeighborSearch& search, const FrameInput& frame) = 0;
+  virtual Motion motion() const = 0;
 };
 
 /// Results go to `out` (reserved by the caller: one FrameResult per frame).

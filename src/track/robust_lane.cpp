@@ -70,6 +70,11 @@ class RobustLane final : public Lane {
     r.filter_s = seconds(t0, Clock::now()) - r.search_s;
   }
 
+  Motion motion() const override {
+    if (filter_) return motion_of(*filter_);
+    return {last_position_, 0.0};  // lost: the last position, and a long window to find it in
+  }
+
  private:
   // --- background -----------------------------------------------------------------------
   void learn(std::span<const ScanView> arrived) {
@@ -137,12 +142,12 @@ class RobustLane final : public Lane {
   }
 
   // --- tracking ---------------------------------------------------------------------------
-  float gate_radius(double t) const {
-    if (!c_.gate.adaptive) return static_cast<float>(c_.radius_m);
+  float gate_radius(double t, std::size_t scans) const {
+    if (!c_.gate.adaptive) return static_cast<float>(filter_->search_radius(t, c_.radius_m));
     const Eigen::Matrix3d P = filter_->position_covariance(t);
     const double sigma = std::sqrt(std::max({P(0, 0), P(1, 1), P(2, 2)}));
     const double speed = (filter_->extrapolate(t + 1.0) - filter_->extrapolate(t)).norm();
-    const double smear = speed * c_.integration.scans * 0.01 / 2;
+    const double smear = speed * static_cast<double>(scans) * 0.01 / 2;
     const double r = target_radius_ + c_.gate.k_sigma * sigma + smear;
     return static_cast<float>(std::clamp(r, c_.radius_m, c_.gate.max_radius_m));
   }
@@ -210,7 +215,7 @@ class RobustLane final : public Lane {
     const double query_t =
         std::max(c_.measurement.point_time ? (window_start + end) / 2 : end, filter_->stamp());
     const Eigen::Vector3d centre = filter_->extrapolate(query_t);
-    const float radius = gate_radius(query_t);
+    const float radius = gate_radius(query_t, frame.window.size());
     const auto t0 = Clock::now();
     std::vector<TimedPoint> points = foreground(search, frame, centre, radius);
     r.search_s = seconds(t0, Clock::now());

@@ -11,6 +11,7 @@
 
 #include "lane.hpp"
 #include "uavtrack/core/error.hpp"
+#include "uavtrack/track/adaptive_integration.hpp"
 #include "uavtrack/track/integration.hpp"
 
 namespace uavtrack {
@@ -27,6 +28,10 @@ void check_group(std::span<const TrackerConfig> configs) {
   const TrackerConfig& first = configs.front();
   for (const TrackerConfig& c : configs) {
     validate(c);
+    if (c.integration.adaptive && configs.size() > 1)
+      throw UsageError(
+          "track_group: an adaptive configuration chooses its own frames and runs alone (one "
+          "configuration per group)");
     if (c.integration.scans != first.integration.scans ||
         c.integration.sliding != first.integration.sliding || c.backend != first.backend ||
         !same_search(c.search, first.search))
@@ -34,6 +39,51 @@ void check_group(std::span<const TrackerConfig> configs) {
           "track_group: every configuration must share integration (N, sliding), backend and "
           "search parameters");
   }
+}
+
+std::unique_ptr<detail::Lane> make_lane(const TrackerConfig& config, const TrackStart& start,
+                                        const NeighborSearch& search,
+                                        std::vector<FrameResult>& out) {
+  return config.robust() ? detail::make_robust_lane(config, start, search, out)
+                         : detail::make_paper_lane(config, start, out);
+}
+
+// Adaptive integration: before each frame the lane's motion and the points of the last frames
+// choose the next window (adaptive_integration.hpp); an incomplete last window is dropped.
+std::vector<FrameResult> track_adaptive(std::span<const ScanView> scans, const TrackStart& start,
+                                        const TrackerConfig& config) {
+  const std::unique_ptr<NeighborSearch> search = make_search(config.backend, config.search);
+  const AdaptiveIntegration& params = *config.integration.adaptive;
+  AdaptiveScans chooser(params, mean_scan_period_s(scans));
+  WindowCursor cursor(scans);
+  std::vector<FrameResult> results;
+  results.reserve(scans.size() / static_cast<std::size_t>(params.min_scans) + 1);
+  std::unique_ptr<detail::Lane> lane;
+  detail::Motion motion{start.position_sensor, 0.0};  // at rest at the start
+  ScanWindow window;
+  bool detected = true;
+  for (;;) {
+    if (lane) motion = lane->motion();
+    const ScanWindow next = chooser.next(window, detected, motion.position.norm(), motion.speed_mps);
+    if (next.end > scans.size()) break;
+    const auto t0 = Clock::now();
+    cursor.load(next.first, next.end, *search);
+    detail::FrameInput frame;
+    frame.integrate_s = seconds(t0, Clock::now());
+    frame.stamp_s = cursor.stamp_s();
+    frame.window = scans.subspan(next.first, next.size());
+    frame.arrived = scans.subspan(window.end, next.end - window.end);
+    if (!lane) {  // as track_group: the filter never starts after the first frame
+      TrackStart lane_start = start;
+      lane_start.stamp_s = std::min(start.stamp_s, frame.stamp_s);
+      lane = make_lane(config, lane_start, *search, results);
+    }
+    lane->step(*search, frame);
+    chooser.record(next.size(), results.back().points);
+    detected = results.back().detected;
+    window = next;
+  }
+  return results;
 }
 
 }  // namespace
@@ -58,6 +108,7 @@ std::vector<std::vector<FrameResult>> track_group(std::span<const ScanView> scan
           "without a start position the tracker must acquire the target itself: enable loss "
           "handling (loss.enabled, as the robust profile does)");
   const TrackerConfig& shared = configs.front();
+  if (shared.integration.adaptive) return {track_adaptive(scans, start, shared)};
   const std::unique_ptr<NeighborSearch> search = make_search(shared.backend, shared.search);
   const WindowStream stream(scans, shared.integration);
 
@@ -72,9 +123,7 @@ std::vector<std::vector<FrameResult>> track_group(std::span<const ScanView> scan
   lanes.reserve(configs.size());
   for (std::size_t i = 0; i < configs.size(); ++i) {
     results[i].reserve(stream.frame_count());
-    lanes.push_back(configs[i].robust()
-                        ? detail::make_robust_lane(configs[i], lane_start, *search, results[i])
-                        : detail::make_paper_lane(configs[i], lane_start, results[i]));
+    lanes.push_back(make_lane(configs[i], lane_start, *search, results[i]));
   }
 
   const auto n = static_cast<std::size_t>(shared.integration.scans);

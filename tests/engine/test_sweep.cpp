@@ -386,6 +386,51 @@ TEST_F(SweepTest, TrackerProfilesAreAnAxisAndRobustSkipsApproximateBackends) {
   EXPECT_THROW(validate(s), SettingError);  // a profile named twice
 }
 
+TEST_F(SweepTest, AdaptiveIntegrationIsAScansValueWithAGroupPerCombination) {
+  EXPECT_EQ(parse_scans("adaptive"), kAdaptiveScans);
+  EXPECT_EQ(parse_scans("5"), 5);
+  EXPECT_THROW(parse_scans("0"), SettingError);
+  EXPECT_THROW(parse_scans("5x"), SettingError);
+  EXPECT_EQ(scans_label(kAdaptiveScans), "adaptive");
+  SweepSpec s = spec();
+  s.backends = {"brute"};
+  s.filters = {FilterKind::kf, FilterKind::cv};
+  s.scans = {2, kAdaptiveScans};
+  const Plan plan = make_plan(s, {{"rec-00000000", "rec", 10, 100, 0.1}}, "code-a");
+  // Tumbling and sliding at N = 2 (one group each, both filters); adaptive is tumbling only,
+  // and each adaptive combination chooses its own frames: a group of its own.
+  EXPECT_EQ(plan.combinations.size(), 2u * 2 + 2);
+  EXPECT_EQ(plan.groups.size(), 2u + 2);
+  std::size_t adaptive = 0;
+  for (const Group& g : plan.groups) {
+    if (g.scans != kAdaptiveScans) continue;
+    ++adaptive;
+    EXPECT_FALSE(g.sliding);
+    ASSERT_EQ(g.members.size(), 1u);
+    EXPECT_TRUE(plan.combinations[g.members[0]].config.integration.adaptive.has_value());
+  }
+  EXPECT_EQ(adaptive, 2u);
+  for (const Combination& c : plan.combinations)
+    if (scans_of(c.config) != kAdaptiveScans) {
+      EXPECT_FALSE(c.config.integration.adaptive.has_value());
+      EXPECT_FALSE(to_json(c.config)["integration"].contains("adaptive"));
+    }
+  EXPECT_EQ(manifest(s, plan).at("scans"), nlohmann::json({2, "adaptive"}));
+
+  s.sliding = {false};
+  SweepOptions o = options("adaptive", 2);
+  const SweepOutcome out = run_sweep(s, o);
+  for (const Combination& c : out.plan.combinations) {
+    const auto run = ResultStore::read_json(ResultStore(o.out_dir).run_path(c.hash));
+    EXPECT_EQ(run.at("scans"), scans_json(scans_of(c.config)));
+    EXPECT_GT(run.at("frames").at("count").get<int>(), 0);
+  }
+  const SweepSpec from_file =
+      spec_from_json({{"scans", {2, "adaptive"}}}, "sweep.json");
+  EXPECT_EQ(from_file.scans, (std::vector<int>{2, kAdaptiveScans}));
+  EXPECT_THROW(spec_from_json({{"scans", {2, "fast"}}}, "sweep.json"), InputError);
+}
+
 TEST_F(SweepTest, BadSpecsAreUsageErrors) {
   SweepSpec s = spec();
   s.scans = {0};

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -23,9 +24,13 @@ struct SyntheticTarget {
   std::uint32_t seed = 7;
 
   double start_s() const { return static_cast<double>(start_ns) * 1e-9; }
+  /// Another path than the default one: the centre at s seconds from the start.
+  std::function<Eigen::Vector3d(double)> path;
+
   /// The target's centre at time t (seconds on the recording's clock).
   Eigen::Vector3d centre(double t) const {
     const double s = t - start_s();
+    if (path) return path(s);
     return {8.0 + 1.5 * s, 2.0 * std::sin(0.6 * s), 1.0 + 0.3 * s};
   }
 

@@ -92,8 +92,35 @@ TEST(Config, WrongTypesAndValuesAreUsageErrors) {
             std::string::npos);
 }
 
+TEST(Config, AdaptiveIntegrationAndCvParametersAreWrittenOnlyWhereTheyApply) {
+  TrackerConfig c;
+  const nlohmann::json fixed = to_json(c);
+  EXPECT_FALSE(fixed["integration"].contains("adaptive"));  // fixed N keeps its bytes
+  EXPECT_FALSE(fixed.contains("cv"));
+  c = config_from_json(nlohmann::json::parse(
+      R"({"filter": "cv", "integration": {"adaptive": {"max_scans": 30}},
+          "cv": {"max_speed_mps": 4}})"));
+  ASSERT_TRUE(c.integration.adaptive.has_value());
+  EXPECT_EQ(c.integration.adaptive->max_scans, 30);
+  EXPECT_EQ(c.integration.adaptive->min_scans, AdaptiveIntegration{}.min_scans);
+  EXPECT_DOUBLE_EQ(c.cv.max_speed_mps, 4);
+  EXPECT_EQ(to_json(config_from_json(to_json(c))), to_json(c));
+  EXPECT_EQ(to_json(c)["cv"]["max_speed_mps"], 4.0);
+  EXPECT_THROW(config_from_json(nlohmann::json::parse(
+                   R"({"integration": {"adaptive": {"max_scanz": 3}}})")),
+               InputError);
+  c.integration.adaptive->min_scans = 0;
+  EXPECT_THROW(validate(c), UsageError);  // the optional's fields are validated too
+  c.integration.adaptive->min_scans = 40;
+  EXPECT_THROW(validate(c), UsageError);  // above max_scans
+  c.integration.adaptive->min_scans = 2;
+  c.integration.sliding = true;
+  EXPECT_THROW(validate(c), UsageError);  // tumbling only
+}
+
 TEST(Config, FilterNames) {
-  for (const FilterKind k : {FilterKind::kf, FilterKind::ekf, FilterKind::cv})
+  for (const FilterKind k :
+       {FilterKind::kf, FilterKind::ekf, FilterKind::cv, FilterKind::cv_ekf, FilterKind::cv_naive})
     EXPECT_EQ(parse_filter(to_string(k)), k);
   EXPECT_THROW(parse_filter("KF"), UsageError);
   EXPECT_THROW(parse_miss_policy("coast"), UsageError);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numeric>
 
 #include "track/synthetic.hpp"
@@ -59,9 +60,12 @@ INSTANTIATE_TEST_SUITE_P(
                     Case{FilterKind::cv, 2, false}, Case{FilterKind::kf, 5, false},
                     Case{FilterKind::ekf, 5, false}, Case{FilterKind::cv, 5, false},
                     Case{FilterKind::kf, 5, true}, Case{FilterKind::ekf, 5, true},
-                    Case{FilterKind::cv, 5, true}),
+                    Case{FilterKind::cv, 5, true}, Case{FilterKind::cv_naive, 2, false},
+                    Case{FilterKind::cv_naive, 5, true}),
     [](const auto& info) {
-      return to_string(info.param.filter) + "_N" + std::to_string(info.param.scans) +
+      std::string name = to_string(info.param.filter);
+      std::replace(name.begin(), name.end(), '-', '_');  // a test name has no '-'
+      return name + "_N" + std::to_string(info.param.scans) +
              (info.param.sliding ? "_sliding" : "_tumbling");
     });
 

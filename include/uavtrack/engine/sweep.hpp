@@ -13,10 +13,20 @@
 
 namespace uavtrack::engine {
 
+/// The scans axis holds N, or kAdaptiveScans for adaptive integration (labelled "adaptive": the
+/// profile's integration.adaptive parameters, or the defaults). An adaptive combination chooses
+/// its own frames, so it is a group of its own; it is tumbling only (sliding ones are left out).
+inline constexpr int kAdaptiveScans = -1;
+int parse_scans(const std::string& text);  // "adaptive" or N >= 1, else SettingError("scans")
+std::string scans_label(int scans);        // "adaptive" or N
+nlohmann::json scans_json(int scans);      // "adaptive" or the number N
+/// The scans-axis value of a configuration.
+int scans_of(const TrackerConfig& config);
+
 struct SweepSpec {
   std::vector<std::filesystem::path> recordings;
   std::vector<FilterKind> filters{FilterKind::kf, FilterKind::ekf, FilterKind::cv};
-  std::vector<int> scans{2, 5, 10, 20, 50};
+  std::vector<int> scans{2, 5, 10, 20, 50};  // N, or kAdaptiveScans
   std::vector<bool> sliding{false};  // the integration modes: false = tumbling, true = sliding
   std::vector<std::string> backends{"brute"};
   std::vector<double> radii{0.5};

@@ -319,6 +319,11 @@ class Writer {
   nlohmann::json out_ = nlohmann::json::object();
 };
 
+/// True for the writer: a `fields` list may leave out a field that does not apply (the writer
+/// only; the reader and the validator must still see every key).
+template <class V>
+inline constexpr bool writing = std::is_same_v<std::remove_const_t<V>, Writer>;
+
 /// Checks every field's rules; UsageError "<key path>: <what>" for the first broken one.
 class Validator {
  public:
@@ -331,6 +336,9 @@ class Validator {
     if constexpr (detail::HasFields<const T>) {
       Validator inner(path);
       fields(inner, value);
+    } else if constexpr (detail::IsOptional<T>::value) {
+      if constexpr (detail::HasFields<const typename T::value_type>)
+        if (value) (*this)(key, *value);
     }
   }
 

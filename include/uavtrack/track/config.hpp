@@ -11,6 +11,7 @@
 // speeds up to ~4 m/s, manoeuvres of a few m/s^2. They are the same for every N.
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "uavtrack/io/json_reader.hpp"
@@ -18,15 +19,17 @@
 
 namespace uavtrack {
 
-// cv_ekf: the EKF's machinery with the KF's model (equals kf; see cv_ekf.hpp).
-enum class FilterKind { kf, ekf, cv, cv_ekf };
+// cv: the paper's tracking by detection (cv.hpp); cv_naive: the first reading of it, kept as a
+// baseline (cv_naive.hpp); cv_ekf: the EKF's machinery with the KF's model (equals kf).
+enum class FilterKind { kf, ekf, cv, cv_ekf, cv_naive };
 FilterKind parse_filter(
-    const std::string& name);  // "kf" | "ekf" | "cv" | "cv-ekf", else UsageError
+    const std::string& name);  // "kf" | "ekf" | "cv" | "cv-ekf" | "cv-naive", else UsageError
 std::string to_string(FilterKind kind);
 inline constexpr json_io::Name<FilterKind> kFilterNames[] = {{FilterKind::kf, "kf"},
                                                              {FilterKind::ekf, "ekf"},
                                                              {FilterKind::cv, "cv"},
-                                                             {FilterKind::cv_ekf, "cv-ekf"}};
+                                                             {FilterKind::cv_ekf, "cv-ekf"},
+                                                             {FilterKind::cv_naive, "cv-naive"}};
 constexpr std::span<const json_io::Name<FilterKind>> names(FilterKind) {
   return kFilterNames;
 }
@@ -55,9 +58,37 @@ struct EkfParams {
   double initial_vz_sigma = 0.5;        // m/s
 };
 
+/// The paper's CV ("tracking by detection", cv.hpp): no filter, the estimate is the detection.
+struct CvParams {
+  double velocity_baseline_s = 0.2;  // velocity: a least-squares fit of the detections back to
+                                     // the first one this much older (0.1 m centroid noise
+                                     // over 20 ms would be 7 m/s of velocity noise)
+  double max_speed_mps = 6.0;        // |v| clamp, the UAV's physical limit (PX4's 5 m/s cruise
+                                     // speed in position mode, plus margin)
+  double radius_growth_mps = 2.0;    // the search radius widens at this rate from the last
+                                     // detection on (how far a manoeuvre takes the target
+                                     // from the extrapolation) ...
+  double max_radius_m = 1.5;         // ... up to this
+};
+
+/// Adaptive integration (adaptive_integration.hpp): tumbling frames whose N is chosen per frame
+/// from the predicted distance, the predicted speed and the points found in the last frames.
+struct AdaptiveIntegration {
+  int min_scans = 2;            // N near the sensor ...
+  int max_scans = 20;           // ... and at max_distance_m and beyond (the authors' rule:
+  double max_distance_m = 25;   // N = min + (max - min) distance / max_distance)
+  double max_smear_m = 0.3;     // fast: N no longer than the target moves this far in the window
+  int min_points = 8;           // few points: N long enough that the last frames' points per
+  int history_frames = 5;       // scan would give this many (over this many frames)
+  bool grow_on_miss = true;     // a frame without points keeps its scans: the next window grows
+                                // from the same first scan (up to max_scans) instead of starting
+                                // afresh
+};
+
 struct IntegrationConfig {
-  int scans = 2;         // N consecutive scans per frame
+  int scans = 2;         // N consecutive scans per frame (ignored when adaptive)
   bool sliding = false;  // false: tumbling (paper), true: a frame at every scan over the last N
+  std::optional<AdaptiveIntegration> adaptive = std::nullopt;  // present: N chosen per frame
 };
 
 enum class MissPolicy {
@@ -116,6 +147,8 @@ struct TrackerConfig {
   double radius_m = 0.5;  // search radius around the predicted position (target 0.5 m + margin)
   KfParams kf;
   EkfParams ekf;
+  CvParams cv;  // only for filter cv (and only written for it: other configurations keep their
+                // bytes and hashes)
   MissPolicy miss = MissPolicy::predict;
   std::string backend = "brute";
   SearchParams search;
@@ -154,10 +187,33 @@ void fields(V& v, S& ekf) {
   v("initial_vz_sigma", ekf.initial_vz_sigma, positive);
 }
 
+template <class V, json_io::Either<CvParams> S>
+void fields(V& v, S& cv) {
+  using json_io::positive;
+  v("velocity_baseline_s", cv.velocity_baseline_s, positive);
+  v("max_speed_mps", cv.max_speed_mps, positive);
+  v("radius_growth_mps", cv.radius_growth_mps, json_io::at_least(0));
+  v("max_radius_m", cv.max_radius_m, positive);
+}
+
+inline constexpr int kMaxAdaptiveScans = 200;  // 2 s at 100 Hz: a bound on any window's length
+
+template <class V, json_io::Either<AdaptiveIntegration> S>
+void fields(V& v, S& a) {
+  v("min_scans", a.min_scans, json_io::within(1, kMaxAdaptiveScans));
+  v("max_scans", a.max_scans, json_io::within(1, kMaxAdaptiveScans));
+  v("max_distance_m", a.max_distance_m, json_io::positive);
+  v("max_smear_m", a.max_smear_m, json_io::positive);
+  v("min_points", a.min_points, json_io::at_least(0));
+  v("history_frames", a.history_frames, json_io::within(1, 64));
+  v("grow_on_miss", a.grow_on_miss);
+}
+
 template <class V, json_io::Either<IntegrationConfig> S>
 void fields(V& v, S& integration) {
   v("scans", integration.scans, json_io::at_least(1));
   v("sliding", integration.sliding);
+  v("adaptive", integration.adaptive);
 }
 
 // The backends' parameters are read here, beside the tracker's, until each backend owns its own.
@@ -210,6 +266,7 @@ void fields(V& v, S& c) {
   v("radius_m", c.radius_m, json_io::positive);
   v("kf", c.kf);
   v("ekf", c.ekf);
+  if (!json_io::writing<V> || c.filter == FilterKind::cv) v("cv", c.cv);
   v("miss", c.miss);
   v("backend", c.backend);
   v("search", c.search);
@@ -219,7 +276,8 @@ void fields(V& v, S& c) {
   v("loss", c.loss);
 }
 
-/// Throws UsageError naming the first bad field (N < 1, radius <= 0, a sigma <= 0, NaN ...).
+/// Throws UsageError naming the first bad field (N < 1, radius <= 0, a sigma <= 0, NaN ...,
+/// adaptive integration with sliding or with min_scans > max_scans).
 void validate(const TrackerConfig& config);
 
 /// Reads the keys present in `j` over `base`: the field names above, nested as the structs are.

@@ -1,38 +1,51 @@
 #pragma once
-// "Tracking by detection" (the paper's CV): no filter. The estimate is the measurement; the next
-// search centre is the last measurement plus the last measured velocity times the elapsed time.
+// `cv`: the paper's "tracking by detection" as its authors describe it (Qingqing et al. 2021,
+// adaptive scan integration). No filter: the estimate is the last detection. The next search
+// centre extrapolates it with a velocity fitted to the detections over a baseline of at least
+// `velocity_baseline_s` (a 20 ms difference of two centroids is mostly noise), clamped to the
+// UAV's speed limit. A frame without points holds the last detection (whatever the miss policy:
+// that is the method) while the search radius widens with the time since it, up to a cap. With
+// `--scans adaptive` the window also keeps growing over empty frames (adaptive_integration.hpp).
 #include <Eigen/Core>
+#include <array>
+#include <cstddef>
 
 #include "uavtrack/track/filter.hpp"
 
 namespace uavtrack {
 
-class ConstantVelocityTracker final : public Filter {
+class DetectionTracker final : public Filter {
  public:
-  ConstantVelocityTracker(double stamp_s, const Eigen::Vector3d& position);
+  DetectionTracker(const CvParams& params, double stamp_s, const Eigen::Vector3d& position);
 
   Eigen::Vector3d predict(double stamp_s) override;
   void update(const Eigen::Vector3d& measurement) override;
-  void miss(MissPolicy policy) override;
-  Eigen::Vector3d position() const override { return estimate_; }
+  void miss(MissPolicy) override {}  // the last detection stands
+  Eigen::Vector3d position() const override { return detections_[newest_].p; }
   double stamp() const override { return stamp_s_; }
   Eigen::Vector3d extrapolate(double stamp_s) const override;
-  /// No filter, so no covariance: an uncertainty that grows from the detection's noise at the
-  /// target's speed limit over the time since the last measurement (the radius widens with it).
+  /// The detection's noise growing at radius_growth_mps since the last detection.
   Eigen::Matrix3d position_covariance(double stamp_s) const override;
+  /// base + radius_growth_mps x (time since the last detection), at most max(base, max_radius_m).
+  double search_radius(double stamp_s, double base_m) const override;
 
-  /// Between the last two measurements (the start counts as one); zero until the first.
   const Eigen::Vector3d& velocity() const { return velocity_; }
+  double last_detection_s() const { return detections_[newest_].t; }
 
  private:
-  double stamp_s_;     // the current frame
-  double measured_s_;  // the last measurement (or the start): velocity
-  Eigen::Vector3d measured_;
-  double anchor_s_;  // where extrapolation starts: the last measurement, or a held position
-  Eigen::Vector3d anchor_;
+  struct Detection {
+    double t = 0;
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  };
+  void fit_velocity();
+
+  CvParams params_;
+  double stamp_s_;
+  // The last detections, a ring (the start counts as one): enough for any baseline at 100 Hz
+  // frames up to 0.3 s; a full ring fits over what it holds.
+  std::array<Detection, 32> detections_{};
+  std::size_t newest_ = 0, count_ = 1;
   Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d estimate_;
-  Eigen::Vector3d previous_estimate_;
 };
 
 }  // namespace uavtrack

@@ -1,5 +1,5 @@
 #pragma once
-// The filters behind the tracking loop, one per file (kf.cpp, ekf.cpp, cv.cpp). Per frame the
+// The filters behind the tracking loop, one per file (kf.cpp, ekf.cpp, cv.cpp, cv_naive.cpp). Per frame the
 // loop calls predict(stamp) for the search centre, then update(measurement) when points were
 // found or miss(policy) when none were; position() is the frame's estimate.
 #include <Eigen/Core>
@@ -29,6 +29,9 @@ class Filter {
   virtual Eigen::Vector3d extrapolate(double stamp_s) const = 0;
   /// The position's covariance the motion model gives at `stamp_s` (>= stamp()): the gate.
   virtual Eigen::Matrix3d position_covariance(double stamp_s) const = 0;
+  /// The radius to search at `stamp_s` given the configured one. Only `cv` widens it (with the
+  /// time since its last detection); a Kalman filter's search region is the gate's business.
+  virtual double search_radius(double /*stamp_s*/, double base_m) const { return base_m; }
 };
 
 /// The filter `config.filter` with its parameters, at rest at `position` at `stamp_s`.
@@ -40,6 +43,8 @@ std::unique_ptr<Filter> make_kf(const KfParams& params, double stamp_s,
                                 const Eigen::Vector3d& position);
 std::unique_ptr<Filter> make_ekf(const EkfParams& params, double stamp_s,
                                  const Eigen::Vector3d& position);
-std::unique_ptr<Filter> make_cv(double stamp_s, const Eigen::Vector3d& position);
+std::unique_ptr<Filter> make_cv(const CvParams& params, double stamp_s,
+                                const Eigen::Vector3d& position);
+std::unique_ptr<Filter> make_cv_naive(double stamp_s, const Eigen::Vector3d& position);
 
 }  // namespace uavtrack

@@ -41,4 +41,26 @@ class WindowStream {
   std::vector<std::int64_t> stamps_ns_;
 };
 
+/// Windows chosen one at a time (adaptive integration): each window's first and end scans are
+/// at or after the previous window's. Stamps as WindowStream's (the window's end, strictly
+/// increasing).
+class WindowCursor {
+ public:
+  explicit WindowCursor(std::span<const ScanView> scans) : scans_(scans) {}
+
+  /// Moves `search`'s window to scans [first, end) and builds it: an overlapping window evicts
+  /// its oldest scans and adds the new ones, any other reloads. Throws std::logic_error when the
+  /// window goes back or past the scans.
+  void load(std::size_t first, std::size_t end, NeighborSearch& search);
+  double stamp_s() const { return static_cast<double>(stamp_ns_) * 1e-9; }
+
+ private:
+  std::span<const ScanView> scans_;
+  std::size_t first_ = 0, end_ = 0;  // the window loaded
+  std::int64_t newest_ns_ = 0, stamp_ns_ = 0;
+};
+
+/// The recording's mean time between scans (0.01 s for fewer than two scans).
+double mean_scan_period_s(std::span<const ScanView> scans);
+
 }  // namespace uavtrack

@@ -44,7 +44,9 @@ std::vector<FrameResult> track(std::span<const ScanView> scans, const TrackStart
 /// Several configurations over ONE window stream in lockstep: the window is updated and built
 /// once per frame and every configuration queries it. All configurations must share
 /// integration (N, sliding), backend and search parameters (else UsageError). Result k equals
-/// track(scans, start, configs[k]) in everything but the wall times.
+/// track(scans, start, configs[k]) in everything but the wall times. An adaptive configuration
+/// (integration.adaptive) chooses its own frames from its state, so it shares no window: it
+/// must be the group's only configuration (else UsageError).
 std::vector<std::vector<FrameResult>> track_group(std::span<const ScanView> scans,
                                                   const TrackStart& start,
                                                   std::span<const TrackerConfig> configs);

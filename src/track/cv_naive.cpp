@@ -1,0 +1,51 @@
+// Tracking by detection (see cv_naive.hpp).
+#include "uavtrack/track/cv_naive.hpp"
+
+#include <stdexcept>
+
+namespace uavtrack {
+
+ConstantVelocityTracker::ConstantVelocityTracker(double stamp_s, const Eigen::Vector3d& position)
+    : stamp_s_(stamp_s),
+      measured_s_(stamp_s),
+      measured_(position),
+      anchor_s_(stamp_s),
+      anchor_(position),
+      estimate_(position),
+      previous_estimate_(position) {}
+
+Eigen::Vector3d ConstantVelocityTracker::predict(double stamp_s) {
+  if (stamp_s < stamp_s_)
+    throw std::logic_error("ConstantVelocityTracker::predict: stamp goes back in time");
+  previous_estimate_ = estimate_;
+  stamp_s_ = stamp_s;
+  estimate_ = anchor_ + velocity_ * (stamp_s - anchor_s_);
+  return estimate_;
+}
+
+void ConstantVelocityTracker::update(const Eigen::Vector3d& z) {
+  const double dt = stamp_s_ - measured_s_;
+  if (dt > 0) velocity_ = (z - measured_) / dt;
+  measured_ = anchor_ = estimate_ = z;
+  measured_s_ = anchor_s_ = stamp_s_;
+}
+
+Eigen::Vector3d ConstantVelocityTracker::extrapolate(double stamp_s) const {
+  return anchor_ + velocity_ * (stamp_s - anchor_s_);
+}
+
+Eigen::Matrix3d ConstantVelocityTracker::position_covariance(double stamp_s) const {
+  constexpr double kDetectionSigmaM = 0.1;   // a centroid of a few surface points
+  constexpr double kSpeedUncertainty = 2.0;  // m/s: a quadrotor's change of velocity per second
+  const double sigma = kDetectionSigmaM + kSpeedUncertainty * (stamp_s - measured_s_);
+  return Eigen::Matrix3d::Identity() * sigma * sigma;
+}
+
+void ConstantVelocityTracker::miss(MissPolicy policy) {
+  if (policy == MissPolicy::predict) return;  // the extrapolation is the estimate
+  // hold: the centre stays where it was and the next extrapolation starts from there.
+  anchor_ = estimate_ = previous_estimate_;
+  anchor_s_ = stamp_s_;
+}
+
+}  // namespace uavtrack

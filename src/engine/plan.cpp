@@ -26,7 +26,7 @@ int parse_scans(const std::string& text) {
     used = 0;
   }
   if (used == 0 || used != text.size() || n < 1)
-    throw SettingError("scans", "expected N >= 1 or 'adaptive', got '" + text + "'");
+    throw SettingError("scans", "N must be at least 1 or 'adaptive', got '" + text + "'");
   return n;
 }
 

@@ -97,7 +97,8 @@ TEST(Tracker, MissesPredictAndAreCounted) {
     s.buffers[k] = kept;
   }
   s.scans = test::views(s.buffers);
-  for (const FilterKind filter : {FilterKind::kf, FilterKind::ekf, FilterKind::cv}) {
+  for (const FilterKind filter :
+       {FilterKind::kf, FilterKind::ekf, FilterKind::cv, FilterKind::cv_naive}) {
     TrackerConfig config;
     config.filter = filter;
     const auto frames = track(s.scans, s.start, config);
@@ -109,7 +110,11 @@ TEST(Tracker, MissesPredictAndAreCounted) {
       if (!f.detected) {
         ++misses;
         EXPECT_EQ(f.points, 0u);
-        EXPECT_EQ(f.estimate, f.search_centre);  // the prediction (or extrapolation) stands
+        if (filter == FilterKind::cv) {
+          EXPECT_EQ(f.estimate, frames[49].estimate);  // the last detection is held
+        } else {
+          EXPECT_EQ(f.estimate, f.search_centre);  // the prediction (or extrapolation) stands
+        }
       }
     }
     EXPECT_EQ(misses, 5u);

@@ -123,6 +123,7 @@ BENCHMARK_CAPTURE(filter_step, kf, FilterKind::kf);
 BENCHMARK_CAPTURE(filter_step, ekf, FilterKind::ekf);
 BENCHMARK_CAPTURE(filter_step, cv, FilterKind::cv);
 BENCHMARK_CAPTURE(filter_step, imm, FilterKind::imm);
+BENCHMARK_CAPTURE(filter_step, cv_naive, FilterKind::cv_naive);
 
 void group_args(benchmark::internal::Benchmark* b) {
   b->ArgNames({"N", "configs"});

@@ -14,6 +14,7 @@
 
 #include "command.hpp"
 #include "uavtrack/core/error.hpp"
+#include "uavtrack/engine/sweep.hpp"
 #include "uavtrack/eval/trackable_recording.hpp"
 #include "uavtrack/io/atomic_file.hpp"
 #include "uavtrack/sim/preset.hpp"
@@ -25,8 +26,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RunOptions {
-  std::string recording, output, tracker = "paper", config_file, filter, backend, miss, background;
-  int scans = 0;
+  std::string recording, output, tracker = "paper", config_file, filter, backend, miss, scans,
+      background;
   bool sliding = false;
   bool no_initial_position = false;
   double radius = 0;
@@ -40,7 +41,15 @@ TrackerConfig make_config(const RunOptions& o) {
   TrackerConfig c = tracker_profile(o.tracker, sim::default_datasets_dir());
   if (!o.config_file.empty()) c = read_tracker_config(o.config_file, c);
   if (!o.filter.empty()) c.filter = parse_filter(o.filter);
-  if (o.scans_opt->count() > 0) c.integration.scans = o.scans;
+  if (o.scans_opt->count() > 0) {
+    const int n = naming_flags({{"scans", "--scans"}}, [&] { return engine::parse_scans(o.scans); });
+    if (n == engine::kAdaptiveScans) {
+      if (!c.integration.adaptive) c.integration.adaptive.emplace();  // else the profile's
+    } else {
+      c.integration.scans = n;
+      c.integration.adaptive.reset();
+    }
+  }
   if (o.sliding) c.integration.sliding = true;
   if (o.radius_opt->count() > 0) c.radius_m = o.radius;
   if (!o.backend.empty()) c.backend = o.backend;
@@ -132,10 +141,11 @@ int run(const RunOptions& o) {
                      "the recording has none (groundtruth.tum), so the run cannot be evaluated");
   // Fewer scans than N give no frame in either integration mode.
   const std::size_t scans = tracked.scans().size();
-  if (scans < static_cast<std::size_t>(config.integration.scans))
+  const int fewest = config.integration.adaptive ? config.integration.adaptive->min_scans
+                                                 : config.integration.scans;
+  if (scans < static_cast<std::size_t>(fewest))
     throw InputError(o.recording, "scans",
-                     std::to_string(scans) +
-                         " scans are fewer than N = " + std::to_string(config.integration.scans));
+                     std::to_string(scans) + " scans are fewer than N = " + std::to_string(fewest));
   ApeOptions ape_options;
   ape_options.t_max_diff = o.t_max_diff;
   TrackedRun run = std::move(tracked.run(std::span(&config, 1), ape_options).front());
@@ -175,9 +185,10 @@ CommandRegistration reg{
       sub->add_flag("--no-initial-position", o->no_initial_position,
                     "Ignore the recording's start position: the tracker acquires the target "
                     "itself (needs a profile with loss handling, e.g. robust)");
-      sub->add_option("--filter", o->filter, "kf | ekf | cv | cv-ekf | imm (default kf)");
-      o->scans_opt =
-          sub->add_option("--scans", o->scans, "N scans integrated per frame (default 2)");
+      sub->add_option("--filter", o->filter, "kf | ekf | cv | cv-ekf | imm | cv-naive (default kf)");
+      o->scans_opt = sub->add_option(
+          "--scans", o->scans,
+          "N scans integrated per frame (default 2), or 'adaptive': N chosen per frame");
       sub->add_flag("--sliding", o->sliding,
                     "A frame at every scan over the last N (default tumbling)");
       o->radius_opt =

@@ -15,6 +15,44 @@ std::string mode_name(bool sliding) {
   return sliding ? "sliding" : "tumbling";
 }
 
+int parse_scans(const std::string& text) {
+  if (text == "adaptive") return kAdaptiveScans;
+  int n = 0;
+  std::size_t used = 0;
+  try {
+    n = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || n < 1)
+    throw SettingError("scans", "N must be at least 1 or 'adaptive', got '" + text + "'");
+  return n;
+}
+
+std::string scans_label(int scans) {
+  return scans == kAdaptiveScans ? "adaptive" : std::to_string(scans);
+}
+
+nlohmann::json scans_json(int scans) {
+  return scans == kAdaptiveScans ? nlohmann::json("adaptive") : nlohmann::json(scans);
+}
+
+// N (integration.adaptive dropped), or adaptive integration with the profile's parameters (the
+// defaults when it has none).
+void set_scans(TrackerConfig& config, int n, bool sliding) {
+  config.integration.sliding = sliding;
+  if (n == kAdaptiveScans) {
+    if (!config.integration.adaptive) config.integration.adaptive.emplace();
+  } else {
+    config.integration.scans = n;
+    config.integration.adaptive.reset();
+  }
+}
+
+int scans_of(const TrackerConfig& config) {
+  return config.integration.adaptive ? kAdaptiveScans : config.integration.scans;
+}
+
 std::string hash_json(const nlohmann::json& j) {
   const std::string text = j.dump();
   char hex[17];
@@ -82,7 +120,18 @@ std::vector<SweepSpec::Profile> profiles(const SweepSpec& spec) {
   return spec.trackers;
 }
 
+// Each adaptive combination chooses its own frames: a group of its own, named by its hash.
+void split_adaptive(Plan& plan, Group group) {
+  for (std::size_t m : group.members) {
+    Group own{group.recording, group.scans, group.sliding, group.extra_scans, group.backend, {m}, {}};
+    own.hash = hash_json({{"group", group.hash}, {"member", plan.combinations[m].hash}});
+    plan.groups.push_back(std::move(own));
+  }
+}
+
 }  // namespace
+
+namespace {
 
 Group make_group(const SweepSpec& spec, const std::string& recording_id, const std::string& code,
                  std::size_t r, int n, bool sliding, int extra_scans, const std::string& backend) {
@@ -95,6 +144,8 @@ Group make_group(const SweepSpec& spec, const std::string& recording_id, const s
   return group;
 }
 
+}  // namespace
+
 Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordings,
                const std::string& code) {
   Plan plan;
@@ -104,6 +155,7 @@ Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordin
     for (bool sliding : spec.sliding)
       for (int n : spec.scans)
         for (const std::string& backend : spec.backends) {
+          if (n == kAdaptiveScans && sliding) continue;  // adaptive integration is tumbling
           // One group per window: profiles whose window holds extra scans get their own.
           std::map<int, Group> by_window;
           const bool exact = search_backend(backend).exact;
@@ -112,8 +164,7 @@ Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordin
               for (double radius : spec.radii) {
                 TrackerConfig config = profile.config;
                 config.filter = filter;
-                config.integration.scans = n;
-                config.integration.sliding = sliding;
+                set_scans(config, n, sliding);
                 config.backend = backend;
                 config.radius_m = radius;
                 if (config.needs_points() && !exact) continue;  // it needs the points themselves
@@ -130,7 +181,12 @@ Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordin
               }
           if (by_window.empty())  // every combination skipped: the group still names the window
             by_window[0] = make_group(spec, recordings[r].id, code, r, n, sliding, 0, backend);
-          for (auto& [extra, group] : by_window) plan.groups.push_back(std::move(group));
+          for (auto& [extra, group] : by_window) {
+            if (n == kAdaptiveScans)
+              split_adaptive(plan, std::move(group));
+            else
+              plan.groups.push_back(std::move(group));
+          }
         }
   return plan;
 }
@@ -152,6 +208,8 @@ bool in_shard(std::size_t group_index, const Shard& shard) {
 
 nlohmann::json manifest(const SweepSpec& spec, const Plan& plan) {
   nlohmann::json filters = nlohmann::json::array(), modes = nlohmann::json::array();
+  nlohmann::json scans_axis = nlohmann::json::array();
+  for (int n : spec.scans) scans_axis.push_back(scans_json(n));
   for (FilterKind f : spec.filters) filters.push_back(to_string(f));
   for (bool s : spec.sliding) modes.push_back(mode_name(s));
   nlohmann::json recordings = nlohmann::json::array();
@@ -167,7 +225,7 @@ nlohmann::json manifest(const SweepSpec& spec, const Plan& plan) {
       {"format", 2},
       {"code", plan.code},
       {"filters", filters},
-      {"scans", spec.scans},
+      {"scans", scans_axis},
       {"modes", modes},
       {"backends", spec.backends},
       {"radii", spec.radii},

@@ -59,8 +59,9 @@ struct Sweep {
 
   const Loaded& recording_of(const Group& g) const { return recordings[g.recording]; }
   bool shares_reference(const Group& g) const {  // run as brute force's, after a check
+    // An adaptive group's frames are its own: no window stream to share with other backends.
     return options.exact_backends == ExactBackends::share && g.backend != kReferenceBackend &&
-           search_backend(g.backend).exact;
+           g.scans != kAdaptiveScans && search_backend(g.backend).exact;
   }
 };
 
@@ -135,7 +136,7 @@ void report_reuse(std::ostream& log, const Plan& plan, const std::vector<ReusedR
   for (const ReusedRun& r : reused) {
     const Combination& c = plan.combinations[r.combination];
     log << "  reused " << c.hash << " (" << to_string(c.config.filter)
-        << " N=" << c.config.integration.scans << " " << mode_name(c.config.integration.sliding)
+        << " N=" << scans_label(scans_of(c.config)) << " " << mode_name(c.config.integration.sliding)
         << " " << c.config.backend << " r=" << c.config.radius_m << ") from code " << r.from_code
         << "\n";
   }
@@ -158,6 +159,10 @@ void take_reused(Sweep& s) {
 // The scans covering the first `frames` frames of a window stream.
 std::span<const ScanView> prefix(std::span<const ScanView> scans, const Group& g,
                                  std::size_t frames) {
+  if (g.scans == kAdaptiveScans) {  // frames of state-dependent length: enough for the longest
+    const auto longest = static_cast<std::size_t>(kMaxAdaptiveScans);
+    return frames >= scans.size() / longest ? scans : scans.first(frames * longest);
+  }
   const WindowStream stream(scans, g.integration());
   if (frames >= stream.frame_count()) return scans;  // every frame (kVerifyAllFrames too)
   if (frames == 0) return scans.first(0);
@@ -328,7 +333,7 @@ class AccuracyPass {
     {
       std::lock_guard lock(log_mutex_);
       s_.log << "\nwarning: exact backend " << group.backend << " differs from brute force at "
-             << "frame " << *differs << " (N=" << group.scans << ", " << mode_name(group.sliding)
+             << "frame " << *differs << " (N=" << scans_label(group.scans) << ", " << mode_name(group.sliding)
              << "); running it in full\n";
     }
     run_group(g);

@@ -47,8 +47,10 @@ class PaperLane final : public Lane {
  public:
   PaperLane(const TrackerConfig& config, const TrackStart& start, std::vector<FrameResult>& out)
       : filter_(make_filter(config, start.stamp_s, start.position_sensor)),
+        radius_m_(config.radius_m),
         radius_(static_cast<float>(config.radius_m)),
         recency_tau_s_(config.measurement.recency_tau_s),
+        widens_(config.filter == FilterKind::cv),
         miss_(config.miss),
         out_(out) {}
 
@@ -60,9 +62,11 @@ class PaperLane final : public Lane {
     r.search_centre = filter_->predict(frame.stamp_s);
     const auto t1 = Clock::now();
     const Eigen::Vector3f centre = r.search_centre.cast<float>();
+    const float radius =
+        widens_ ? static_cast<float>(filter_->search_radius(frame.stamp_s, radius_m_)) : radius_;
     const Measured m = recency_tau_s_ > 0
-                           ? recency_weighted_mean(search, frame, centre, radius_, recency_tau_s_)
-                           : plain_mean(search, centre, radius_);
+                           ? recency_weighted_mean(search, frame, centre, radius, recency_tau_s_)
+                           : plain_mean(search, centre, radius);
     const auto t2 = Clock::now();
     if (m.found) {
       filter_->update(m.mean);
@@ -77,10 +81,14 @@ class PaperLane final : public Lane {
     r.filter_s = seconds(t0, t1) + seconds(t2, t3);
   }
 
+  Motion motion() const override { return motion_of(*filter_); }
+
  private:
   std::unique_ptr<Filter> filter_;
+  double radius_m_;
   float radius_;
   double recency_tau_s_;
+  bool widens_;  // the paper's CV: the radius grows with the time since the last detection
   MissPolicy miss_;
   std::vector<FrameResult>& out_;
 };
@@ -95,6 +103,12 @@ void require_points(const TrackerConfig& config, const NeighborSearch& search) {
         std::string(search.name()) +
         "' does not return exactly: use an exact backend (brute, pcl-kdtree, nanoflann, "
         "pcl-octree, voxel-hash)");
+}
+
+Motion motion_of(const Filter& filter) {
+  const double t = filter.stamp();
+  const Eigen::Vector3d p = filter.extrapolate(t);
+  return {p, (filter.extrapolate(t + 1.0) - p).norm()};
 }
 
 std::unique_ptr<Lane> make_paper_lane(const TrackerConfig& config, const TrackStart& start,

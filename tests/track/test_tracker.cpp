@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numeric>
 
 #include "track/synthetic.hpp"
@@ -60,9 +61,12 @@ INSTANTIATE_TEST_SUITE_P(
                     Case{FilterKind::ekf, 5, false}, Case{FilterKind::cv, 5, false},
                     Case{FilterKind::kf, 5, true}, Case{FilterKind::ekf, 5, true},
                     Case{FilterKind::cv, 5, true}, Case{FilterKind::imm, 2, false},
-                    Case{FilterKind::imm, 5, false}, Case{FilterKind::imm, 5, true}),
+                    Case{FilterKind::imm, 5, false}, Case{FilterKind::imm, 5, true},
+                    Case{FilterKind::cv_naive, 2, false}, Case{FilterKind::cv_naive, 5, true}),
     [](const auto& info) {
-      return to_string(info.param.filter) + "_N" + std::to_string(info.param.scans) +
+      std::string name = to_string(info.param.filter);
+      std::replace(name.begin(), name.end(), '-', '_');  // a test name has no '-'
+      return name + "_N" + std::to_string(info.param.scans) +
              (info.param.sliding ? "_sliding" : "_tumbling");
     });
 
@@ -94,7 +98,8 @@ TEST(Tracker, MissesPredictAndAreCounted) {
     s.buffers[k] = kept;
   }
   s.scans = test::views(s.buffers);
-  for (const FilterKind filter : {FilterKind::kf, FilterKind::ekf, FilterKind::cv}) {
+  for (const FilterKind filter :
+       {FilterKind::kf, FilterKind::ekf, FilterKind::cv, FilterKind::cv_naive}) {
     TrackerConfig config;
     config.filter = filter;
     const auto frames = track(s.scans, s.start, config);
@@ -106,7 +111,11 @@ TEST(Tracker, MissesPredictAndAreCounted) {
       if (!f.detected) {
         ++misses;
         EXPECT_EQ(f.points, 0u);
-        EXPECT_EQ(f.estimate, f.search_centre);  // the prediction (or extrapolation) stands
+        if (filter == FilterKind::cv) {
+          EXPECT_EQ(f.estimate, frames[49].estimate);  // the last detection is held
+        } else {
+          EXPECT_EQ(f.estimate, f.search_centre);  // the prediction (or extrapolation) stands
+        }
       }
     }
     EXPECT_EQ(misses, 5u);

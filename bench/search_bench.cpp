@@ -29,7 +29,7 @@
 #include <random>
 #include <string>
 
-#include "uavtrack/engine/sweep.hpp"
+#include "uavtrack/engine/plan.hpp"
 #include "uavtrack/io/recording.hpp"
 #include "uavtrack/search/neighbor_search.hpp"
 #include "uavtrack/track/tracker.hpp"

@@ -14,7 +14,7 @@
 
 #include "command.hpp"
 #include "uavtrack/core/error.hpp"
-#include "uavtrack/engine/sweep.hpp"
+#include "uavtrack/engine/plan.hpp"
 #include "uavtrack/eval/trackable_recording.hpp"
 #include "uavtrack/io/atomic_file.hpp"
 #include "uavtrack/sim/preset.hpp"

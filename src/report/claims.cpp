@@ -21,18 +21,10 @@ std::string num(double v, int decimals) {
   return out.str();
 }
 
-/// A run's label is "<profile> <filter>" when profiles were swept, else "<filter>".
-std::string labelled(const std::string& profile, const std::string& filter) {
-  return profile.empty() ? filter : profile + " " + filter;
-}
-
 std::vector<std::string> profiles(const SweepData& data) {
   std::vector<std::string> out;
-  for (const std::string& f : data.filters) {
-    const auto space = f.rfind(' ');
-    const std::string p = space == std::string::npos ? "" : f.substr(0, space);
-    if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
-  }
+  for (const TrackerFilter& f : data.filters)
+    if (std::find(out.begin(), out.end(), f.tracker) == out.end()) out.push_back(f.tracker);
   return out;
 }
 
@@ -42,7 +34,7 @@ struct Scope {
   double radius = 0;
 
   const RunData* run(const std::string& filter, int n) const {
-    return data.find(recording, labelled(profile, filter), n, mode, backend, radius);
+    return data.find(recording, {profile, filter}, n, mode, backend, radius);
   }
   /// Coverage while observable, or the plain coverage for run files from before it existed.
   static double kept(const RunData& r) {

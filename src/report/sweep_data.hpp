@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "uavtrack/engine/sweep.hpp"
+#include "uavtrack/engine/plan.hpp"
 
 namespace uavtrack::report {
 

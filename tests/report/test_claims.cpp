@@ -8,9 +8,15 @@ namespace {
 
 struct Sweep {
   SweepData data;
-  Sweep(std::vector<std::string> filters) {
+  // Labels "kf" or "<profile> kf", as the report shows them.
+  static TrackerFilter split(const std::string& label) {
+    const auto space = label.rfind(' ');
+    if (space == std::string::npos) return {"", label};
+    return {label.substr(0, space), label.substr(space + 1)};
+  }
+  explicit Sweep(const std::vector<std::string>& labels) {
     data.recordings = {{"r1", "flight", 10, 1000, 0, {}}};
-    data.filters = std::move(filters);
+    for (const std::string& l : labels) data.filters.push_back(split(l));
     data.scans = {2, 10};
     data.modes = {"tumbling"};
     data.backends = {"brute"};
@@ -19,7 +25,8 @@ struct Sweep {
   void run(const std::string& filter, int n, double ape, double in_view) {
     RunData r;
     r.recording = "r1";
-    r.filter = filter;
+    r.tracker = split(filter).tracker;
+    r.filter = split(filter).filter;
     r.scans = n;
     r.mode = "tumbling";
     r.backend = "brute";

@@ -168,6 +168,8 @@ Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordin
                 config.backend = backend;
                 config.radius_m = radius;
                 if (config.needs_points() && !exact) continue;  // it needs the points themselves
+                // A profile with a window of its own (authors: N + 1) has no adaptive variant.
+                if (n == kAdaptiveScans && config.integration.extra_scans != 0) continue;
                 nlohmann::json key =
                     combination_key(recordings[r], config, spec.ape, spec.quality, code);
                 const std::string hash = hash_json(key);

@@ -37,6 +37,10 @@ void validate(const TrackerConfig& c) {
   if (const auto& a = c.integration.adaptive) {
     if (c.integration.sliding)
       throw UsageError("config: integration.adaptive: adaptive integration is tumbling only");
+    if (c.integration.extra_scans != 0)
+      throw UsageError(
+          "config: integration.adaptive: extra_scans is for fixed windows (adaptive integration "
+          "chooses each window's length)");
     if (a->min_scans > a->max_scans)
       throw UsageError("config: integration.adaptive: min_scans " + std::to_string(a->min_scans) +
                        " is above max_scans " + std::to_string(a->max_scans));

@@ -160,6 +160,10 @@ TEST(AuthorsProfile, IsTheirCodesSettingsAndKeepsTheSyntheticTarget) {
   EXPECT_DOUBLE_EQ(c.kf.fixed_dt_s, 0.01);
   EXPECT_EQ(c.ekf.model, EkfModel::covariance_only);
   EXPECT_FALSE(c.robust());
+  TrackerConfig adaptive = c;  // its window is N + 1 scans: no adaptive variant
+  adaptive.integration.sliding = false;
+  adaptive.integration.adaptive.emplace();
+  EXPECT_THROW(validate(adaptive), UsageError);
 
   const test::SyntheticTarget target;
   const auto buffers = target.make();

@@ -186,3 +186,30 @@ TEST(TrackerProfiles, ShippedProfilesReadAndUnknownNamesAreRejected) {
 
 }  // namespace
 }  // namespace uavtrack
+
+namespace uavtrack {
+namespace {
+
+TEST(RobustTracker, ABackgroundRecordingIsSceneFromTheFirstFrame) {
+  // The same hall recorded empty (the target hidden all along), passed as the background: the
+  // floor under the resting target is scene before anything could be learned, so the very first
+  // frame measures the target alone. Without it (and without the support plane, which would
+  // otherwise cover that floor) the first frame takes floor returns near the target too.
+  FloorScene empty_hall;
+  empty_hall.hidden_from_s = 0;
+  empty_hall.hidden_to_s = 1e9;
+  const FloorRun hall{FloorScene{}}, empty{empty_hall};
+  TrackerConfig c = profile("robust");
+  c.background.support_plane = false;
+  TrackStart with = hall.start();
+  with.background = empty.scans;
+  const auto plain = track(hall.scans, hall.start(), c);
+  const auto seeded = track(hall.scans, with, c);
+  ASSERT_FALSE(plain.empty());
+  ASSERT_EQ(plain.size(), seeded.size());
+  EXPECT_LT(seeded.front().points, plain.front().points);
+  EXPECT_LT(hall.max_error_after(seeded, 0.0), 0.4);
+}
+
+}  // namespace
+}  // namespace uavtrack

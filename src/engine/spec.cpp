@@ -80,6 +80,44 @@ std::vector<int> read_scans(const nlohmann::json& axis, const std::filesystem::p
 
 }  // namespace
 
+int parse_scans(const std::string& text) {
+  if (text == "adaptive") return kAdaptiveScans;
+  int n = 0;
+  std::size_t used = 0;
+  try {
+    n = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || n < 1)
+    throw SettingError("scans", "N must be at least 1 or 'adaptive', got '" + text + "'");
+  return n;
+}
+
+std::string scans_label(int scans) {
+  return scans == kAdaptiveScans ? "adaptive" : std::to_string(scans);
+}
+
+nlohmann::json scans_json(int scans) {
+  return scans == kAdaptiveScans ? nlohmann::json("adaptive") : nlohmann::json(scans);
+}
+
+// N (integration.adaptive dropped), or adaptive integration with the profile's parameters (the
+// defaults when it has none).
+void set_scans(TrackerConfig& config, int n, bool sliding) {
+  config.integration.sliding = sliding;
+  if (n == kAdaptiveScans) {
+    if (!config.integration.adaptive) config.integration.adaptive.emplace();
+  } else {
+    config.integration.scans = n;
+    config.integration.adaptive.reset();
+  }
+}
+
+int scans_of(const TrackerConfig& config) {
+  return config.integration.adaptive ? kAdaptiveScans : config.integration.scans;
+}
+
 std::vector<SweepSpec::Profile> load_profiles(const std::vector<std::string>& names) {
   std::vector<SweepSpec::Profile> out;
   for (const std::string& name : names)

@@ -28,8 +28,7 @@ Measured recency_weighted_mean(const NeighborSearch& search, const FrameInput& f
   const std::vector<PointRef> found = search.radius_points(centre, radius);
   for (const PointRef& p : found) {
     const ScanView& scan = frame.window[p.scan];
-    const double t = scan.start_s() + static_cast<double>(scan.offset_ns[p.index]) * 1e-9;
-    const double w = std::exp((t - ref_s) / tau_s);
+    const double w = std::exp((scan.point_time_s(p.index) - ref_s) / tau_s);
     sum += w * Eigen::Vector3d(scan.x[p.index], scan.y[p.index], scan.z[p.index]);
     weights += w;
   }

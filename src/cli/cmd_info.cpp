@@ -25,7 +25,7 @@ struct Extents {
 };
 
 struct Info {
-  std::size_t scans = 0;
+  std::size_t scan_count = 0;
   std::uint64_t points = 0;
   double start_s = 0, duration_s = 0, point_rate_hz = 0;
   Stats period;  // of start-time differences
@@ -90,12 +90,12 @@ Extents extents(const Recording& rec) {
 
 Info gather(const Recording& rec) {
   Info info;
-  info.scans = rec.scan_count();
+  info.scan_count = rec.scan_count();
   info.points = rec.point_count();
-  if (info.scans > 0) {
+  if (info.scan_count > 0) {
     info.start_s = rec.scan(0).start_s();
     const double span =
-        static_cast<double>(rec.scan(info.scans - 1).start_ns - rec.scan(0).start_ns) * 1e-9;
+        static_cast<double>(rec.scan(info.scan_count - 1).start_ns - rec.scan(0).start_ns) * 1e-9;
     info.duration_s = span + rec.meta().scan_period_s;  // the last scan lasts one period
     info.point_rate_hz = static_cast<double>(info.points) / info.duration_s;
     info.gt_coverage =
@@ -110,7 +110,7 @@ nlohmann::json to_json(const Info& info, const Recording& rec) {
   const RecordingMeta& m = rec.meta();
   nlohmann::json j{
       {"path", rec.path().string()},
-      {"scans", info.scans},
+      {"scans", info.scan_count},
       {"points", info.points},
       {"start_s", info.start_s},
       {"duration_s", info.duration_s},
@@ -138,7 +138,7 @@ nlohmann::json to_json(const Info& info, const Recording& rec) {
 void print_text(const Info& info, const Recording& rec) {
   const RecordingMeta& m = rec.meta();
   std::printf("recording     %s\n", rec.path().c_str());
-  std::printf("scans         %zu\n", info.scans);
+  std::printf("scans         %zu\n", info.scan_count);
   std::printf("points        %llu (%llu without return)\n",
               static_cast<unsigned long long>(info.points),
               static_cast<unsigned long long>(info.extents.no_return));

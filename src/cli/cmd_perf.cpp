@@ -52,7 +52,7 @@ struct ReplayOptions {
   std::string recording;
   std::string backend{kReferenceBackend};
   std::string filter = "kf";
-  int scans = 10;
+  int scans_per_frame = 10;
   bool sliding = false;
   std::size_t max_scans = 0;  // 0: all
 };
@@ -80,7 +80,7 @@ int run_replay(const ReplayOptions& o) {
   TrackerConfig config;
   config.filter = parse_filter(o.filter);
   config.backend = o.backend;
-  config.integration.scans = o.scans;
+  config.integration.scans_per_frame = o.scans_per_frame;
   config.integration.sliding = o.sliding;
   make_search(config.backend);  // an unknown name fails here, before anything is measured
 
@@ -88,7 +88,7 @@ int run_replay(const ReplayOptions& o) {
   std::size_t detected = 0;
   for (const FrameResult& f : frames) detected += f.detected ? 1 : 0;
   std::cout << "replay " << o.backend << " " << (o.sliding ? "sliding" : "tumbling")
-            << " N=" << o.scans << ": " << scans.size() << " scans, " << frames.size()
+            << " N=" << o.scans_per_frame << ": " << scans.size() << " scans, " << frames.size()
             << " frames, " << detected << " detected, checksum " << std::hex << std::setw(16)
             << std::setfill('0') << checksum(frames) << std::dec << "\n";
   return 0;
@@ -248,7 +248,7 @@ CommandRegistration reg{
       replay->add_option("--rec", r->recording, "Recording directory")->required();
       replay->add_option("--backend", r->backend, "Search backend")->capture_default_str();
       replay->add_option("--filter", r->filter, "kf | ekf | cv | cv-ekf | imm")->capture_default_str();
-      replay->add_option("--scans", r->scans, "N: scans per frame")
+      replay->add_option("--scans", r->scans_per_frame, "N: scans per frame")
           ->capture_default_str()
           ->check(CLI::PositiveNumber);
       replay->add_flag("--sliding", r->sliding, "Sliding window (default tumbling)");

@@ -26,7 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RunOptions {
-  std::string recording, output, tracker = "paper", config_file, filter, backend, miss, scans,
+  std::string recording, output, tracker = "paper", config_file, filter, backend, miss, scans_per_frame,
       background;
   bool sliding = false;
   bool no_initial_position = false;
@@ -42,11 +42,11 @@ TrackerConfig make_config(const RunOptions& o) {
   if (!o.config_file.empty()) c = read_tracker_config(o.config_file, c);
   if (!o.filter.empty()) c.filter = parse_filter(o.filter);
   if (o.scans_opt->count() > 0) {
-    const int n = naming_flags({{"scans", "--scans"}}, [&] { return engine::parse_scans(o.scans); });
+    const int n = naming_flags({{"scans", "--scans"}}, [&] { return engine::parse_scans(o.scans_per_frame); });
     if (n == engine::kAdaptiveScans) {
       if (!c.integration.adaptive) c.integration.adaptive.emplace();  // else the profile's
     } else {
-      c.integration.scans = n;
+      c.integration.scans_per_frame = n;
       c.integration.adaptive.reset();
     }
   }
@@ -142,7 +142,7 @@ int run(const RunOptions& o) {
   // Fewer scans than N give no frame in either integration mode.
   const std::size_t scans = tracked.scans().size();
   const int fewest = config.integration.adaptive ? config.integration.adaptive->min_scans
-                                                 : config.integration.scans;
+                                                 : config.integration.scans_per_frame;
   if (scans < static_cast<std::size_t>(fewest))
     throw InputError(o.recording, "scans",
                      std::to_string(scans) + " scans are fewer than N = " + std::to_string(fewest));
@@ -187,7 +187,7 @@ CommandRegistration reg{
                     "itself (needs a profile with loss handling, e.g. robust)");
       sub->add_option("--filter", o->filter, "kf | ekf | cv | cv-ekf | imm | cv-naive (default kf)");
       o->scans_opt = sub->add_option(
-          "--scans", o->scans,
+          "--scans", o->scans_per_frame,
           "N scans integrated per frame (default 2), or 'adaptive': N chosen per frame");
       sub->add_flag("--sliding", o->sliding,
                     "A frame at every scan over the last N (default tumbling)");

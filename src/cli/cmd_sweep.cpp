@@ -21,7 +21,7 @@ namespace {
 
 struct SweepCliOptions {
   std::string config, output, shard = "1/1", progress = "auto", verify_frames = "100";
-  std::vector<std::string> recordings, filters, trackers, modes, backends, scans;
+  std::vector<std::string> recordings, filters, trackers, modes, backends, scans_per_frame;
   std::vector<double> radii;
   bool sliding = false, quiet = false, no_timing = false, reuse_other_code = false;
   int threads = 0;
@@ -51,9 +51,9 @@ engine::SweepSpec build_spec(const SweepCliOptions& o, const CLI::App& sub) {
     for (const auto& f : o.filters) spec.filters.push_back(parse_filter(f));
   }
   if (sub.count("--scans")) {
-    spec.scans.clear();
-    for (const auto& n : o.scans)
-      spec.scans.push_back(
+    spec.scans_per_frame.clear();
+    for (const auto& n : o.scans_per_frame)
+      spec.scans_per_frame.push_back(
           naming_flags({{"scans", "--scans"}}, [&] { return engine::parse_scans(n); }));
   }
   if (sub.count("--backends")) spec.backends = engine::expand_backends(o.backends);
@@ -167,7 +167,7 @@ CommandRegistration reg{
                           "); "
                           "robust runs on the exact backends only")
           ->delimiter(',');
-      sub->add_option("--scans", o->scans,
+      sub->add_option("--scans", o->scans_per_frame,
                       "Integration rates N, e.g. 2,5,10,20,50; 'adaptive': N chosen per frame")
           ->delimiter(',');
       sub->add_option("--modes", o->modes, "Integration modes: tumbling,sliding")

@@ -44,15 +44,15 @@ RecordingInfo describe(const Recording& recording) {
   RecordingInfo info;
   info.name = recording.path().filename().string();
   if (info.name.empty()) info.name = recording.path().parent_path().filename().string();
-  info.scans = recording.scan_count();
+  info.scan_count = recording.scan_count();
   info.points = recording.point_count();
-  if (info.scans > 0) {
-    const ScanView first = recording.scan(0), last = recording.scan(info.scans - 1);
+  if (info.scan_count > 0) {
+    const ScanView first = recording.scan(0), last = recording.scan(info.scan_count - 1);
     const double end = last.start_s() + recording.meta().scan_period_s;
     info.duration_s = end - first.start_s();
   }
   nlohmann::json fingerprint = {{"meta", to_json(recording.meta())},
-                                {"scans", info.scans},
+                                {"scans", info.scan_count},
                                 {"points", info.points},
                                 {"scans_checksum", recording.scans_checksum()},
                                 {"ground_truth", trajectory_checksum(recording.ground_truth())}};
@@ -86,7 +86,7 @@ std::vector<SweepSpec::Profile> profiles(const SweepSpec& spec) {
 void split_adaptive(Plan& plan, Group group) {
   for (std::size_t m : group.members) {
     Group own{
-        group.recording, group.scans, group.sliding, group.extra_scans, group.backend, {m}, {}};
+        group.recording, group.scans_per_frame, group.sliding, group.extra_scans, group.backend, {m}, {}};
     own.hash = hash_json({{"group", group.hash}, {"member", plan.combinations[m].hash}});
     plan.groups.push_back(std::move(own));
   }
@@ -116,7 +116,7 @@ Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordin
   plan.recordings = recordings;
   for (std::size_t r = 0; r < recordings.size(); ++r)
     for (bool sliding : spec.sliding)
-      for (int n : spec.scans)
+      for (int n : spec.scans_per_frame)
         for (const std::string& backend : spec.backends) {
           if (n == kAdaptiveScans && sliding) continue;  // adaptive integration is tumbling
           // One group per window: profiles whose window holds extra scans get their own.
@@ -174,14 +174,14 @@ bool in_shard(std::size_t group_index, const Shard& shard) {
 nlohmann::json manifest(const SweepSpec& spec, const Plan& plan) {
   nlohmann::json filters = nlohmann::json::array(), modes = nlohmann::json::array();
   nlohmann::json scans_axis = nlohmann::json::array();
-  for (int n : spec.scans) scans_axis.push_back(scans_json(n));
+  for (int n : spec.scans_per_frame) scans_axis.push_back(scans_json(n));
   for (FilterKind f : spec.filters) filters.push_back(to_string(f));
   for (bool s : spec.sliding) modes.push_back(mode_name(s));
   nlohmann::json recordings = nlohmann::json::array();
   for (const RecordingInfo& r : plan.recordings)
     recordings.push_back({{"id", r.id},
                           {"name", r.name},
-                          {"scans", r.scans},
+                          {"scans", r.scan_count},
                           {"points", r.points},
                           {"duration_s", r.duration_s}});
   nlohmann::json runs = nlohmann::json::array();

@@ -61,7 +61,7 @@ struct Sweep {
   bool shares_reference(const Group& g) const {  // run as brute force's, after a check
     // An adaptive group's frames are its own: no window stream to share with other backends.
     return options.exact_backends == ExactBackends::share && g.backend != kReferenceBackend &&
-           g.scans != kAdaptiveScans && search_backend(g.backend).exact;
+           g.scans_per_frame != kAdaptiveScans && search_backend(g.backend).exact;
   }
 };
 
@@ -159,7 +159,7 @@ void take_reused(Sweep& s) {
 // The scans covering the first `frames` frames of a window stream.
 std::span<const ScanView> prefix(std::span<const ScanView> scans, const Group& g,
                                  std::size_t frames) {
-  if (g.scans == kAdaptiveScans) {  // frames of state-dependent length: enough for the longest
+  if (g.scans_per_frame == kAdaptiveScans) {  // frames of state-dependent length: enough for the longest
     const auto longest = static_cast<std::size_t>(kMaxAdaptiveScans);
     return frames >= scans.size() / longest ? scans : scans.first(frames * longest);
   }
@@ -197,7 +197,7 @@ struct Task {
 // Costliest tasks first (sliding over large windows), so two cores do not end the sweep with
 // one long task running alone. Only the order changes, never a result.
 double task_cost(const Group& g, bool shared) {
-  const double per_frame = g.sliding ? g.scans : 1.0;
+  const double per_frame = g.sliding ? g.scans_per_frame : 1.0;
   return per_frame * (shared ? 0.5 : g.backend == kReferenceBackend ? 0.2 : 1.0);
 }
 
@@ -205,7 +205,7 @@ std::vector<Task> make_tasks(const Sweep& s) {
   std::vector<Task> tasks;
   std::map<std::tuple<std::size_t, int, bool, int>, std::size_t> shared;  // stream -> task
   const auto stream = [](const Group& g) {
-    return std::make_tuple(g.recording, g.scans, g.sliding, g.extra_scans);
+    return std::make_tuple(g.recording, g.scans_per_frame, g.sliding, g.extra_scans);
   };
   for (std::size_t g : s.groups) {
     const Group& group = s.plan.groups[g];
@@ -233,7 +233,7 @@ std::vector<EtaTask> eta_tasks(const Plan& plan, const std::vector<Task>& tasks)
   std::vector<EtaTask> out;
   for (const Task& t : tasks) {
     const Group& g = plan.groups[t.group ? *t.group : t.exact.front()];
-    out.push_back({t.group ? g.backend : "brute+exact", g.scans, g.sliding, t.cost});
+    out.push_back({t.group ? g.backend : "brute+exact", g.scans_per_frame, g.sliding, t.cost});
   }
   return out;
 }
@@ -333,7 +333,7 @@ class AccuracyPass {
     {
       std::lock_guard lock(log_mutex_);
       s_.log << "\nwarning: exact backend " << group.backend << " differs from brute force at "
-             << "frame " << *differs << " (N=" << scans_label(group.scans) << ", " << mode_name(group.sliding)
+             << "frame " << *differs << " (N=" << scans_label(group.scans_per_frame) << ", " << mode_name(group.sliding)
              << "); running it in full\n";
     }
     run_group(g);

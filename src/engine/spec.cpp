@@ -109,13 +109,13 @@ void set_scans(TrackerConfig& config, int n, bool sliding) {
   if (n == kAdaptiveScans) {
     if (!config.integration.adaptive) config.integration.adaptive.emplace();
   } else {
-    config.integration.scans = n;
+    config.integration.scans_per_frame = n;
     config.integration.adaptive.reset();
   }
 }
 
 int scans_of(const TrackerConfig& config) {
-  return config.integration.adaptive ? kAdaptiveScans : config.integration.scans;
+  return config.integration.adaptive ? kAdaptiveScans : config.integration.scans_per_frame;
 }
 
 std::vector<SweepSpec::Profile> load_profiles(const std::vector<std::string>& names) {
@@ -146,7 +146,7 @@ SweepSpec spec_from_json(const nlohmann::json& j, const std::filesystem::path& s
   }
   if (file.filters) spec.filters = *file.filters;
   if (file.trackers) spec.trackers = load_profiles(*file.trackers);
-  if (scans) spec.scans = *scans;
+  if (scans) spec.scans_per_frame = *scans;
   if (file.modes) {
     spec.sliding.clear();
     for (const Mode m : *file.modes) spec.sliding.push_back(m == Mode::sliding);
@@ -186,7 +186,7 @@ void validate(const SweepSpec& spec) {
   std::vector<int> filters;
   for (FilterKind f : spec.filters) filters.push_back(static_cast<int>(f));
   require_unique(filters, "filters");
-  require_unique(spec.scans, "scans");
+  require_unique(spec.scans_per_frame, "scans");
   std::vector<int> modes(spec.sliding.begin(), spec.sliding.end());
   require_unique(modes, "modes");
   require_unique(spec.backends, "backends");
@@ -194,14 +194,14 @@ void validate(const SweepSpec& spec) {
   std::vector<std::string> trackers;
   for (const SweepSpec::Profile& p : spec.trackers) trackers.push_back(p.name);
   if (!trackers.empty()) require_unique(trackers, "trackers");
-  for (int n : spec.scans)
+  for (int n : spec.scans_per_frame)
     if (n < 1 && n != kAdaptiveScans)
       throw SettingError("scans", "N must be >= 1, got " + std::to_string(n));
   for (double r : spec.radii)
     if (!(r > 0)) throw SettingError("radii", "a radius must be > 0");
   for (const std::string& b : spec.backends) search_backend(b);  // UsageError listing known names
   TrackerConfig probe = spec.base;
-  set_scans(probe, spec.scans.front(), false);
+  set_scans(probe, spec.scans_per_frame.front(), false);
   probe.radius_m = spec.radii.front();
   probe.backend = spec.backends.front();
   uavtrack::validate(probe);

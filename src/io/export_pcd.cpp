@@ -1,7 +1,6 @@
+// `export pcd`: a recording as a PCD sequence (format in pcd.cpp), one file per window.
 #include <Eigen/Geometry>
-#include <charconv>
 #include <cstdio>
-#include <ostream>
 #include <string>
 
 #include "uavtrack/core/error.hpp"
@@ -12,13 +11,6 @@ namespace uavtrack {
 namespace fs = std::filesystem;
 
 namespace {
-template <class T>
-void put_number(std::ostream& out, T v) {
-  char buffer[32];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);  // shortest round trip
-  out.write(buffer, end - buffer);
-}
-
 /// "<seconds>.<9 digits>.pcd": exact, and never mistaken for another unit by import pcd.
 std::string pcd_name(std::int64_t start_ns) {
   if (start_ns < 0) return std::to_string(start_ns) + ".pcd";
@@ -28,46 +20,7 @@ std::string pcd_name(std::int64_t start_ns) {
                 static_cast<long long>(start_ns % 1'000'000'000));
   return name;
 }
-
-template <class T>
-void put_binary(std::ostream& out, T v) {
-  out.write(reinterpret_cast<const char*>(&v), sizeof v);
-}
 }  // namespace
-
-void write_pcd(std::ostream& out, const ScanView& scan, PcdEncoding encoding) {
-  const std::size_t n = scan.size();
-  out << "# .PCD v0.7 - Point Cloud Data file format\n"
-         "VERSION 0.7\n"
-         "FIELDS x y z intensity t tag line\n"
-         "SIZE 4 4 4 4 4 1 1\n"
-         "TYPE F F F F U U U\n"
-         "COUNT 1 1 1 1 1 1 1\n"
-      << "WIDTH " << n << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n << "\nDATA "
-      << (encoding == PcdEncoding::ascii ? "ascii" : "binary") << "\n";
-  for (std::size_t i = 0; i < n; ++i) {
-    const float intensity = scan.reflectivity[i];
-    if (encoding == PcdEncoding::binary) {
-      put_binary(out, scan.x[i]);
-      put_binary(out, scan.y[i]);
-      put_binary(out, scan.z[i]);
-      put_binary(out, intensity);
-      put_binary(out, scan.offset_ns[i]);
-      put_binary(out, scan.tag[i]);
-      put_binary(out, scan.line[i]);
-      continue;
-    }
-    put_number(out, scan.x[i]);
-    out << ' ';
-    put_number(out, scan.y[i]);
-    out << ' ';
-    put_number(out, scan.z[i]);
-    out << ' ';
-    put_number(out, intensity);
-    out << ' ' << scan.offset_ns[i] << ' ' << unsigned{scan.tag[i]} << ' ' << unsigned{scan.line[i]}
-        << '\n';
-  }
-}
 
 std::size_t export_pcd(const Recording& recording, const fs::path& dir,
                        const PcdExportOptions& options) {

@@ -51,7 +51,7 @@ std::string ImportSummary::summary() const {
   std::snprintf(line, sizeof line,
                 "%zu frames -> %zu scans of %.4g s, %llu points (%zu non-finite dropped), "
                 "%zu ground-truth poses",
-                frames, scans, scan_period_s, static_cast<unsigned long long>(points),
+                frames, scan_count, scan_period_s, static_cast<unsigned long long>(points),
                 dropped_non_finite, ground_truth_poses);
   return line;
 }
@@ -84,7 +84,7 @@ struct RecordingImport::Impl {
     } catch (const std::invalid_argument& e) {
       throw InputError(source, emitting_where, e.what());
     }
-    ++summary.scans;
+    ++summary.scan_count;
     summary.points += scan.size();
   }
 
@@ -156,7 +156,7 @@ ImportSummary RecordingImport::finish(nlohmann::json provenance) {
     im.emitting_where = "re-cut scans";
     im.cutter->finish();
   }
-  if (im.summary.scans == 0 || im.summary.points == 0)
+  if (im.summary.scan_count == 0 || im.summary.points == 0)
     throw InputError(im.source, "point clouds", "no points to import");
 
   RecordingMeta meta;

@@ -50,7 +50,7 @@ Row lowest_error(const Scope& s) {
   std::string best_label = "KF N = 2";
   double best = kf2->ape_mean;
   for (const char* f : {"kf", "ekf", "cv"})
-    for (int n : s.data.scans)
+    for (int n : s.data.scans_per_frame)
       if (const RunData* r = s.run(f, n); r && r != kf2 && r->ape_mean < best) {
         best = r->ape_mean;
         best_label = f + std::string(" N = ") + std::to_string(n);
@@ -64,7 +64,7 @@ Row lowest_error(const Scope& s) {
 Row ekf_worse(const Scope& s) {
   int compared = 0, worse = 0;
   std::string figures;
-  for (int n : s.data.scans) {
+  for (int n : s.data.scans_per_frame) {
     const RunData* kf = s.run("kf", n);
     const RunData* ekf = s.run("ekf", n);
     if (!kf || !ekf) continue;
@@ -83,7 +83,7 @@ Row ekf_worse(const Scope& s) {
 std::pair<double, bool> worst_coverage(const Scope& s, const std::string& filter) {
   double worst = std::numeric_limits<double>::infinity();
   bool any = false;
-  for (int n : s.data.scans)
+  for (int n : s.data.scans_per_frame)
     if (const RunData* r = s.run(filter, n)) {
       worst = std::min(worst, Scope::kept(*r));
       any = true;

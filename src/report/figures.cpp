@@ -98,7 +98,7 @@ std::vector<std::size_t> loss_starts(const RunData& run, double distance, double
 Png boxplot_figure(const SweepData& data, const std::string& recording, double radius) {
   const std::string backend = data.reference_backend();
   const int rows = static_cast<int>(data.modes.size());
-  Figure figure(std::max(900, 78 * static_cast<int>(data.filters.size() * data.scans.size()) + 330),
+  Figure figure(std::max(900, 78 * static_cast<int>(data.filters.size() * data.scans_per_frame.size()) + 330),
                 48 + 380 * rows);
   std::string scope = "all recordings pooled";
   for (const RecordingData& rec : data.recordings)
@@ -109,13 +109,13 @@ Png boxplot_figure(const SweepData& data, const std::string& recording, double r
   std::vector<std::string> labels;
   std::vector<Colour> colours;
   for (const TrackerFilter& f : data.filters)
-    for (int n : data.scans) {
+    for (int n : data.scans_per_frame) {
       labels.push_back(run_label(f.label(), n));
       colours.push_back(filter_colour(f.label()));
     }
   for (std::size_t m = 0; m < data.modes.size(); ++m)
     for (const TrackerFilter& f : data.filters)
-      for (int n : data.scans) {
+      for (int n : data.scans_per_frame) {
         std::vector<double> errors;
         for (const RecordingData& rec : data.recordings) {
           if (!recording.empty() && rec.id != recording) continue;
@@ -163,7 +163,7 @@ Png boxplot_figure(const SweepData& data, const std::string& recording, double r
 Png trajectory_figure(const SweepData& data, const RunData& run, const RecordingData& rec) {
   Figure figure(1400, 600);
   const std::string filter = run.tracker_filter().label();
-  figure.suptitle(rec.name + ": " + run_label(filter, run.scans) + ", " + run.mode + ", " +
+  figure.suptitle(rec.name + ": " + run_label(filter, run.scans_per_frame) + ", " + run.mode + ", " +
                   run.backend + " — mean APE " + std::to_string(run.ape_mean).substr(0, 6) +
                   " m, coverage " +
                   std::to_string(static_cast<int>(std::lround(run.coverage * 100))) + " %");
@@ -219,8 +219,8 @@ Png trajectory_figure(const SweepData& data, const RunData& run, const Recording
     ax.colour_bar(colours, "APE [m] (saturates at 2)");
   }
   const std::string file = "figures/trajectories/" + slug(rec.name) + "_" + filter + "_n" +
-                           engine::scans_label(run.scans) + "_" + run.mode + ".png";
-  return finish(figure, file, rec.name + " " + run_label(filter, run.scans) + " " + run.mode,
+                           engine::scans_label(run.scans_per_frame) + "_" + run.mode + ".png";
+  return finish(figure, file, rec.name + " " + run_label(filter, run.scans_per_frame) + " " + run.mode,
                 "Ground truth (grey) and estimate coloured by APE; red crosses: starts of a loss "
                 "of track (APE above the loss distance for longer than the loss time).");
 }
@@ -251,15 +251,15 @@ Png error_over_time_figure(const SweepData& data, const RecordingData& rec, doub
       ax.draw_frame();
       ax.hline(data.loss_distance_m, palette::kGrey, 1.0, true);
       std::vector<Axes::LegendEntry> legend;
-      for (std::size_t k = 0; k < data.scans.size(); ++k) {
+      for (std::size_t k = 0; k < data.scans_per_frame.size(); ++k) {
         const RunData* r =
-            data.find(rec.id, data.filters[f], data.scans[k], data.modes[m], backend, radius);
+            data.find(rec.id, data.filters[f], data.scans_per_frame[k], data.modes[m], backend, radius);
         if (!r) continue;
         std::vector<double> t = r->estimate.t;
         for (double& v : t) v -= t0;
         const LineStyle style{category_colour(k), 1.2};
         ax.line(t, r->error, style);
-        legend.push_back({"N = " + engine::scans_label(data.scans[k]), style});
+        legend.push_back({"N = " + engine::scans_label(data.scans_per_frame[k]), style});
       }
       legend.push_back({"loss distance", {palette::kGrey, 1.0, Marker::none, 0, true}});
       if (f == 0 && m == 0) ax.legend(legend, Axes::Corner::bottom_right);
@@ -291,13 +291,13 @@ std::optional<Png> latency_figure(const SweepData& data, const std::string& reco
       ax.title(std::string(names[p]) + ", " + data.modes[m])
           .x_label("scans integrated N (log)")
           .y_label("latency per frame [ms]")
-          .x_range(n_range(data.scans), true)
+          .x_range(n_range(data.scans_per_frame), true)
           .y_range(y, true);
       ax.draw_frame();
       std::vector<Axes::LegendEntry> legend;
       for (std::size_t b = 0; b < data.backends.size(); ++b) {
         std::vector<double> xs, ys;
-        for (int n : data.scans)
+        for (int n : data.scans_per_frame)
           if (const TimingData* t = data.timing(recording, n, data.modes[m], data.backends[b]);
               t && n != engine::kAdaptiveScans) {
             const LatencyData& l = t->total;
@@ -329,7 +329,7 @@ std::optional<Png> backend_accuracy_figure(const SweepData& data, const std::str
     for (const RunData& r : data.runs)
       if (r.recording == recording && r.backend == b && r.radius_m == radius)
         if (const RunData* base =
-                data.find(recording, r.tracker_filter(), r.scans, r.mode, ref, radius)) {
+                data.find(recording, r.tracker_filter(), r.scans_per_frame, r.mode, ref, radius)) {
           lo = std::min(lo, r.ape_mean - base->ape_mean);
           hi = std::max(hi, r.ape_mean - base->ape_mean);
         }
@@ -341,14 +341,14 @@ std::optional<Png> backend_accuracy_figure(const SweepData& data, const std::str
       ax.title(upper(data.filters[f].label()) + ", " + data.modes[m])
           .x_label("scans integrated N (log)")
           .y_label("Δ mean APE [m]")
-          .x_range(n_range(data.scans), true)
+          .x_range(n_range(data.scans_per_frame), true)
           .y_range(y);
       ax.draw_frame();
       ax.hline(0, palette::kGrey, 1.0, true);
       std::vector<Axes::LegendEntry> legend;
       for (std::size_t b = 0; b < approximate.size(); ++b) {
         std::vector<double> xs, ys;
-        for (int n : data.scans) {
+        for (int n : data.scans_per_frame) {
           const RunData* r =
               data.find(recording, data.filters[f], n, data.modes[m], approximate[b], radius);
           const RunData* base =

@@ -107,7 +107,7 @@ void accuracy_tables(Document& doc, const SweepData& data) {
                            fixed(radius, 2) + " m");
         std::vector<std::vector<std::string>> rows;
         for (const TrackerFilter& f : data.filters)
-          for (int n : data.scans) {
+          for (int n : data.scans_per_frame) {
             std::vector<const RunData*> runs;
             for (const std::string& id : ids)
               if (const RunData* r = data.find(id, f, n, mode, backend, radius)) runs.push_back(r);
@@ -162,7 +162,7 @@ void backend_tables(Document& doc, const SweepData& data, const RecordingData& r
   std::vector<std::vector<std::string>> rows;
   for (const std::string& mode : data.modes)
     for (const std::string& b : data.backends)
-      for (int n : data.scans)
+      for (int n : data.scans_per_frame)
         if (const TimingData* t = data.timing(rec.id, n, mode, b))
           rows.push_back({b, mode, engine::scans_label(n), fixed(t->total.p50 * 1e3, 3),
                           fixed(t->total.p95 * 1e3, 3), fixed(t->total.p99 * 1e3, 3),
@@ -181,7 +181,7 @@ void backend_tables(Document& doc, const SweepData& data, const RecordingData& r
       std::size_t compared = 0, identical = 0, frames = 0, computed = 0, checked = 0;
       for (const RunData& r : data.runs) {
         if (r.recording != rec.id || r.backend != b || r.mode != mode) continue;
-        const RunData* base = data.find(rec.id, r.tracker_filter(), r.scans, mode, ref, r.radius_m);
+        const RunData* base = data.find(rec.id, r.tracker_filter(), r.scans_per_frame, mode, ref, r.radius_m);
         if (!base) continue;
         ++compared;
         frames += r.frames;
@@ -236,11 +236,11 @@ void results_files(const SweepData& data, const fs::path& dir) {
     std::string name = r.recording;
     for (const RecordingData& rec : data.recordings)
       if (rec.id == r.recording) name = rec.name;
-    const TimingData* t = data.timing(r.recording, r.scans, r.mode, r.backend);
+    const TimingData* t = data.timing(r.recording, r.scans_per_frame, r.mode, r.backend);
     const double p50 = t ? t->total.p50 * 1e3 : NAN, p95 = t ? t->total.p95 * 1e3 : NAN,
                  p99 = t ? t->total.p99 * 1e3 : NAN;
     const std::string filter = r.tracker_filter().label();
-    csv << csv_field(name) << "," << filter << "," << engine::scans_label(r.scans) << "," << r.mode << "," << r.backend
+    csv << csv_field(name) << "," << filter << "," << engine::scans_label(r.scans_per_frame) << "," << r.mode << "," << r.backend
         << "," << num(r.radius_m) << "," << num(r.ape_mean) << "," << num(r.ape_median) << ","
         << num(r.ape_rmse) << "," << num(r.ape_std) << "," << num(r.ape_max) << "," << r.matched
         << "," << num(r.coverage) << "," << num(r.coverage_in_view) << "," << r.reacquisitions
@@ -252,7 +252,7 @@ void results_files(const SweepData& data, const fs::path& dir) {
     nlohmann::json row = {{"recording", name},
                           {"recording_id", r.recording},
                           {"filter", filter},
-                          {"scans", engine::scans_json(r.scans)},
+                          {"scans", engine::scans_json(r.scans_per_frame)},
                           {"mode", r.mode},
                           {"backend", r.backend},
                           {"radius_m", r.radius_m},
@@ -285,7 +285,7 @@ void results_files(const SweepData& data, const fs::path& dir) {
   for (const auto& [filter, values] : kPaperMean)
     for (const auto& [n, v] : values) paper[filter][std::to_string(n)] = v;
   nlohmann::json scans_axis = nlohmann::json::array();
-  for (int n : data.scans) scans_axis.push_back(engine::scans_json(n));
+  for (int n : data.scans_per_frame) scans_axis.push_back(engine::scans_json(n));
   const nlohmann::json results = {{"sweep",
                                    {{"filters", data.filter_labels()},
                                     {"scans", scans_axis},
@@ -319,7 +319,7 @@ void summary(Document& doc, const SweepData& data, const ReportOptions& options)
   };
   std::string recordings;
   for (const RecordingData& rec : data.recordings)
-    recordings += (recordings.empty() ? "" : ", ") + rec.name + " (" + std::to_string(rec.scans) +
+    recordings += (recordings.empty() ? "" : ", ") + rec.name + " (" + std::to_string(rec.scan_count) +
                   " scans, " + fixed(rec.duration_s, 1) + " s, " + std::to_string(rec.points) +
                   " points)";
   auto joined = [](const auto& values) {
@@ -328,7 +328,7 @@ void summary(Document& doc, const SweepData& data, const ReportOptions& options)
     return out.str();
   };
   std::vector<std::string> scans_labels;
-  for (int n : data.scans) scans_labels.push_back(engine::scans_label(n));
+  for (int n : data.scans_per_frame) scans_labels.push_back(engine::scans_label(n));
   doc.table({"item", "value"},
             {{"sweep folder", options.sweep_dir.string()},
              {"recordings", recordings},
@@ -414,7 +414,7 @@ ReportOutcome write_report(const ReportOptions& options) {
     for (const RecordingData& rec : data.recordings)
       for (const std::string& mode : data.modes)
         for (const TrackerFilter& f : data.filters)
-          for (int n : data.scans)
+          for (int n : data.scans_per_frame)
             if (const RunData* r = data.find(rec.id, f, n, mode, data.reference_backend(), radius))
               doc.image(keep(trajectory_figure(data, *r, rec)));
   }

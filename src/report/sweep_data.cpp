@@ -45,7 +45,7 @@ RunData parse_run(const nlohmann::json& j) {
   r.filter = j.at("filter");
   r.mode = j.at("mode");
   r.backend = j.at("backend");
-  r.scans = scans_value(j.at("scans"));
+  r.scans_per_frame = scans_value(j.at("scans"));
   r.radius_m = j.at("radius_m");
   const auto& a = j.at("ape");
   r.ape_mean = a.at("mean");
@@ -82,7 +82,7 @@ const RunData* SweepData::find(const std::string& recording, const TrackerFilter
                                const std::string& mode, const std::string& backend,
                                double radius) const {
   for (const RunData& r : runs)
-    if (r.recording == recording && r.tracker_filter() == filter && r.scans == n &&
+    if (r.recording == recording && r.tracker_filter() == filter && r.scans_per_frame == n &&
         r.mode == mode && r.backend == backend && r.radius_m == radius)
       return &r;
   return nullptr;
@@ -91,7 +91,7 @@ const RunData* SweepData::find(const std::string& recording, const TrackerFilter
 const TimingData* SweepData::timing(const std::string& recording, int n, const std::string& mode,
                                     const std::string& backend) const {
   for (const TimingData& t : timings)
-    if (t.recording == recording && t.scans == n && t.mode == mode && t.backend == backend)
+    if (t.recording == recording && t.scans_per_frame == n && t.mode == mode && t.backend == backend)
       return &t;
   return nullptr;
 }
@@ -127,7 +127,7 @@ SweepData load_sweep(const fs::path& dir) {
       for (const std::string& f : filters) data.filters.push_back({tracker, f});
     data.modes = data.manifest.at("modes").get<std::vector<std::string>>();
     data.backends = data.manifest.at("backends").get<std::vector<std::string>>();
-    for (const auto& n : data.manifest.at("scans")) data.scans.push_back(scans_value(n));
+    for (const auto& n : data.manifest.at("scans")) data.scans_per_frame.push_back(scans_value(n));
     data.radii = data.manifest.at("radii").get<std::vector<double>>();
     data.loss_distance_m = data.manifest.at("quality").at("distance_m");
     data.loss_min_s = data.manifest.at("quality").at("loss_min_s");
@@ -136,7 +136,7 @@ SweepData load_sweep(const fs::path& dir) {
       rec.id = r.at("id");
       rec.name = r.at("name");
       rec.duration_s = r.at("duration_s");
-      rec.scans = r.at("scans");
+      rec.scan_count = r.at("scans");
       rec.points = r.at("points");
       const fs::path path = store.recording_path(rec.id);
       if (fs::exists(path))
@@ -177,7 +177,7 @@ SweepData load_sweep(const fs::path& dir) {
         t.mode = j.at("mode");
         t.backend = j.at("backend");
         t.filter = j.at("filter");
-        t.scans = scans_value(j.at("scans"));
+        t.scans_per_frame = scans_value(j.at("scans"));
         t.frames = j.at("frames_timed");
         const auto& l = j.at("latency_s");
         t.integrate = latency(l.at("integrate"));

@@ -19,7 +19,7 @@ struct Series {
 struct RecordingData {
   std::string id, name;
   double duration_s = 0;
-  std::size_t scans = 0;
+  std::size_t scan_count = 0;
   std::uint64_t points = 0;
   Series ground_truth;
 };
@@ -36,7 +36,7 @@ struct TrackerFilter {
 
 struct RunData {
   std::string hash, recording, tracker, filter, mode, backend;  // tracker: as TrackerFilter's
-  int scans = 0;
+  int scans_per_frame = 0;
   double radius_m = 0;
   double ape_mean = 0, ape_median = 0, ape_rmse = 0, ape_std = 0, ape_max = 0;
   std::size_t matched = 0;
@@ -61,7 +61,7 @@ struct LatencyData {
 
 struct TimingData {
   std::string recording, mode, backend, filter;
-  int scans = 0;
+  int scans_per_frame = 0;
   std::size_t frames = 0;
   LatencyData integrate, search, filter_update, total;
 };
@@ -70,7 +70,7 @@ struct SweepData {
   nlohmann::json manifest, info;
   std::vector<TrackerFilter> filters;  // each swept profile's filters side by side
   std::vector<std::string> modes, backends;
-  std::vector<int> scans;
+  std::vector<int> scans_per_frame;  // the N axis
   std::vector<double> radii;
   double loss_distance_m = 0.5, loss_min_s = 0.5;
   std::vector<RecordingData> recordings;
@@ -79,9 +79,9 @@ struct SweepData {
   std::vector<TimingData> timings;
 
   /// The run of one combination, if finished.
-  const RunData* find(const std::string& recording, const TrackerFilter& filter, int scans,
+  const RunData* find(const std::string& recording, const TrackerFilter& filter, int scans_per_frame,
                       const std::string& mode, const std::string& backend, double radius) const;
-  const TimingData* timing(const std::string& recording, int scans, const std::string& mode,
+  const TimingData* timing(const std::string& recording, int scans_per_frame, const std::string& mode,
                            const std::string& backend) const;
   /// brute when swept, else the first backend: the one accuracy tables and figures use.
   std::string reference_backend() const;

@@ -129,10 +129,10 @@ void measure_band(std::span<const Beam> beams, const PatternStatsOptions& o, Pat
     begin = end;
     if (end == beams.size()) break;
   }
-  s.scans = widths.size();
+  s.scan_count = widths.size();
   s.band_width_deg = median(widths);
   s.band_height_deg = median(heights);
-  if (s.scans == 0) return;
+  if (s.scan_count == 0) return;
   const auto [az_lo, az_hi] = std::minmax_element(centre_az.begin(), centre_az.end());
   const auto [el_lo, el_hi] = std::minmax_element(centre_el.begin(), centre_el.end());
   s.band_centre_az_min_deg = *az_lo;
@@ -143,14 +143,14 @@ void measure_band(std::span<const Beam> beams, const PatternStatsOptions& o, Pat
   // where it was.
   s.band_return_ms = kNaN;
   const double period_ms = o.scan_period_s * 1e3;
-  if (s.scans * period_ms < 300.0) return;
+  if (s.scan_count * period_ms < 300.0) return;
   double best = std::numeric_limits<double>::infinity();
-  const std::size_t max_lag = std::min<std::size_t>(s.scans / 2, 200.0 / period_ms);
+  const std::size_t max_lag = std::min<std::size_t>(s.scan_count / 2, 200.0 / period_ms);
   for (std::size_t lag = static_cast<std::size_t>(30.0 / period_ms); lag <= max_lag; ++lag) {
     double sum = 0.0;
-    for (std::size_t j = 0; j + lag < s.scans; ++j)
+    for (std::size_t j = 0; j + lag < s.scan_count; ++j)
       sum += std::hypot(centre_az[j + lag] - centre_az[j], centre_el[j + lag] - centre_el[j]);
-    const double mean = sum / static_cast<double>(s.scans - lag);
+    const double mean = sum / static_cast<double>(s.scan_count - lag);
     if (mean < best) {
       best = mean;
       s.band_return_ms = static_cast<double>(lag) * period_ms;
@@ -244,7 +244,7 @@ std::string format_pattern_stats(const PatternStats& s) {
       fmt("%.1f deg / %.2f ms (%.0f points)", s.loop_width_deg, s.half_loop_ms, s.half_loop_points),
       "55 to 60 deg / 4.1 ms (990 points)");
   row("10 ms band width x height (median)",
-      fmt("%.1f x %.1f deg over %zu scans", s.band_width_deg, s.band_height_deg, s.scans),
+      fmt("%.1f x %.1f deg over %zu scans", s.band_width_deg, s.band_height_deg, s.scan_count),
       "58-60 x 9-10 deg");
   row("band centre wander",
       fmt("az %.1f..%.1f, el %.1f..%.1f deg", s.band_centre_az_min_deg, s.band_centre_az_max_deg,

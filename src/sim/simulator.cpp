@@ -221,7 +221,7 @@ WrittenRecording write_recording(const Simulator& simulator, const std::filesyst
     if (progress) progress(begin + n, total);
   }
   Trajectory gt = simulator.ground_truth(100.0);
-  written.scans = total;
+  written.scan_count = total;
   written.rays = static_cast<std::uint64_t>(total) * simulator.points_per_scan();
   written.ground_truth_poses = gt.size();
   writer.set_ground_truth(std::move(gt));

@@ -14,14 +14,14 @@ AdaptiveScans::AdaptiveScans(const AdaptiveIntegration& params, double scan_peri
 int AdaptiveScans::choose(double distance_m, double speed_mps) const {
   const double lo = p_.min_scans, hi = p_.max_scans;
   double n = lo + (hi - lo) * std::clamp(distance_m / p_.max_distance_m, 0.0, 1.0);
-  std::size_t scans = 0;
+  std::size_t seen_scans = 0;
   std::uint64_t points = 0;
   for (std::size_t k = 0; k < std::min(recorded_, history_.size()); ++k) {
-    scans += history_[k].scans;
+    seen_scans += history_[k].scan_count;
     points += history_[k].points;
   }
-  if (scans > 0 && p_.min_points > 0) {
-    const double per_scan = static_cast<double>(points) / static_cast<double>(scans);
+  if (seen_scans > 0 && p_.min_points > 0) {
+    const double per_scan = static_cast<double>(points) / static_cast<double>(seen_scans);
     n = std::max(n, per_scan > 0 ? p_.min_points / per_scan : hi);
   }
   if (speed_mps > 0 && scan_period_s_ > 0)
@@ -29,8 +29,8 @@ int AdaptiveScans::choose(double distance_m, double speed_mps) const {
   return static_cast<int>(std::lround(std::clamp(n, lo, hi)));
 }
 
-void AdaptiveScans::record(std::size_t scans, std::uint64_t points) {
-  history_[recorded_ % history_.size()] = {scans, points};
+void AdaptiveScans::record(std::size_t scan_count, std::uint64_t points) {
+  history_[recorded_ % history_.size()] = {scan_count, points};
   ++recorded_;
 }
 

@@ -21,15 +21,15 @@ std::int64_t scan_end_ns(const ScanView& scan) {
 
 WindowStream::WindowStream(std::span<const ScanView> scans, const IntegrationConfig& config)
     : scans_(scans), config_(config) {
-  if (config.scans < 1)
+  if (config.scans_per_frame < 1)
     throw UsageError("integration: N (scans per frame) must be at least 1, got " +
-                     std::to_string(config.scans));
+                     std::to_string(config.scans_per_frame));
   if (config.extra_scans < 0)
     throw UsageError("integration: extra_scans must not be negative, got " +
                      std::to_string(config.extra_scans));
   const auto n = static_cast<std::size_t>(config.window_scans());
   if (scans.size() < n) return;
-  const std::size_t stride = config.sliding ? 1 : static_cast<std::size_t>(config.scans);
+  const std::size_t stride = config.sliding ? 1 : static_cast<std::size_t>(config.scans_per_frame);
   const std::size_t frames = (scans.size() - n) / stride + 1;
   stamps_ns_.reserve(frames);
   std::int64_t newest =
@@ -45,7 +45,7 @@ WindowStream::WindowStream(std::span<const ScanView> scans, const IntegrationCon
 }
 
 std::size_t WindowStream::first_scan(std::size_t frame) const {
-  return config_.sliding ? frame : frame * static_cast<std::size_t>(config_.scans);
+  return config_.sliding ? frame : frame * static_cast<std::size_t>(config_.scans_per_frame);
 }
 
 void WindowStream::load(std::size_t frame, NeighborSearch& search) const {

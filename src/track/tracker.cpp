@@ -32,7 +32,7 @@ void check_group(std::span<const TrackerConfig> configs) {
       throw UsageError(
           "track_group: an adaptive configuration chooses its own frames and runs alone (one "
           "configuration per group)");
-    if (c.integration.scans != first.integration.scans ||
+    if (c.integration.scans_per_frame != first.integration.scans_per_frame ||
         c.integration.sliding != first.integration.sliding ||
         c.integration.extra_scans != first.integration.extra_scans || c.backend != first.backend ||
         !same_search(c.search, first.search))

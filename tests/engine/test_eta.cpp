@@ -41,7 +41,7 @@ double backend_factor(const EtaTask& t) {
 // ... and every task by up to 20 % (fixed, not random: the test is deterministic).
 double truth(const EtaTask& t) {
   return backend_factor(t) *
-         (1 + 0.2 * std::sin(3.0 * t.scans + (t.sliding ? 7 : 0) + static_cast<double>(t.backend.size())));
+         (1 + 0.2 * std::sin(3.0 * t.scans_per_frame + (t.sliding ? 7 : 0) + static_cast<double>(t.backend.size())));
 }
 
 // Starts and finishes of the queue worked in order by `threads` threads.

@@ -59,7 +59,7 @@ class SweepTest : public ::testing::Test {
   static SweepSpec spec() {
     SweepSpec s;
     s.recordings = {*root_ / "synthetic"};
-    s.scans = {2, 5};
+    s.scans_per_frame = {2, 5};
     s.sliding = {false, true};
     s.backends = {"brute"};
     const auto names = search_backend_names();
@@ -93,7 +93,7 @@ TEST_F(SweepTest, PlanCoversEveryCombinationOnceWithDistinctHashes) {
   // Every group member shares the group's window stream.
   for (const Group& g : plan.groups)
     for (std::size_t m : g.members) {
-      EXPECT_EQ(plan.combinations[m].config.integration.scans, g.scans);
+      EXPECT_EQ(plan.combinations[m].config.integration.scans_per_frame, g.scans_per_frame);
       EXPECT_EQ(plan.combinations[m].config.integration.sliding, g.sliding);
       EXPECT_EQ(plan.combinations[m].config.backend, g.backend);
     }
@@ -399,10 +399,10 @@ TEST_F(SweepTest, AProfilesLongerWindowRunsInAGroupOfItsOwn) {
       const Combination& c = out.plan.combinations[m];
       EXPECT_EQ(g.extra_scans, c.tracker == "authors" ? 1 : 0);
       const auto run = ResultStore::read_json(ResultStore(o.out_dir).run_path(c.hash));
-      frames[{c.tracker, g.scans, g.sliding}] = run.at("frames").at("count");
+      frames[{c.tracker, g.scans_per_frame, g.sliding}] = run.at("frames").at("count");
     }
   ASSERT_EQ(frames.size(), 2u * 2 * 2);
-  for (int n : s.scans) {  // a sliding window of N + 1 scans has one frame fewer
+  for (int n : s.scans_per_frame) {  // a sliding window of N + 1 scans has one frame fewer
     const int authors = frames[{"authors", n, true}], paper = frames[{"paper", n, true}];
     EXPECT_EQ(authors + 1, paper) << n;
   }
@@ -417,7 +417,7 @@ TEST_F(SweepTest, AdaptiveIntegrationIsAScansValueWithAGroupPerCombination) {
   SweepSpec s = spec();
   s.backends = {"brute"};
   s.filters = {FilterKind::kf, FilterKind::cv};
-  s.scans = {2, kAdaptiveScans};
+  s.scans_per_frame = {2, kAdaptiveScans};
   const Plan plan = make_plan(s, {{"rec-00000000", "rec", 10, 100, 0.1}}, "code-a");
   // Tumbling and sliding at N = 2 (one group each, both filters); adaptive is tumbling only,
   // and each adaptive combination chooses its own frames: a group of its own.
@@ -425,7 +425,7 @@ TEST_F(SweepTest, AdaptiveIntegrationIsAScansValueWithAGroupPerCombination) {
   EXPECT_EQ(plan.groups.size(), 2u + 2);
   std::size_t adaptive = 0;
   for (const Group& g : plan.groups) {
-    if (g.scans != kAdaptiveScans) continue;
+    if (g.scans_per_frame != kAdaptiveScans) continue;
     ++adaptive;
     EXPECT_FALSE(g.sliding);
     ASSERT_EQ(g.members.size(), 1u);
@@ -449,13 +449,13 @@ TEST_F(SweepTest, AdaptiveIntegrationIsAScansValueWithAGroupPerCombination) {
   }
   const SweepSpec from_file =
       spec_from_json({{"scans", {2, "adaptive"}}}, "sweep.json");
-  EXPECT_EQ(from_file.scans, (std::vector<int>{2, kAdaptiveScans}));
+  EXPECT_EQ(from_file.scans_per_frame, (std::vector<int>{2, kAdaptiveScans}));
   EXPECT_THROW(spec_from_json({{"scans", {2, "fast"}}}, "sweep.json"), InputError);
 }
 
 TEST_F(SweepTest, BadSpecsAreUsageErrors) {
   SweepSpec s = spec();
-  s.scans = {0};
+  s.scans_per_frame = {0};
   EXPECT_THROW(run_sweep(s, options("bad", 1)), UsageError);
   s = spec();
   s.backends = {"no-such-backend"};
@@ -464,7 +464,7 @@ TEST_F(SweepTest, BadSpecsAreUsageErrors) {
   s.filters = {};
   EXPECT_THROW(run_sweep(s, options("bad", 1)), UsageError);
   s = spec();
-  s.scans = {2, 2};
+  s.scans_per_frame = {2, 2};
   EXPECT_THROW(run_sweep(s, options("bad", 1)), UsageError);
   EXPECT_FALSE(fs::exists(*root_ / "bad" / "sweep.json"));
 }
@@ -477,7 +477,7 @@ TEST_F(SweepTest, ConfigFileKeysOverrideTheDefaults) {
                             {"tracker", {{"radius_m", 0.6}}}};
   const SweepSpec s = spec_from_json(j, "sweep.json");
   EXPECT_EQ(s.filters, std::vector<FilterKind>{FilterKind::kf});
-  EXPECT_EQ(s.scans, (std::vector<int>{3, 4}));
+  EXPECT_EQ(s.scans_per_frame, (std::vector<int>{3, 4}));
   EXPECT_EQ(s.sliding, std::vector<bool>{true});
   EXPECT_EQ(s.backends, search_backend_names());
   EXPECT_DOUBLE_EQ(s.base.radius_m, 0.6);

@@ -17,7 +17,7 @@ struct Sweep {
   explicit Sweep(const std::vector<std::string>& labels) {
     data.recordings = {{"r1", "flight", 10, 1000, 0, {}}};
     for (const std::string& l : labels) data.filters.push_back(split(l));
-    data.scans = {2, 10};
+    data.scans_per_frame = {2, 10};
     data.modes = {"tumbling"};
     data.backends = {"brute"};
     data.radii = {0.5};
@@ -27,7 +27,7 @@ struct Sweep {
     r.recording = "r1";
     r.tracker = split(filter).tracker;
     r.filter = split(filter).filter;
-    r.scans = n;
+    r.scans_per_frame = n;
     r.mode = "tumbling";
     r.backend = "brute";
     r.radius_m = 0.5;

@@ -30,7 +30,7 @@ TEST(Report, WritesEveryFileOfTheReport) {
   testing_support::write_synthetic_recording(root / "flight", 1.0, 3);
   engine::SweepSpec spec;
   spec.recordings = {root / "flight"};
-  spec.scans = {2, 5};
+  spec.scans_per_frame = {2, 5};
   spec.sliding = {false, true};
   spec.backends = {std::string(kReferenceBackend)};
   for (const SearchBackendEntry* b : search_backends())

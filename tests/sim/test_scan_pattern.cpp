@@ -60,7 +60,7 @@ TEST(ScanPattern, FlatLoops) {
 
 TEST(ScanPattern, TenMillisecondBandWanders) {
   const PatternStats& s = half_second();
-  EXPECT_EQ(s.scans, 50u);
+  EXPECT_EQ(s.scan_count, 50u);
   EXPECT_NEAR(s.band_width_deg, 59.0, 1.5);
   EXPECT_NEAR(s.band_height_deg, 9.5, 1.0);
   // Over the whole elevation range, about +-10 deg of azimuth.
@@ -120,7 +120,7 @@ TEST(PatternStats, EmptyAndTinySpans) {
   EXPECT_EQ(pattern_statistics({}).points, 0u);
   const auto beams = HorizonScanPattern().beams(0.0, 0.002);
   const PatternStats s = pattern_statistics(beams);
-  EXPECT_EQ(s.scans, 0u);
+  EXPECT_EQ(s.scan_count, 0u);
   EXPECT_TRUE(std::isnan(s.coverage_100ms));
 }
 

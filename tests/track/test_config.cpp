@@ -32,7 +32,7 @@ TEST(Config, JsonRoundTrips) {
 TEST(Config, ReadsOnlyTheKeysGiven) {
   const TrackerConfig c = config_from_json(
       nlohmann::json::parse(R"({"integration": {"scans": 10}, "kf": {"sigma_z": 0.2}})"));
-  EXPECT_EQ(c.integration.scans, 10);
+  EXPECT_EQ(c.integration.scans_per_frame, 10);
   EXPECT_FALSE(c.integration.sliding);
   EXPECT_EQ(c.kf.sigma_z, 0.2);
   EXPECT_EQ(c.kf.sigma_a, KfParams{}.sigma_a);
@@ -52,7 +52,7 @@ TEST(Config, ValidateNamesTheField) {
   c.ekf.initial_vz_sigma = 0;
   EXPECT_THROW(validate(c), UsageError);
   c = {};
-  c.integration.scans = 0;
+  c.integration.scans_per_frame = 0;
   try {
     validate(c);
     FAIL();

@@ -20,7 +20,7 @@ std::filesystem::path datasets() {
 
 TrackerConfig profile(const std::string& name, int scans = 2) {
   TrackerConfig c = tracker_profile(name, datasets());
-  c.integration.scans = scans;
+  c.integration.scans_per_frame = scans;
   return c;
 }
 

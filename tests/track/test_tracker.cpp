@@ -33,7 +33,7 @@ std::pair<double, double> errors(const std::vector<FrameResult>& frames, const S
 
 struct Case {
   FilterKind filter;
-  int scans;
+  int scans_per_frame;
   bool sliding;
 };
 
@@ -43,9 +43,9 @@ TEST_P(TracksTheSyntheticTarget, WithSmallError) {
   const Scenario s;
   TrackerConfig config;
   config.filter = GetParam().filter;
-  config.integration = {GetParam().scans, GetParam().sliding};
+  config.integration = {GetParam().scans_per_frame, GetParam().sliding};
   const auto frames = track(s.scans, s.start, config);
-  const std::size_t n = s.scans.size(), N = static_cast<std::size_t>(GetParam().scans);
+  const std::size_t n = s.scans.size(), N = static_cast<std::size_t>(GetParam().scans_per_frame);
   ASSERT_EQ(frames.size(), GetParam().sliding ? n - N + 1 : n / N);
   const auto [mean, max] = errors(frames, s.target);
   // The surface points' centroid sits ~r/2 in front of the centre; the window adds its lag.
@@ -66,14 +66,14 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) {
       std::string name = to_string(info.param.filter);
       std::replace(name.begin(), name.end(), '-', '_');  // a test name has no '-'
-      return name + "_N" + std::to_string(info.param.scans) +
+      return name + "_N" + std::to_string(info.param.scans_per_frame) +
              (info.param.sliding ? "_sliding" : "_tumbling");
     });
 
 TEST(Tracker, FramesAreStampedAtTheWindowsEnd) {
   const Scenario s;
   TrackerConfig config;
-  config.integration.scans = 5;
+  config.integration.scans_per_frame = 5;
   const auto frames = track(s.scans, s.start, config);
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const ScanView& last = s.scans[k * 5 + 4];
@@ -160,7 +160,7 @@ TEST(Tracker, GroupEqualsSeparateRuns) {
 TEST(Tracker, GroupRejectsConfigurationsThatCannotShareAWindow) {
   const Scenario s;
   std::vector<TrackerConfig> configs(2);
-  configs[1].integration.scans = 5;
+  configs[1].integration.scans_per_frame = 5;
   EXPECT_THROW(track_group(s.scans, s.start, configs), UsageError);
   configs[1] = {};
   configs[1].integration.sliding = true;
@@ -187,7 +187,7 @@ TEST(Tracker, RecordsTheTimeOfEachPart) {
 TEST(Tracker, BadInputIsRejected) {
   const Scenario s;
   TrackerConfig config;
-  config.integration.scans = 0;
+  config.integration.scans_per_frame = 0;
   EXPECT_THROW(track(s.scans, s.start, config), UsageError);
   config = {};
   config.backend = "no-such-backend";
@@ -201,7 +201,7 @@ TEST(Tracker, BadInputIsRejected) {
 TEST(Tracker, FewerScansThanNGiveNoFrames) {
   const Scenario s;
   TrackerConfig config;
-  config.integration.scans = 50;
+  config.integration.scans_per_frame = 50;
   EXPECT_TRUE(track(std::span(s.scans).first(49), s.start, config).empty());
   config.integration.sliding = true;
   EXPECT_EQ(track(std::span(s.scans).first(50), s.start, config).size(), 1u);

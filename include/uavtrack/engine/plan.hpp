@@ -17,7 +17,7 @@ namespace uavtrack::engine {
 struct RecordingInfo {
   std::string id;  // "<name>-<8 hex>"
   std::string name;
-  std::size_t scans = 0;
+  std::size_t scan_count = 0;
   std::uint64_t points = 0;
   double duration_s = 0;
 };
@@ -36,14 +36,14 @@ struct Combination {
 /// Combinations sharing recording, N, mode and backend: one window stream serves them all.
 struct Group {
   std::size_t recording = 0;
-  int scans = 0;
+  int scans_per_frame = 0;  // N, or kAdaptiveScans
   bool sliding = false;
   int extra_scans = 0;  // the profile's window beyond N (the authors' code: one scan more)
   std::string backend;
   std::vector<std::size_t> members;  // indices into Plan::combinations
   std::string hash;                  // of the group's key (names its timing file)
 
-  IntegrationConfig integration() const { return {scans, sliding, extra_scans}; }
+  IntegrationConfig integration() const { return {scans_per_frame, sliding, extra_scans}; }
 };
 
 struct Plan {

@@ -26,7 +26,7 @@ void set_scans(TrackerConfig& config, int n, bool sliding);
 struct SweepSpec {
   std::vector<std::filesystem::path> recordings;
   std::vector<FilterKind> filters{FilterKind::kf, FilterKind::ekf, FilterKind::cv};
-  std::vector<int> scans{2, 5, 10, 20, 50};  // N, or kAdaptiveScans
+  std::vector<int> scans_per_frame{2, 5, 10, 20, 50};  // N, or kAdaptiveScans
   std::vector<bool> sliding{false};  // the integration modes: false = tumbling, true = sliding
   std::vector<std::string> backends{std::string(kReferenceBackend)};
   std::vector<double> radii{0.5};

@@ -24,7 +24,7 @@ struct ImportSettings {
 
 struct ImportSummary {
   std::size_t frames = 0;
-  std::size_t scans = 0;
+  std::size_t scan_count = 0;
   std::uint64_t points = 0;
   std::size_t dropped_non_finite = 0;
   std::size_t ground_truth_poses = 0;

@@ -24,7 +24,7 @@ struct PatternStats {
   double half_loop_ms = 0.0;                // median time between turns
   double half_loop_points = 0.0;            // all lasers
   // 10 ms scans (only whole ones): median 0.5..99.5 percentile extent, and the centre's wander.
-  std::size_t scans = 0;
+  std::size_t scan_count = 0;
   double band_width_deg = 0.0, band_height_deg = 0.0;
   double band_centre_az_min_deg = 0.0, band_centre_az_max_deg = 0.0;
   double band_centre_el_min_deg = 0.0, band_centre_el_max_deg = 0.0;

@@ -81,7 +81,7 @@ class Simulator {
 /// Writes the whole simulation as a recording at `dir` (atomically, through RecordingWriter),
 /// casting batches of scans in parallel with TBB. `progress` is called with the scans done.
 struct WrittenRecording {
-  std::size_t scans = 0;
+  std::size_t scan_count = 0;
   std::uint64_t points = 0;
   std::uint64_t rays = 0;  // shots cast (points plus dropped no-returns)
   std::size_t ground_truth_poses = 0;

@@ -35,7 +35,7 @@ class AdaptiveScans {
   /// N for a target predicted `distance_m` from the sensor moving at `speed_mps`.
   int choose(double distance_m, double speed_mps) const;
   /// The frame just tracked: its window's length and the points found in it.
-  void record(std::size_t scans, std::uint64_t points);
+  void record(std::size_t scan_count, std::uint64_t points);
   /// The window after `last` (empty before the first frame); `detected`: `last` found points.
   ScanWindow next(const ScanWindow& last, bool detected, double distance_m,
                   double speed_mps) const;
@@ -44,7 +44,7 @@ class AdaptiveScans {
   AdaptiveIntegration p_;
   double scan_period_s_;
   struct Seen {
-    std::size_t scans = 0;
+    std::size_t scan_count = 0;
     std::uint64_t points = 0;
   };
   std::vector<Seen> history_;  // the last history_frames frames, a ring

@@ -124,13 +124,13 @@ struct AdaptiveIntegration {
 };
 
 struct IntegrationConfig {
-  int scans = 2;         // N consecutive scans per frame (ignored when adaptive)
+  int scans_per_frame = 2;  // N consecutive scans per frame (ignored when adaptive)
   bool sliding = false;  // false: tumbling (paper), true: a frame at every scan over the last N
   /// The window holds N + extra_scans scans (frames still start every N, or every scan when
   /// sliding). The authors' code keeps one scan more than N (its deque loop runs to <= N).
   int extra_scans = 0;
 
-  int window_scans() const { return scans + extra_scans; }
+  int window_scans() const { return scans_per_frame + extra_scans; }
 
   std::optional<AdaptiveIntegration> adaptive = std::nullopt;  // present: N chosen per frame
 };
@@ -280,7 +280,7 @@ void fields(V& v, S& a) {
 
 template <class V, json_io::Either<IntegrationConfig> S>
 void fields(V& v, S& integration) {
-  v("scans", integration.scans, json_io::at_least(1));
+  v("scans", integration.scans_per_frame, json_io::at_least(1));
   v("sliding", integration.sliding);
   v("extra_scans", integration.extra_scans, json_io::at_least(0));
   v("adaptive", integration.adaptive);

@@ -186,7 +186,7 @@ void bench_track(benchmark::State& state, const std::string& backend, bool slidi
   const std::span<const ScanView> scans(s.scans.data(), std::min<std::size_t>(s.scans.size(), 100));
   TrackerConfig config;
   config.backend = backend;
-  config.integration.scans = n;
+  config.integration.scans_per_frame = n;
   config.integration.sliding = sliding;
   const TrackStart start{scans.front().start_s(), s.target.front().cast<double>()};
   std::size_t frames = 0;

@@ -67,7 +67,7 @@ std::vector<TrackerConfig> configs(const std::string& backend, int n, int count)
     TrackerConfig& c = out[static_cast<std::size_t>(i)];
     c.filter = static_cast<FilterKind>(i % 3);
     c.radius_m = 0.5 + 0.1 * (i / 3);
-    c.integration.scans = n;
+    c.integration.scans_per_frame = n;
     c.backend = backend;
   }
   return out;
@@ -107,7 +107,7 @@ void track_group_bench(benchmark::State& state, const std::string& backend, bool
 void track_profile(benchmark::State& state, const std::string& profile) {
   const auto scans = views();
   TrackerConfig config = tracker_profile(profile, sim::default_datasets_dir());
-  config.integration.scans = static_cast<int>(state.range(0));
+  config.integration.scans_per_frame = static_cast<int>(state.range(0));
   TrackStart start{0.0, target_at(0)};
   start.target_radius_m = 0.35;
   for (auto _ : state) benchmark::DoNotOptimize(track(scans, start, config).size());

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <optional>
 
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/search/neighbor_search.hpp"
@@ -107,6 +108,12 @@ Group make_group(const SweepSpec& spec, const std::string& recording_id, const s
   return group;
 }
 
+// The radii swept; nullopt alone: each configuration keeps its own.
+std::vector<std::optional<double>> radius_axis(const SweepSpec& spec) {
+  if (spec.radii.empty()) return {std::nullopt};
+  return {spec.radii.begin(), spec.radii.end()};
+}
+
 }  // namespace
 
 Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordings,
@@ -124,12 +131,12 @@ Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordin
           const bool exact = search_backend(backend).exact;
           for (const SweepSpec::Profile& profile : profiles(spec))
             for (FilterKind filter : spec.filters)
-              for (double radius : spec.radii) {
+              for (const std::optional<double> radius : radius_axis(spec)) {
                 TrackerConfig config = profile.config;
                 config.filter = filter;
                 set_scans(config, n, sliding);
                 config.backend = backend;
-                config.radius_m = radius;
+                if (radius) config.radius_m = *radius;
                 if (config.needs_points() && !exact) continue;  // it needs the points themselves
                 // A profile with a window of its own (authors: N + 1) has no adaptive variant.
                 if (n == kAdaptiveScans && config.integration.extra_scans != 0) continue;

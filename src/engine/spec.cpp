@@ -152,7 +152,11 @@ SweepSpec spec_from_json(const nlohmann::json& j, const std::filesystem::path& s
     for (const Mode m : *file.modes) spec.sliding.push_back(m == Mode::sliding);
   }
   if (file.backends) spec.backends = expand_backends(*file.backends);
-  if (file.radii) spec.radii = *file.radii;
+  if (file.radii) {
+    if (file.radii->empty())  // leaving the key out is how each profile keeps its own
+      throw InputError(source, "radii", "no value given");
+    spec.radii = *file.radii;
+  }
   spec.base = file.tracker;
   spec.ape = file.ape;
   spec.quality = file.quality;
@@ -190,7 +194,7 @@ void validate(const SweepSpec& spec) {
   std::vector<int> modes(spec.sliding.begin(), spec.sliding.end());
   require_unique(modes, "modes");
   require_unique(spec.backends, "backends");
-  require_unique(spec.radii, "radii");
+  if (!spec.radii.empty()) require_unique(spec.radii, "radii");
   std::vector<std::string> trackers;
   for (const SweepSpec::Profile& p : spec.trackers) trackers.push_back(p.name);
   if (!trackers.empty()) require_unique(trackers, "trackers");
@@ -202,7 +206,7 @@ void validate(const SweepSpec& spec) {
   for (const std::string& b : spec.backends) search_backend(b);  // UsageError listing known names
   TrackerConfig probe = spec.base;
   set_scans(probe, spec.scans_per_frame.front(), false);
-  probe.radius_m = spec.radii.front();
+  if (!spec.radii.empty()) probe.radius_m = spec.radii.front();
   probe.backend = spec.backends.front();
   uavtrack::validate(probe);
   for (const SweepSpec::Profile& p : spec.trackers) uavtrack::validate(p.config);

@@ -107,7 +107,7 @@ Row only_cv_keeps(const Scope& s) {
 
 void claims_table(Document& doc, const SweepData& data) {
   const std::string backend = data.reference_backend();
-  const double radius = data.radii.empty() ? 0 : data.radii.front();
+  const double radius = data.radii.empty() ? kOwnRadius : data.radii.front();
   std::vector<Row> rows;
   for (const RecordingData& rec : data.recordings)
     for (const std::string& profile : profiles(data))
@@ -119,8 +119,8 @@ void claims_table(Document& doc, const SweepData& data) {
         }
       }
   doc.table({"recording", "tracker", "mode", "claim", "reproduces", "figures"}, rows);
-  doc.paragraph("Backend " + backend + ", radius " + num(radius, 2) +
-                " m. \"Keeps the target\": coverage while the UAV is in the field of view at "
+  doc.paragraph("Backend " + backend + ", " + radius_text(radius) +
+                ". \"Keeps the target\": coverage while the UAV is in the field of view at "
                 "least " +
                 num(kKeepsTarget, 2) +
                 " at every N swept. The paper's figures come from the authors' recording: a "

@@ -134,8 +134,7 @@ Png boxplot_figure(const SweepData& data, const std::string& recording, double r
   const Range y = log_range(std::isfinite(lo) ? lo : 1e-3, hi > 0 ? hi : 1);
   for (int m = 0; m < rows; ++m) {
     Axes ax(figure, figure.cell(rows, 1, m, 0, 40));
-    ax.title(mode_title(data.modes[m]) + ", " + backend + ", radius " +
-             std::to_string(radius).substr(0, 4) + " m")
+    ax.title(mode_title(data.modes[m]) + ", " + backend + ", " + radius_text(radius))
         .y_label("APE [m] (log scale)")
         .x_categories(labels)
         .y_range(y, true)
@@ -234,7 +233,7 @@ Png error_over_time_figure(const SweepData& data, const RecordingData& rec, doub
   const double t0 = rec.ground_truth.t.empty() ? 0 : rec.ground_truth.t.front();
   double hi = 0, lo = std::numeric_limits<double>::infinity();
   for (const RunData& r : data.runs)
-    if (r.recording == rec.id && r.backend == backend && r.radius_m == radius)
+    if (r.recording == rec.id && r.backend == backend && radius_matches(r.radius_m, radius))
       for (double e : finite(r.error)) {
         hi = std::max(hi, e);
         if (e > 0) lo = std::min(lo, e);
@@ -327,7 +326,7 @@ std::optional<Png> backend_accuracy_figure(const SweepData& data, const std::str
   double lo = 0, hi = 0;
   for (const std::string& b : approximate)
     for (const RunData& r : data.runs)
-      if (r.recording == recording && r.backend == b && r.radius_m == radius)
+      if (r.recording == recording && r.backend == b && radius_matches(r.radius_m, radius))
         if (const RunData* base =
                 data.find(recording, r.tracker_filter(), r.scans_per_frame, r.mode, ref, radius)) {
           lo = std::min(lo, r.ape_mean - base->ape_mean);

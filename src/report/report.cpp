@@ -103,8 +103,7 @@ void accuracy_tables(Document& doc, const SweepData& data) {
   for (const auto& [name, ids] : scopes)
     for (double radius : data.radii)
       for (const std::string& mode : data.modes) {
-        doc.heading(3, name + " — " + mode + " windows, " + backend + ", radius " +
-                           fixed(radius, 2) + " m");
+        doc.heading(3, name + " — " + mode + " windows, " + backend + ", " + radius_text(radius));
         std::vector<std::vector<std::string>> rows;
         for (const TrackerFilter& f : data.filters)
           for (int n : data.scans_per_frame) {
@@ -299,6 +298,23 @@ void results_files(const SweepData& data, const fs::path& dir) {
   write_text_atomically(dir / "results.json", results.dump(1) + "\n");
 }
 
+// The radii swept, or each profile's own as its runs ran ("paper 0.5, authors 0.2").
+std::string radii_text(const SweepData& data) {
+  std::ostringstream out;
+  if (data.radii != std::vector<double>{kOwnRadius}) {
+    for (std::size_t i = 0; i < data.radii.size(); ++i) out << (i ? ", " : "") << data.radii[i];
+    return out.str();
+  }
+  std::vector<std::pair<std::string, double>> own;
+  for (const RunData& r : data.runs)
+    if (std::none_of(own.begin(), own.end(), [&](const auto& o) { return o.first == r.tracker; }))
+      own.emplace_back(r.tracker, r.radius_m);
+  out << "each profile's own";
+  for (std::size_t i = 0; i < own.size(); ++i)
+    out << (i ? ", " : ": ") << (own[i].first.empty() ? "" : own[i].first + " ") << own[i].second;
+  return out.str();
+}
+
 void summary(Document& doc, const SweepData& data, const ReportOptions& options) {
   const nlohmann::json& info = data.info;
   auto get = [&](const char* key) -> std::string {
@@ -336,7 +352,7 @@ void summary(Document& doc, const SweepData& data, const ReportOptions& options)
              {"N (scans per frame)", joined(scans_labels)},
              {"modes", joined(data.modes)},
              {"backends", joined(data.backends)},
-             {"radii [m]", joined(data.radii)},
+             {"radii [m]", radii_text(data)},
              {"combinations", std::to_string(data.runs.size()) + " finished, " +
                                   std::to_string(data.missing) + " missing"},
              {"sweep date (UTC)", m("date")},
@@ -364,7 +380,7 @@ ReportOutcome write_report(const ReportOptions& options) {
     return *pngs.back();
   };
   const std::vector<std::string> approximate = approximate_backends(data);
-  const double radius = data.radii.empty() ? 0.5 : data.radii.front();
+  const double radius = data.radii.empty() ? kOwnRadius : data.radii.front();
 
   Document doc;
   doc.heading(1, "uavtrack sweep report");
@@ -410,7 +426,7 @@ ReportOutcome write_report(const ReportOptions& options) {
   if (options.trajectories) {
     doc.heading(2, "Trajectories");
     doc.paragraph("One image per filter, N and mode (backend " + data.reference_backend() +
-                  ", radius " + fixed(radius, 2) + " m): top view and altitude over time.");
+                  ", " + radius_text(radius) + "): top view and altitude over time.");
     for (const RecordingData& rec : data.recordings)
       for (const std::string& mode : data.modes)
         for (const TrackerFilter& f : data.filters)

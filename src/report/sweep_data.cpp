@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "uavtrack/core/error.hpp"
@@ -83,9 +84,20 @@ const RunData* SweepData::find(const std::string& recording, const TrackerFilter
                                double radius) const {
   for (const RunData& r : runs)
     if (r.recording == recording && r.tracker_filter() == filter && r.scans_per_frame == n &&
-        r.mode == mode && r.backend == backend && r.radius_m == radius)
+        r.mode == mode && r.backend == backend && radius_matches(r.radius_m, radius))
       return &r;
   return nullptr;
+}
+
+bool radius_matches(double run_radius_m, double radius) {
+  return radius == kOwnRadius || run_radius_m == radius;
+}
+
+std::string radius_text(double radius) {
+  if (radius == kOwnRadius) return "each profile's radius";
+  char text[48];
+  std::snprintf(text, sizeof text, "radius %.2f m", radius);
+  return text;
 }
 
 const TimingData* SweepData::timing(const std::string& recording, int n, const std::string& mode,
@@ -129,6 +141,7 @@ SweepData load_sweep(const fs::path& dir) {
     data.backends = data.manifest.at("backends").get<std::vector<std::string>>();
     for (const auto& n : data.manifest.at("scans")) data.scans_per_frame.push_back(scans_value(n));
     data.radii = data.manifest.at("radii").get<std::vector<double>>();
+    if (data.radii.empty()) data.radii = {kOwnRadius};
     data.loss_distance_m = data.manifest.at("quality").at("distance_m");
     data.loss_min_s = data.manifest.at("quality").at("loss_min_s");
     for (const auto& r : data.manifest.at("recordings")) {

@@ -66,6 +66,12 @@ struct TimingData {
   LatencyData integrate, search, filter_update, total;
 };
 
+/// The radius of a sweep that kept each configuration's own (its manifest's "radii" is
+/// empty): it matches every run, since each run's profile fixes its radius.
+inline constexpr double kOwnRadius = 0;
+bool radius_matches(double run_radius_m, double radius);  // radius is kOwnRadius or equal
+std::string radius_text(double radius);                  // "radius 0.50 m" or "each profile's radius"
+
 struct SweepData {
   nlohmann::json manifest, info;
   std::vector<TrackerFilter> filters;  // each swept profile's filters side by side

@@ -496,6 +496,26 @@ TEST_F(SweepTest, ConfigFileKeysOverrideTheDefaults) {
   EXPECT_EQ(error({{"scans", "2"}}), "sweep.json: scans: expected an array, found string");
   EXPECT_EQ(error({{"modes", {"sideways"}}}),
             "sweep.json: modes[0]: expected one of \"tumbling\", \"sliding\", found \"sideways\"");
+  EXPECT_EQ(error({{"radii", nlohmann::json::array()}}), "sweep.json: radii: no value given");
+}
+
+TEST_F(SweepTest, EachProfileKeepsItsRadiusUnlessRadiiAreSwept) {
+  SweepSpec s = spec();
+  s.filters = {FilterKind::kf};
+  s.trackers = load_profiles({"paper", "authors"});
+  const std::vector<RecordingInfo> rec{{"rec-00000000", "rec", 10, 100, 0.1}};
+  auto radii = [&](const Plan& plan) {
+    std::map<std::string, std::set<double>> out;
+    for (const Combination& c : plan.combinations) out[c.tracker].insert(c.config.radius_m);
+    return out;
+  };
+  ASSERT_TRUE(s.radii.empty());  // the default: nothing overrides a profile
+  EXPECT_EQ(radii(make_plan(s, rec, "code-a")),
+            (std::map<std::string, std::set<double>>{{"authors", {0.2}}, {"paper", {0.5}}}));
+  s.radii = {0.3, 0.7};
+  validate(s);
+  EXPECT_EQ(radii(make_plan(s, rec, "code-a")),
+            (std::map<std::string, std::set<double>>{{"authors", {0.3, 0.7}}, {"paper", {0.3, 0.7}}}));
 }
 
 }  // namespace

@@ -22,7 +22,7 @@ struct Sweep {
     data.backends = {"brute"};
     data.radii = {0.5};
   }
-  void run(const std::string& filter, int n, double ape, double in_view) {
+  void run(const std::string& filter, int n, double ape, double in_view, double radius = 0.5) {
     RunData r;
     r.recording = "r1";
     r.tracker = split(filter).tracker;
@@ -30,7 +30,7 @@ struct Sweep {
     r.scans_per_frame = n;
     r.mode = "tumbling";
     r.backend = "brute";
-    r.radius_m = 0.5;
+    r.radius_m = radius;
     r.ape_mean = ape;
     r.coverage_in_view = in_view;
     data.runs.push_back(r);
@@ -58,6 +58,25 @@ TEST(Claims, AllThreeReproduce) {
   EXPECT_TRUE(has(md, "| flight | — | tumbling | KF with 2 scans has the lowest error | yes |"));
   EXPECT_TRUE(has(md, "| EKF is worse than KF | yes | EKF worse at 2 of 2 N")) << md;
   EXPECT_TRUE(has(md, "| only CV keeps the target all along | yes |"));
+}
+
+TEST(Claims, ASweepOfEachProfilesOwnRadiusComparesTheProfilesAtTheirRadii) {
+  Sweep s({"paper kf", "paper ekf", "authors kf", "authors ekf"});
+  s.data.radii = {kOwnRadius};  // what a manifest without radii loads as
+  s.run("paper kf", 2, 0.05, 0.99);
+  s.run("paper kf", 10, 0.8, 0.60);
+  s.run("paper ekf", 2, 1.5, 0.50);
+  s.run("paper ekf", 10, 3.3, 0.30);
+  s.run("authors kf", 2, 0.06, 0.99, 0.2);
+  s.run("authors kf", 10, 0.7, 0.60, 0.2);
+  s.run("authors ekf", 2, 2.5, 0.50, 0.2);
+  s.run("authors ekf", 10, 3.5, 0.30, 0.2);
+  EXPECT_EQ(s.data.find("r1", {"authors", "kf"}, 2, "tumbling", "brute", kOwnRadius)->radius_m, 0.2);
+  EXPECT_EQ(s.data.find("r1", {"authors", "kf"}, 2, "tumbling", "brute", 0.5), nullptr);
+  const std::string md = s.markdown();
+  EXPECT_TRUE(has(md, "| flight | authors | tumbling | EKF is worse than KF | yes |")) << md;
+  EXPECT_TRUE(has(md, "each profile's radius")) << md;
+  EXPECT_EQ(radius_text(0.5), "radius 0.50 m");
 }
 
 TEST(Claims, EachFailsWithItsFigures) {

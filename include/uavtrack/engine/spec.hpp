@@ -29,7 +29,9 @@ struct SweepSpec {
   std::vector<int> scans_per_frame{2, 5, 10, 20, 50};  // N, or kAdaptiveScans
   std::vector<bool> sliding{false};  // the integration modes: false = tumbling, true = sliding
   std::vector<std::string> backends{std::string(kReferenceBackend)};
-  std::vector<double> radii{0.5};
+  /// Search radii; empty: each configuration keeps its own `radius_m` (a profile's, or base's),
+  /// so the authors' 0.2 m and the paper's 0.5 m run side by side.
+  std::vector<double> radii;
   TrackerConfig base;  // every other tracker parameter
   /// Tracker profiles (datasets/trackers) swept as one more axis: each replaces `base` for its
   /// combinations, and its name labels them. Empty: `base` alone, unlabelled. The robust
@@ -49,7 +51,7 @@ struct SweepSpec {
 /// a wrong type is an InputError "<source>: <key path>: <what>" (e.g. tracker.kf.sigma_q).
 SweepSpec spec_from_json(const nlohmann::json& j, const std::filesystem::path& source,
                          SweepSpec base = {});
-/// Throws UsageError for empty axes, duplicates, N < 1, radius <= 0 or an unknown backend.
+/// Throws UsageError for empty axes (radii may be empty: the configurations' own), duplicates, N < 1, radius <= 0 or an unknown backend.
 void validate(const SweepSpec& spec);
 /// The profiles named (datasets/trackers/<name>.json or config files), in order.
 std::vector<SweepSpec::Profile> load_profiles(const std::vector<std::string>& names);

@@ -107,8 +107,9 @@ nlohmann::json recording_record(const RecordingInfo& info, const Recording& reco
 }
 
 nlohmann::json timing_record(const Group& g, const RecordingInfo& recording,
-                             const TrackerConfig& config, std::size_t frames,
+                             const Combination& timed, std::size_t frames,
                              const LatencyStats& latency, const std::string& code) {
+  const TrackerConfig& config = timed.config;
   nlohmann::json record = {
       {"group", g.hash},
       {"code", code},
@@ -128,6 +129,7 @@ nlohmann::json timing_record(const Group& g, const RecordingInfo& recording,
         {"filter", percentiles(latency.filter)},
         {"total", percentiles(latency.total)}}}};
   if (g.extra_scans != 0) record["extra_scans"] = g.extra_scans;
+  if (g.scans_per_frame == kAdaptiveScans) record["run"] = timed.hash;
   return record;
 }
 

@@ -377,7 +377,8 @@ void accuracy_pass(Sweep& s, int threads) {
 void time_group(const Sweep& s, const Group& group) {
   const Loaded& rec = s.recording_of(group);
   const SweepOptions& o = s.options;
-  const TrackerConfig& config = s.plan.combinations[group.members.front()].config;
+  const Combination& timed = s.plan.combinations[group.members.front()];
+  const TrackerConfig& config = timed.config;
   // A short probe (which doubles as warm-up) sizes the measured prefix to the time budget.
   auto frames = track(prefix(rec.scans(), group, o.timing_min_frames), rec.start(), config);
   double per_frame = 0;
@@ -388,7 +389,7 @@ void time_group(const Sweep& s, const Group& group) {
   if (count > frames.size()) frames = track(prefix(rec.scans(), group, count), rec.start(), config);
   ResultStore::write_json(
       s.store.timing_path(group.hash),
-      timing_record(group, rec.info, config, frames.size(), latency_stats(frames), s.plan.code));
+      timing_record(group, rec.info, timed, frames.size(), latency_stats(frames), s.plan.code));
 }
 
 void timing_pass(Sweep& s) {

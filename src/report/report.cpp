@@ -235,7 +235,7 @@ void results_files(const SweepData& data, const fs::path& dir) {
     std::string name = r.recording;
     for (const RecordingData& rec : data.recordings)
       if (rec.id == r.recording) name = rec.name;
-    const TimingData* t = data.timing(r.recording, r.scans_per_frame, r.mode, r.backend);
+    const TimingData* t = data.timing_of(r);
     const double p50 = t ? t->total.p50 * 1e3 : NAN, p95 = t ? t->total.p95 * 1e3 : NAN,
                  p99 = t ? t->total.p99 * 1e3 : NAN;
     const std::string filter = r.tracker_filter().label();

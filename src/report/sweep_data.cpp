@@ -108,6 +108,14 @@ const TimingData* SweepData::timing(const std::string& recording, int n, const s
   return nullptr;
 }
 
+const TimingData* SweepData::timing_of(const RunData& run) const {
+  if (run.scans_per_frame != engine::kAdaptiveScans)
+    return timing(run.recording, run.scans_per_frame, run.mode, run.backend);
+  for (const TimingData& t : timings)
+    if (t.run == run.hash) return &t;
+  return nullptr;
+}
+
 std::string SweepData::reference_backend() const {
   if (backends.empty() ||
       std::find(backends.begin(), backends.end(), kReferenceBackend) != backends.end())
@@ -190,6 +198,7 @@ SweepData load_sweep(const fs::path& dir) {
         t.mode = j.at("mode");
         t.backend = j.at("backend");
         t.filter = j.at("filter");
+        t.run = j.value("run", "");
         t.scans_per_frame = scans_value(j.at("scans"));
         t.frames = j.at("frames_timed");
         const auto& l = j.at("latency_s");

@@ -61,6 +61,7 @@ struct LatencyData {
 
 struct TimingData {
   std::string recording, mode, backend, filter;
+  std::string run;  // the one run an adaptive group timed ("" for a shared window stream)
   int scans_per_frame = 0;
   std::size_t frames = 0;
   LatencyData integrate, search, filter_update, total;
@@ -89,6 +90,8 @@ struct SweepData {
                       const std::string& mode, const std::string& backend, double radius) const;
   const TimingData* timing(const std::string& recording, int scans_per_frame, const std::string& mode,
                            const std::string& backend) const;
+  /// The latency of a run: its own timing for adaptive integration, its group's otherwise.
+  const TimingData* timing_of(const RunData& run) const;
   /// brute when swept, else the first backend: the one accuracy tables and figures use.
   std::string reference_backend() const;
   std::vector<std::string> filter_labels() const;  // TrackerFilter::label() of each

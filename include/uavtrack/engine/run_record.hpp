@@ -25,9 +25,10 @@ nlohmann::json run_record(const Combination& combination, const RecordingInfo& r
 
 nlohmann::json recording_record(const RecordingInfo& info, const Recording& recording);
 
-/// The timing file of a group: latency percentiles of the timing pass.
+/// The timing file of a group: latency percentiles of the timing pass. An adaptive group is
+/// one combination (its windows follow its own state), so its file also names that run.
 nlohmann::json timing_record(const Group& group, const RecordingInfo& recording,
-                             const TrackerConfig& config, std::size_t frames,
+                             const Combination& timed, std::size_t frames,
                              const LatencyStats& latency, const std::string& code);
 
 }  // namespace uavtrack::engine

@@ -8,6 +8,19 @@ option(UAVTRACK_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitiz
 option(UAVTRACK_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(UAVTRACK_TESTS "Build the tests" ON)
 option(UAVTRACK_BENCH "Build the benchmarks" ON)
+# Unity builds: the TUs of a target compiled in batches, so the headers every file includes
+# (nlohmann::json, Eigen, gtest) are parsed and their inline code generated once per batch, not
+# once per file: 3.5x less compiler CPU on tests/track (docs/perf.md, "Build time").
+option(UAVTRACK_UNITY "Compile each target's sources in unity batches" ON)
+if(UAVTRACK_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+  # GCC takes the sources a unity file includes for headers, and then warns about their
+  # anonymous-namespace types used by their own classes: true of every .cpp, never a problem.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-subobject-linkage)
+  endif()
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -103,6 +116,12 @@ function(uavtrack_layer layer)
   target_compile_definitions(uavtrack_${layer} PRIVATE ${UAVTRACK_SOURCE_DIR_DEFINE})
   target_link_libraries(uavtrack_${layer} PUBLIC ${ARG_DEPS})
 endfunction()
+
+# Function-multiversioned kernels (target_clones) stay in translation units of their own: an
+# inline function instantiated inside an AVX clone must never become the one the linker keeps.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/search/kernel.cpp
+                            ${PROJECT_SOURCE_DIR}/src/io/scan_checks.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 uavtrack_layer(core)
 uavtrack_layer(io DEPS uavtrack_core Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::XXHASH

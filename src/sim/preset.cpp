@@ -13,6 +13,7 @@
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/io/mocap.hpp"
 #include "uavtrack/io/trajectory.hpp"
+#include "uavtrack/core/units.hpp"
 
 namespace uavtrack::sim {
 
@@ -20,7 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 struct TransformFile {
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();

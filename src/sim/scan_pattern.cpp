@@ -1,4 +1,5 @@
 #include "uavtrack/sim/scan_pattern.hpp"
+#include "uavtrack/core/units.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -7,7 +8,6 @@
 namespace uavtrack::sim {
 
 namespace {
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 double wander(const std::array<Oscillation, 2>& terms, double t) {
   double sum = 0.0;

@@ -1,4 +1,5 @@
 #include "uavtrack/sim/scene.hpp"
+#include "uavtrack/core/units.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -139,7 +140,6 @@ void fields(V& v, S& s) {
   v("objects", s.objects);
 }
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 }  // namespace
 

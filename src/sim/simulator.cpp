@@ -9,12 +9,12 @@
 #include <stdexcept>
 
 #include "uavtrack/sim/random.hpp"
+#include "uavtrack/core/units.hpp"
 
 namespace uavtrack::sim {
 
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kFarthestM = 300.0;
 constexpr std::size_t kMaxFootprintSamples =
     32;  // beyond the Horizon's reach even at 100 % reflectivity

@@ -94,62 +94,55 @@ FloorScene box_scene() {
   return s;
 }
 
-struct HallRun {
-  FloorScene scene;
-  std::vector<ScanBuffer> buffers;
-  std::vector<ScanView> scans;
-  explicit HallRun(FloorScene s)
-      : scene(std::move(s)), buffers(scene.make()), scans(test::views(buffers)) {}
-  std::vector<FrameResult> track(const TrackerConfig& c) const {
-    TrackStart st{scene.start_s(), scene.centre_at(scene.start_s())};
-    st.target_radius_m = scene.target_radius_m;
-    return uavtrack::track(scans, st, c);
-  }
-  // The worst error over the frames from `from_s` on (infinite for a frame with no estimate).
-  double worst_after(const std::vector<FrameResult>& frames, double from_s) const {
-    double worst = 0;
-    for (const FrameResult& f : frames) {
-      if (f.stamp_s - scene.start_s() < from_s) continue;
-      worst = std::max(worst, f.tracked ? (f.estimate - scene.centre_at(f.stamp_s)).norm()
-                                        : std::numeric_limits<double>::infinity());
-    }
-    return worst;
-  }
-};
+std::vector<FrameResult> frames_of(const FloorScene& scene, const TrackerConfig& c) {
+  const std::vector<ScanBuffer> buffers = scene.make();
+  TrackStart start{scene.start_s(), scene.centre_at(scene.start_s())};
+  start.target_radius_m = scene.target_radius_m;
+  return track(test::views(buffers), start, c);
+}
+
+// The worst error over the frames (infinite for a frame with no estimate).
+double worst_error(const FloorScene& scene, const TrackerConfig& c) {
+  double worst = 0;
+  for (const FrameResult& f : frames_of(scene, c))
+    worst = std::max(worst, f.tracked ? (f.estimate - scene.centre_at(f.stamp_s)).norm()
+                                      : std::numeric_limits<double>::infinity());
+  return worst;
+}
 
 TEST(OctomapStore, AnObjectThatMovesAwayIsClearedAndTheTargetInItsSpaceTracked) {
-  const HallRun run{box_scene()};
+  const FloorScene scene = box_scene();
   // The voxel store keeps the box's face as scene: the target's returns there are dropped, the
   // track is lost and cannot be found again.
-  EXPECT_GT(run.worst_after(run.track(robust(SceneStore::voxels)), 0), 1.0);
+  EXPECT_GT(worst_error(scene, robust(SceneStore::voxels)), 1.0);
   for (const int n : {2, 10}) {
-    EXPECT_LT(run.worst_after(run.track(robust(SceneStore::octomap, n)), 0), 0.35) << n;
+    EXPECT_LT(worst_error(scene, robust(SceneStore::octomap, n)), 0.35) << n;
   }
   // Too few rays do not clear the face before the target reaches it.
   TrackerConfig few = robust(SceneStore::octomap);
   few.background.octomap.rays_per_scan = 8;
-  EXPECT_GT(run.worst_after(run.track(few), 0), 1.0);
+  EXPECT_GT(worst_error(scene, few), 1.0);
 }
 
 TEST(OctomapStore, ATargetOnTheFloorIsStillExcludedFromTheScene) {
   // No support plane: the floor under and around the resting target is scene only through the
   // voxels, which rays grazing the floor must not clear.
-  const HallRun run{FloorScene{}};
+  const FloorScene scene{};
   TrackerConfig c = robust(SceneStore::octomap);
   c.background.support_plane = false;
-  EXPECT_LT(run.worst_after(run.track(c), 0), 0.35);
+  EXPECT_LT(worst_error(scene, c), 0.35);
   c.background.octomap.rays_per_scan = 256;
-  EXPECT_LT(run.worst_after(run.track(c), 0), 0.35);
+  EXPECT_LT(worst_error(scene, c), 0.35);
   // Without the margin the rays grazing the floor (7 deg at 8 m) clear it, under the target too.
   c.background.octomap.margin_m = 0;
   c.background.octomap.margin_ratio = 0;
-  EXPECT_GT(run.worst_after(run.track(c), 0), 1.0);
+  EXPECT_GT(worst_error(scene, c), 1.0);
 }
 
 TEST(OctomapStore, Deterministic) {
-  const HallRun run{box_scene()};
-  const auto a = run.track(robust(SceneStore::octomap, 5));
-  const auto b = run.track(robust(SceneStore::octomap, 5));
+  const FloorScene scene = box_scene();
+  const auto a = frames_of(scene, robust(SceneStore::octomap, 5));
+  const auto b = frames_of(scene, robust(SceneStore::octomap, 5));
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t k = 0; k < a.size(); ++k) {
     EXPECT_EQ(a[k].estimate, b[k].estimate);

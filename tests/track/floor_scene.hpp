@@ -2,8 +2,8 @@
 // A synthetic hall for the robust tracker's tests: a floor 1.2 m below the sensor and a wall
 // ahead, a 0.5 m target that sits on the floor, takes off and flies; the target hides what is
 // behind it (a ray is stopped by the first thing it meets), optionally a box that is taken away
-// after a while, and a scene of any density. The
-// flight is a function of time so a test can ask where the target was.
+// after a while, and a scene of any density. The flight is a function of time so a test can ask
+// where the target was.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>

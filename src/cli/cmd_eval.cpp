@@ -34,7 +34,7 @@ void print(const TrajectoryEvaluation& e) {
   }
   std::cout << "coverage              " << e.quality.coverage << "\n"
             << "coverage in view      " << o.coverage << " (" << o.observable_s
-            << " s observable)\n"
+            << " s observable: " << to_string(o.observability) << ")\n"
             << "loss events           " << e.quality.loss_events << "\n"
             << "re-acquisitions       " << o.reacquisitions << " (longest " << o.max_reacquire_s
             << " s)\n"
@@ -51,7 +51,9 @@ int run_eval(const EvalOptions& o) {
   const Trajectory est = read_tum(o.estimate);
   TrajectoryEvaluation e;
   try {
-    e = evaluate_trajectory(est, rec.meta(), rec.ground_truth(), o.ape, o.quality);
+    const auto sightings = TargetSightings::of(rec);
+    e = evaluate_trajectory(est, rec.meta(), rec.ground_truth(), o.ape, o.quality,
+                            sightings ? &*sightings : nullptr);
   } catch (const std::invalid_argument& error) {
     throw InputError(o.estimate, "against " + o.recording, error.what());
   }

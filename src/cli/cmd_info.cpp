@@ -106,6 +106,19 @@ Info gather(const Recording& rec) {
   return info;
 }
 
+/// Scans with returns on the target and those returns (a simulated recording's target_hits.csv).
+std::pair<std::size_t, std::uint64_t> hit_totals(const std::vector<TargetHitScan>& hits) {
+  std::uint64_t points = 0;
+  for (const TargetHitScan& h : hits) points += h.points;
+  return {hits.size(), points};
+}
+
+nlohmann::json target_hits_json(const Recording& rec) {
+  if (!rec.target_hits()) return nullptr;
+  const auto [scans, points] = hit_totals(*rec.target_hits());
+  return {{"scans", scans}, {"points", points}};
+}
+
 nlohmann::json to_json(const Info& info, const Recording& rec) {
   const RecordingMeta& m = rec.meta();
   nlohmann::json j{
@@ -121,6 +134,7 @@ nlohmann::json to_json(const Info& info, const Recording& rec) {
         {"max", info.period.max},
         {"std", info.period.std}}},
       {"ground_truth", {{"poses", rec.ground_truth().size()}, {"coverage", info.gt_coverage}}},
+      {"target_hits", target_hits_json(rec)},
       {"points_with_return", info.extents.points},
       {"points_without_return", info.extents.no_return},
       {"meta", uavtrack::to_json(m)},
@@ -148,6 +162,13 @@ void print_text(const Info& info, const Recording& rec) {
               info.period.mean, info.period.min, info.period.max, info.period.std, m.scan_period_s);
   std::printf("ground truth  %zu poses, %.1f%% of the recording within 20 ms of one\n",
               rec.ground_truth().size(), 100.0 * info.gt_coverage);
+  if (rec.target_hits()) {
+    const auto [scans, points] = hit_totals(*rec.target_hits());
+    std::printf("target hits   %zu scans with returns on the target, %llu returns\n", scans,
+                static_cast<unsigned long long>(points));
+  } else {
+    std::printf("target hits   unknown (no target_hits.csv)\n");
+  }
   if (info.extents.points > 0)
     std::printf("extents       x [%.3f, %.3f] y [%.3f, %.3f] z [%.3f, %.3f] m (sensor frame)\n",
                 info.extents.min[0], info.extents.max[0], info.extents.min[1], info.extents.max[1],

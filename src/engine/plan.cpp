@@ -56,6 +56,11 @@ RecordingInfo describe(const Recording& recording) {
                                 {"points", info.points},
                                 {"scans_checksum", recording.scans_checksum()},
                                 {"ground_truth", trajectory_checksum(recording.ground_truth())}};
+  // Only when present, so a recording without hits keeps the id it always had.
+  if (const auto& hits = recording.target_hits()) {
+    const std::string text = format_target_hits(*hits);
+    fingerprint["target_hits"] = XXH3_64bits(text.data(), text.size());
+  }
   info.id = info.name + "-" + hash_json(fingerprint).substr(0, 8);
   return info;
 }

@@ -20,14 +20,16 @@ Trajectory estimate_in_world(const std::vector<FrameResult>& frames, const Recor
 
 RunEvaluation evaluate_run(const std::vector<FrameResult>& frames, const RecordingMeta& meta,
                            const Trajectory& ground_truth, const ApeOptions& ape_options,
-                           const QualityOptions& quality_options) {
+                           const QualityOptions& quality_options,
+                           const TargetSightings* sightings) {
   if (ground_truth.empty()) throw std::invalid_argument("evaluation: the ground truth is empty");
   if (frames.empty()) throw std::invalid_argument("evaluation: the run has no frames");
   RunEvaluation e;
   e.estimate_world = estimate_in_world(frames, meta);
   e.ape = ape(ground_truth, e.estimate_world, ape_options);
   e.quality = track_quality(frames, e.estimate_world, ground_truth, quality_options);
-  e.quality.observable = observable_coverage(e.estimate_world, ground_truth, meta, quality_options);
+  e.quality.observable =
+      observable_coverage(e.estimate_world, ground_truth, meta, quality_options, sightings);
   e.latency = latency_stats(frames);
   return e;
 }
@@ -35,7 +37,8 @@ RunEvaluation evaluate_run(const std::vector<FrameResult>& frames, const Recordi
 TrajectoryEvaluation evaluate_trajectory(const Trajectory& estimate_world,
                                          const RecordingMeta& meta, const Trajectory& ground_truth,
                                          const ApeOptions& ape_options,
-                                         const QualityOptions& quality_options) {
+                                         const QualityOptions& quality_options,
+                                         const TargetSightings* sightings) {
   if (ground_truth.empty()) throw std::invalid_argument("evaluation: the ground truth is empty");
   if (estimate_world.empty()) throw std::invalid_argument("evaluation: the estimate is empty");
   TrajectoryEvaluation e;
@@ -49,7 +52,8 @@ TrajectoryEvaluation evaluate_trajectory(const Trajectory& estimate_world,
     e.alignment_failure = why.what();
   }
   e.quality = track_quality({}, estimate_world, ground_truth, quality_options);
-  e.quality.observable = observable_coverage(estimate_world, ground_truth, meta, quality_options);
+  e.quality.observable =
+      observable_coverage(estimate_world, ground_truth, meta, quality_options, sightings);
   return e;
 }
 
@@ -80,6 +84,7 @@ nlohmann::json to_json(const ApeStats& s) {
 
 nlohmann::json to_json(const ObservableCoverage& o) {
   return {{"coverage", o.coverage},
+          {"observability", to_string(o.observability)},
           {"observable_s", o.observable_s},
           {"reacquisitions", o.reacquisitions},
           {"max_reacquire_s", o.max_reacquire_s},

@@ -29,9 +29,44 @@ bool in_field_of_view(const RecordingMeta& meta, const Eigen::Vector3d& world_po
          std::abs(elevation) <= radians(meta.sensor.fov_vertical_deg) / 2;
 }
 
+TargetSightings::TargetSightings(std::vector<std::pair<double, double>> spans) {
+  first_.reserve(spans.size());
+  last_max_.reserve(spans.size());
+  for (const auto& [first, last] : spans) {
+    first_.push_back(first);
+    last_max_.push_back(last_max_.empty() ? last : std::max(last, last_max_.back()));
+  }
+}
+
+std::optional<TargetSightings> TargetSightings::of(const Recording& recording) {
+  const auto& hits = recording.target_hits();
+  if (!hits) return std::nullopt;
+  std::vector<std::pair<double, double>> spans;
+  spans.reserve(hits->size());
+  for (const TargetHitScan& h : *hits) {
+    const std::int64_t start_ns = recording.scan(h.scan).start_ns;  // integer ns, then seconds
+    spans.emplace_back(static_cast<double>(start_ns + h.first_offset_ns) * 1e-9,
+                       static_cast<double>(start_ns + h.last_offset_ns) * 1e-9);
+  }
+  return TargetSightings(std::move(spans));
+}
+
+bool TargetSightings::hit_between(double from, double to) const {
+  // The spans starting by `to`; one of them reaches `from` exactly when the latest end does.
+  const auto n = static_cast<std::size_t>(std::upper_bound(first_.begin(), first_.end(), to) -
+                                          first_.begin());
+  return n > 0 && last_max_[n - 1] >= from;
+}
+
+std::string to_string(Observability observability) {
+  return observability == Observability::field_of_view ? "fov" : "fov+hits";
+}
+
 ObservableCoverage observable_coverage(const Trajectory& est, const Trajectory& gt,
-                                       const RecordingMeta& meta, const QualityOptions& o) {
+                                       const RecordingMeta& meta, const QualityOptions& o,
+                                       const TargetSightings* sightings) {
   ObservableCoverage out;
+  if (sightings) out.observability = Observability::field_of_view_and_hits;
   if (est.empty() || gt.empty()) return out;
   const auto& t = gt.stamps;
   std::size_t seen = 0, covered = 0;
@@ -48,6 +83,7 @@ ObservableCoverage observable_coverage(const Trajectory& est, const Trajectory& 
     if (!fresh) out.lost_output_s += weight;
     if (fresh && !near) out.false_track_s += weight;
     if (!in_field_of_view(meta, gt.positions[i])) continue;
+    if (sightings && !sightings->hit_between(t[i] - o.hit_window_s, t[i])) continue;
     ++seen;
     out.observable_s += weight;
     const bool ok = fresh && near;

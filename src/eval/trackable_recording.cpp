@@ -5,8 +5,6 @@
 
 #include "uavtrack/core/error.hpp"
 
-#include "uavtrack/core/error.hpp"
-
 namespace uavtrack {
 namespace {
 
@@ -21,7 +19,8 @@ std::vector<ScanView> first_scans(const Recording& recording, std::size_t max_sc
 TrackableRecording::TrackableRecording(Recording recording, std::size_t max_scans)
     : recording_(std::move(recording)),
       returns_(first_scans(recording_, max_scans)),
-      start_(track_start(recording_.meta())) {}
+      start_(track_start(recording_.meta())),
+      sightings_(TargetSightings::of(recording_)) {}
 
 void TrackableRecording::set_background(const TrackableRecording& scene) {
   if (!scene.recording().meta().sensor_to_world.isApprox(recording_.meta().sensor_to_world, 1e-9))
@@ -38,7 +37,8 @@ std::vector<TrackedRun> TrackableRecording::run(std::span<const TrackerConfig> c
   for (auto& frames : track_group(scans(), start_, configs)) {
     RunEvaluation evaluation;
     try {
-      evaluation = evaluate_run(frames, recording_.meta(), recording_.ground_truth(), ape, quality);
+      evaluation = evaluate_run(frames, recording_.meta(), recording_.ground_truth(), ape, quality,
+                                sightings_ ? &*sightings_ : nullptr);
     } catch (const std::invalid_argument& why) {  // nothing to evaluate against: bad input
       throw InputError(recording_.path(), "ground truth", why.what());
     }

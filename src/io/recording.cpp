@@ -11,10 +11,26 @@
 namespace uavtrack {
 namespace fs = std::filesystem;
 
+namespace {
+
+std::optional<std::vector<TargetHitScan>> read_target_hits(const fs::path& path,
+                                                           const std::vector<utr::ScanBlock>& blocks,
+                                                           const RecordingMeta& meta) {
+  if (!fs::exists(path)) return std::nullopt;
+  std::vector<std::uint32_t> points;
+  points.reserve(blocks.size());
+  for (const auto& block : blocks) points.push_back(block.points);
+  return parse_target_hits(read_text(path), path, points,
+                           scan_limits(meta.scan_period_s, meta.sensor.lasers).max_offset_ns);
+}
+
+}  // namespace
+
 struct Recording::Impl {
   fs::path dir;
   RecordingMeta meta;
   Trajectory ground_truth;
+  std::optional<std::vector<TargetHitScan>> target_hits;
   MappedFile scans;
   std::vector<utr::ScanBlock> blocks;
   std::uint64_t points = 0;
@@ -43,8 +59,10 @@ Recording Recording::open(const fs::path& dir, Verify verify) {
                                  scan_limits(meta.scan_period_s, meta.sensor.lasers));
   std::uint64_t points = 0;
   for (const auto& block : blocks) points += block.points;
+  auto target_hits = read_target_hits(dir / kTargetHitsFile, blocks, meta);
   return Recording(std::make_unique<Impl>(Impl{dir, std::move(meta), std::move(ground_truth),
-                                               std::move(scans), std::move(blocks), points}));
+                                               std::move(target_hits), std::move(scans),
+                                               std::move(blocks), points}));
 }
 
 const fs::path& Recording::path() const {
@@ -55,6 +73,9 @@ const RecordingMeta& Recording::meta() const {
 }
 const Trajectory& Recording::ground_truth() const {
   return impl_->ground_truth;
+}
+const std::optional<std::vector<TargetHitScan>>& Recording::target_hits() const {
+  return impl_->target_hits;
 }
 std::size_t Recording::scan_count() const {
   return impl_->blocks.size();

@@ -5,5 +5,6 @@ namespace uavtrack {
 inline constexpr const char* kMetaFile = "recording.json";
 inline constexpr const char* kGroundTruthFile = "groundtruth.tum";
 inline constexpr const char* kScansFile = "scans.utr";
+inline constexpr const char* kTargetHitsFile = "target_hits.csv";  // optional (simulators)
 
 }  // namespace uavtrack

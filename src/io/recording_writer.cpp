@@ -42,6 +42,7 @@ struct RecordingWriter::Impl {
   RecordingMeta meta;
   ScanLimits limits;
   Trajectory ground_truth;
+  std::optional<std::vector<TargetHitScan>> target_hits;
   std::ofstream out;
   std::uint64_t offset = 0;  // bytes written to scans.utr so far
   std::vector<utr::IndexEntry> index;
@@ -161,6 +162,10 @@ void RecordingWriter::set_ground_truth(Trajectory ground_truth) {
   impl_->ground_truth = std::move(ground_truth);
 }
 
+void RecordingWriter::set_target_hits(std::vector<TargetHitScan> hits) {
+  impl_->target_hits = std::move(hits);
+}
+
 void RecordingWriter::set_meta(RecordingMeta meta) {
   validate_meta(meta);
   impl_->meta = std::move(meta);
@@ -174,6 +179,12 @@ void RecordingWriter::finish() {
     throw std::invalid_argument("RecordingWriter: the scans do not fit the final metadata (line " +
                                 std::to_string(w.max_line) + ", offset_ns " +
                                 std::to_string(w.max_offset_ns) + ")");
+  if (w.target_hits) {  // checked before anything is written: a bad list leaves nothing behind
+    std::vector<std::uint32_t> points;
+    points.reserve(w.index.size());
+    for (const auto& entry : w.index) points.push_back(entry.points);
+    validate_target_hits(*w.target_hits, points, w.limits.max_offset_ns);
+  }
 
   const std::uint64_t index_offset = w.offset;
   const std::uint64_t count = w.index.size();
@@ -208,6 +219,8 @@ void RecordingWriter::finish() {
 
   write_json(w.staging / kMetaFile, w.meta);
   if (!w.ground_truth.empty()) write_tum(w.staging / kGroundTruthFile, w.ground_truth);
+  if (w.target_hits)
+    write_text_atomically(w.staging / kTargetHitsFile, format_target_hits(*w.target_hits));
   replace_directory(w.staging, w.target);
   w.finished = true;
 }

@@ -229,7 +229,7 @@ void results_files(const SweepData& data, const fs::path& dir) {
          "ape_std_m,ape_max_m,matched,coverage,coverage_in_view,reacquisitions,max_reacquire_s,"
          "false_track_s,loss_events,time_to_first_loss_s,detection_rate,"
          "points_per_detection,latency_p50_ms,latency_p95_ms,latency_p99_ms,frames,"
-         "frames_computed_by_backend,frames_compared_with_brute,hash\n";
+         "frames_computed_by_backend,frames_compared_with_brute,hash,observability\n";
   nlohmann::json rows = nlohmann::json::array();
   auto num = [](double v) { return fixed(v, 9); };
   for (const RunData& r : data.runs) {
@@ -248,7 +248,7 @@ void results_files(const SweepData& data, const fs::path& dir) {
         << "," << num(r.time_to_first_loss_s) << "," << num(r.detection_rate) << ","
         << num(r.points_per_detection) << "," << (t ? num(p50) : "") << "," << (t ? num(p95) : "")
         << "," << (t ? num(p99) : "") << "," << r.frames << "," << r.frames_computed << ","
-        << r.frames_compared << "," << r.hash << "\n";
+        << r.frames_compared << "," << r.hash << "," << r.observability << "\n";
     nlohmann::json row = {{"recording", name},
                           {"recording_id", r.recording},
                           {"filter", filter},
@@ -264,6 +264,7 @@ void results_files(const SweepData& data, const fs::path& dir) {
                           {"matched", r.matched},
                           {"coverage", r.coverage},
                           {"coverage_in_view", r.coverage_in_view},
+                          {"observability", r.observability},
                           {"reacquisitions", r.reacquisitions},
                           {"max_reacquire_s", r.max_reacquire_s},
                           {"false_track_s", r.false_track_s},

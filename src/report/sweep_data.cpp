@@ -65,6 +65,7 @@ RunData parse_run(const nlohmann::json& j) {
     r.reacquisitions = o->at("reacquisitions");
     r.max_reacquire_s = o->at("max_reacquire_s");
     if (const auto f = o->find("false_track_s"); f != o->end()) r.false_track_s = *f;
+    r.observability = o->value("observability", r.observability);  // absent: from before hits
   }
   const auto& f = j.at("frames");
   r.estimate = series(f);

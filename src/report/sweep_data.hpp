@@ -43,6 +43,7 @@ struct RunData {
   double coverage = 0, time_to_first_loss_s = -1, detection_rate = 0, points_per_detection = 0;
   double coverage_in_view = NAN, max_reacquire_s = NAN,
          false_track_s = NAN;      // NaN: a run file from before they were
+  std::string observability = "fov";  // what coverage_in_view counted: "fov" or "fov+hits"
   std::size_t reacquisitions = 0;  // recorded
   std::size_t loss_events = 0;
   Series estimate;

@@ -49,19 +49,26 @@ std::optional<Hit> Ground::intersect(const Ray& ray, double max_range) const {
   double lo = std::max(0.0, (o.z() - top) / -d.z());
   double hi = (o.z() - bottom) / -d.z();
   if (lo >= max_range) return std::nullopt;
-  if (o.z() - height_at(o.x(), o.y()) < 0.0 && lo == 0.0) return std::nullopt;  // underground
+  if (lo == 0.0 && o.z() - height_at(o.x(), o.y()) < 0.0) return std::nullopt;  // underground
   double t = std::clamp((o.z() - height_m) / -d.z(), lo, hi);
+  Eigen::Vector2d gradient = Eigen::Vector2d::Zero();  // of the relief at o + t d, once converged
+  bool converged = false;
   for (int k = 0; k < 20; ++k) {
     const Eigen::Vector3d p = o + t * d;
     double h = height_m, slope = 0.0;  // slope: dh/dt along the ray
+    gradient.setZero();
     for (const ReliefTerm& r : relief) {
       const double phase = r.wavevector.x() * p.x() + r.wavevector.y() * p.y() + r.phase_rad;
       h += r.amplitude_m * std::sin(phase);
-      slope +=
-          r.amplitude_m * std::cos(phase) * (r.wavevector.x() * d.x() + r.wavevector.y() * d.y());
+      const double amplitude_cos = r.amplitude_m * std::cos(phase);
+      slope += amplitude_cos * (r.wavevector.x() * d.x() + r.wavevector.y() * d.y());
+      gradient += amplitude_cos * r.wavevector;
     }
     const double f = p.z() - h;
-    if (std::abs(f) < 1e-4) break;
+    if (std::abs(f) < 1e-4) {
+      converged = true;
+      break;
+    }
     (f > 0.0 ? lo : hi) = t;
     const double derivative = d.z() - slope;
     const double newton = derivative < 0.0 ? t - f / derivative : -1.0;
@@ -69,11 +76,13 @@ std::optional<Hit> Ground::intersect(const Ray& ray, double max_range) const {
   }
   if (t <= 0.0 || t >= max_range) return std::nullopt;
   const Eigen::Vector3d p = o + t * d;
-  Eigen::Vector2d gradient = Eigen::Vector2d::Zero();
-  for (const ReliefTerm& r : relief)
-    gradient += r.amplitude_m *
-                std::cos(r.wavevector.x() * p.x() + r.wavevector.y() * p.y() + r.phase_rad) *
-                r.wavevector;
+  if (!converged) {  // t moved after the last evaluation
+    gradient.setZero();
+    for (const ReliefTerm& r : relief)
+      gradient += r.amplitude_m *
+                  std::cos(r.wavevector.x() * p.x() + r.wavevector.y() * p.y() + r.phase_rad) *
+                  r.wavevector;
+  }
   Hit hit;
   hit.range = t;
   hit.normal = Eigen::Vector3d(-gradient.x(), -gradient.y(), 1.0).normalized();
@@ -89,6 +98,24 @@ std::optional<Hit> Scene::cast(const Ray& ray, double max_range) const {
     if (best) limit = best->range;
   }
   if (auto hit = nearest_hit(primitives, ray, limit)) best = hit;
+  return best;
+}
+
+std::optional<Hit> Scene::cast(const Ray& ray, double max_range,
+                               std::span<const std::uint32_t> candidates) const {
+  std::optional<Hit> best;
+  double limit = max_range;
+  if (ground) {
+    best = ground->intersect(ray, limit);
+    if (best) limit = best->range;
+  }
+  // In scene order, as nearest_hit: the first of equally near surfaces wins either way.
+  for (const std::uint32_t k : candidates) {
+    if (auto hit = intersect(primitives[k], ray, limit)) {
+      limit = hit->range;
+      best = hit;
+    }
+  }
   return best;
 }
 

@@ -27,6 +27,14 @@ enum Draw : std::uint32_t {
 };
 enum NormalDraw : std::uint32_t { kRangeNoise = 0, kAzimuthNoise = 1, kElevationNoise = 2 };
 
+/// A shot without a return: (0, 0, 0), reflectivity 0, as the Livox recorder keeps it.
+bool no_return(PointRecord& point, bool& on_target) {
+  point.x = point.y = point.z = 0.0f;
+  point.reflectivity = 0;
+  on_target = false;
+  return false;
+}
+
 struct SurfaceHit {
   double range;
   double apparent_reflectivity;  // reflectivity x cos(incidence)
@@ -37,7 +45,14 @@ struct SurfaceHit {
 }  // namespace
 
 Simulator::Simulator(World world, SimulationConfig config)
-    : world_(std::move(world)), config_(config), pattern_(config.pattern) {
+    : world_(std::move(world)),
+      config_(config),
+      pattern_(config.pattern),
+      // A footprint sub-ray turns at most half the divergence from its beam.
+      culling_(world_.scene.primitives, world_.sensor_to_world,
+               0.5 * (config.returns.divergence_vertical_deg +
+                      config.returns.divergence_horizontal_deg) +
+                   0.01) {
   const double per_scan = config_.pattern.point_rate_hz * config_.scan_period_s;
   points_per_scan_ = static_cast<std::size_t>(std::llround(per_scan));
   if (points_per_scan_ == 0 || std::abs(per_scan - static_cast<double>(points_per_scan_)) > 1e-6)
@@ -93,8 +108,10 @@ bool Simulator::cast_point(std::uint64_t index, PointRecord& point, bool& on_tar
     }
   }
 
+  const std::span<const std::uint32_t> candidates =
+      culling_.candidates(beam.azimuth_deg, beam.elevation_deg);
   auto nearest = [&](const Ray& ray, double limit) -> std::optional<SurfaceHit> {
-    std::optional<Hit> hit = world_.scene.cast(ray, limit);
+    std::optional<Hit> hit = world_.scene.cast(ray, limit, candidates);
     bool target = false;
     if (uav) {
       const Ray body{uav->rotation.transpose() * (ray.origin - uav->position),
@@ -139,10 +156,16 @@ bool Simulator::cast_point(std::uint64_t index, PointRecord& point, bool& on_tar
   Echo echo;
   bool returned = strongest_echo(std::span(hits.data(), hit_count), samples, rc, echo);
   on_target = returned && echo.target;
+  point.line = static_cast<std::uint8_t>(beam.laser);
+  point.tag = 0;
+  // Every draw is a pure function of its number, so a shot that returns nothing (half of them:
+  // the sky) can stop here without changing any other shot's noise.
+  const bool false_alarm = random.uniform(kFalseAlarm) < rc.false_alarm_rate;
+  if (!returned && !false_alarm) return no_return(point, on_target);
   double azimuth = beam.azimuth_deg + rc.angular_noise_deg * random.normal(kAzimuthNoise);
   double elevation = beam.elevation_deg + rc.angular_noise_deg * random.normal(kElevationNoise);
   double range = echo.range + rc.range_noise_m * random.normal(kRangeNoise);
-  if (random.uniform(kFalseAlarm) < rc.false_alarm_rate) {
+  if (false_alarm) {
     // A spurious, weak detection: noise triggering the receiver before any real echo came.
     const double limit =
         returned ? std::min(echo.range, rc.false_alarm_max_range_m) : rc.false_alarm_max_range_m;
@@ -151,14 +174,7 @@ bool Simulator::cast_point(std::uint64_t index, PointRecord& point, bool& on_tar
     range = rc.min_range_m + random.uniform(kFalseAlarmRange) * (limit - rc.min_range_m);
     echo.reflectivity = 0.02;
   }
-  point.line = static_cast<std::uint8_t>(beam.laser);
-  point.tag = 0;
-  if (!returned || range < rc.min_range_m) {
-    point.x = point.y = point.z = 0.0f;
-    point.reflectivity = 0;
-    on_target = false;
-    return false;
-  }
+  if (range < rc.min_range_m) return no_return(point, on_target);
   const Eigen::Vector3d p = range * direction_from_angles(azimuth, elevation);
   point.x = static_cast<float>(p.x());
   point.y = static_cast<float>(p.y());
@@ -190,6 +206,24 @@ void Simulator::points(std::uint64_t first, std::size_t count, ScanBuffer& out,
   }
 }
 
+namespace {
+
+/// Scan k's returns on the target, or none when it has none.
+std::optional<TargetHitScan> target_hit_row(std::size_t k, const ScanBuffer& scan,
+                                            const std::vector<std::uint8_t>& on_target) {
+  TargetHitScan row;
+  row.scan = k;
+  for (std::size_t i = 0; i < on_target.size(); ++i) {
+    if (!on_target[i]) continue;
+    if (row.points++ == 0) row.first_offset_ns = scan.offset_ns[i];
+    row.last_offset_ns = scan.offset_ns[i];
+  }
+  if (row.points == 0) return std::nullopt;
+  return row;
+}
+
+}  // namespace
+
 WrittenRecording write_recording(const Simulator& simulator, const std::filesystem::path& dir,
                                  RecordingMeta meta,
                                  const std::function<void(std::size_t, std::size_t)>& progress) {
@@ -209,17 +243,23 @@ WrittenRecording write_recording(const Simulator& simulator, const std::filesyst
   const std::size_t total = simulator.scan_count();
   constexpr std::size_t kBatch = 64;  // scans cast together, then written in order
   std::vector<ScanBuffer> batch(kBatch);
+  std::vector<std::vector<std::uint8_t>> on_target(kBatch);
+  std::vector<TargetHitScan> hits;
   for (std::size_t begin = 0; begin < total; begin += kBatch) {
     const std::size_t n = std::min(kBatch, total - begin);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& range) {
-      for (std::size_t j = range.begin(); j < range.end(); ++j) simulator.scan(begin + j, batch[j]);
+      for (std::size_t j = range.begin(); j < range.end(); ++j)
+        simulator.scan(begin + j, batch[j], &on_target[j]);
     });
     for (std::size_t j = 0; j < n; ++j) {
       writer.write_scan(batch[j].view());
       written.points += batch[j].size();
+      if (auto row = target_hit_row(begin + j, batch[j], on_target[j])) hits.push_back(*row);
     }
     if (progress) progress(begin + n, total);
   }
+  // Only where there is a target: a background recording has nothing to be hit.
+  if (simulator.world().uav) writer.set_target_hits(std::move(hits));
   Trajectory gt = simulator.ground_truth(100.0);
   written.scan_count = total;
   written.rays = static_cast<std::uint64_t>(total) * simulator.points_per_scan();

@@ -83,5 +83,63 @@ TEST(ObservableCoverage, NoOutputWhileLostIsChargedAsUncovered) {
   EXPECT_NEAR(o.false_track_s, 0.5, 0.05);
 }
 
+TEST(TargetSightings, AHitBetweenTwoTimes) {
+  const TargetSightings none;
+  EXPECT_FALSE(none.hit_between(0, 100));
+  // Spans in scan order; the second reaches past the third (offsets may exceed a period).
+  const TargetSightings s({{1.00, 1.02}, {2.00, 2.50}, {2.10, 2.20}, {5.0, 5.0}});
+  EXPECT_TRUE(s.hit_between(0.9, 1.0));    // touches the first's start
+  EXPECT_TRUE(s.hit_between(1.01, 1.01));  // inside it
+  EXPECT_FALSE(s.hit_between(1.03, 1.99));
+  EXPECT_TRUE(s.hit_between(2.40, 2.45));  // inside the second, after the third began and ended
+  EXPECT_TRUE(s.hit_between(4.9, 5.0));
+  EXPECT_FALSE(s.hit_between(5.01, 9.0));
+  EXPECT_FALSE(s.hit_between(0.0, 0.99));
+}
+
+TEST(ObservableCoverage, WithSightingsOnlyTheTimeJustAfterAHitCounts) {
+  const Trajectory gt = crossing();  // in view for t in [2.84, 7.16] s
+  const RecordingMeta meta;
+  // Rays hit the target only during [4, 5] s (a 1 ms burst 3 ms into every 10 ms): observable
+  // at the 110 samples from 4.01 s to 5.10 s (a hit in the last 100 ms), 1.1 s. The estimate is wrong during [3, 3.5) s (in view, but
+  // not seen: not charged) and during [4.5, 4.6) s (seen: charged).
+  std::vector<std::pair<double, double>> spans;
+  for (int k = 0; k <= 100; ++k) spans.emplace_back(4.003 + 0.01 * k, 4.004 + 0.01 * k);
+  const TargetSightings sightings(spans);
+  const auto est = estimate(gt, [](double t) { return (t >= 3 && t < 3.5) || (t >= 4.5 && t < 4.6); });
+
+  const ObservableCoverage fov = observable_coverage(est, gt, meta);
+  EXPECT_EQ(fov.observability, Observability::field_of_view);
+  EXPECT_NEAR(fov.observable_s, 4.32, 0.02);
+  EXPECT_NEAR(fov.coverage, 1 - 0.6 / 4.32, 0.01);
+
+  const ObservableCoverage seen = observable_coverage(est, gt, meta, {}, &sightings);
+  EXPECT_EQ(seen.observability, Observability::field_of_view_and_hits);
+  EXPECT_NEAR(seen.observable_s, 1.1, 0.001);
+  EXPECT_NEAR(seen.coverage, 1 - 0.1 / 1.1, 0.001);
+  EXPECT_EQ(seen.reacquisitions, 0u);  // 0.1 s uncovered is shorter than a loss (0.5 s)
+  // What is counted regardless of observability does not change.
+  EXPECT_DOUBLE_EQ(seen.false_track_s, fov.false_track_s);
+  EXPECT_DOUBLE_EQ(seen.lost_output_s, fov.lost_output_s);
+
+  // Hits outside the field of view do not make the target observable.
+  const TargetSightings everywhere({{0.0, 10.0}});
+  EXPECT_DOUBLE_EQ(observable_coverage(est, gt, meta, {}, &everywhere).observable_s,
+                   fov.observable_s);
+  // The window decides: each sample comes 6-7 ms after the last burst.
+  QualityOptions window;
+  window.hit_window_s = 0.005;
+  EXPECT_DOUBLE_EQ(observable_coverage(est, gt, meta, window, &sightings).observable_s, 0.0);
+  window.hit_window_s = 0.007;  // 4.01 to 5.01 s: 101 samples
+  EXPECT_NEAR(observable_coverage(est, gt, meta, window, &sightings).observable_s, 1.01, 0.001);
+}
+
+TEST(ObservableCoverage, ObservabilityIsNamedInTheJson) {
+  ObservableCoverage o;
+  EXPECT_EQ(to_json(o).at("observability"), "fov");
+  o.observability = Observability::field_of_view_and_hits;
+  EXPECT_EQ(to_json(o).at("observability"), "fov+hits");
+}
+
 }  // namespace
 }  // namespace uavtrack

@@ -245,5 +245,43 @@ TEST(Simulator, ByteIdenticalForAnyThreadCount) {
   fs::remove_all(root);
 }
 
+TEST(Simulator, TheRecordingKnowsWhichScansHitTheTarget) {
+  World world;
+  world.scene = sphere_scene(30.0, 0.4);
+  world.uav = bar_uav(0.05, 0.6);
+  world.flight = hover_at({6, 0, 0});
+  const Simulator sim(world, quiet(0.3));
+  const fs::path root = fs::path(testing::TempDir()) / "uavtrack-sim-target-hits";
+  fs::remove_all(root);
+  const RecordingMeta meta;
+  write_recording(sim, root / "with", meta);
+  // What the simulator says of each scan, point by point.
+  std::vector<TargetHitScan> expected;
+  ScanBuffer scan;
+  std::vector<std::uint8_t> on_target;
+  for (std::size_t k = 0; k < sim.scan_count(); ++k) {
+    sim.scan(k, scan, &on_target);
+    TargetHitScan row{k, 0, 0, 0};
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+      if (!on_target[i]) continue;
+      if (row.points++ == 0) row.first_offset_ns = scan.offset_ns[i];
+      row.last_offset_ns = scan.offset_ns[i];
+    }
+    if (row.points > 0) expected.push_back(row);
+  }
+  ASSERT_FALSE(expected.empty());
+  ASSERT_LT(expected.size(), sim.scan_count());  // the band misses the bar in some scans
+  const Recording rec = Recording::open(root / "with");
+  ASSERT_TRUE(rec.target_hits().has_value());
+  EXPECT_EQ(*rec.target_hits(), expected);
+  // The scene alone: nothing to be hit, no file.
+  world.uav.reset();
+  const Simulator scene_only(world, quiet(0.3));
+  write_recording(scene_only, root / "scene", meta);
+  EXPECT_FALSE(fs::exists(root / "scene" / "target_hits.csv"));
+  EXPECT_FALSE(Recording::open(root / "scene").target_hits().has_value());
+  fs::remove_all(root);
+}
+
 }  // namespace
 }  // namespace uavtrack::sim

@@ -17,14 +17,43 @@ struct QualityOptions {
   double distance_m = 0.5;  // D: the estimate "has" the target within this distance
   double loss_min_s = 0.5;  // a loss event: error above D for longer than this
   double max_age_s = 0.6;   // coverage while observable: an estimate older than this is none
+  double hit_window_s = 0.1;  // and, where the recording knows its hits, the target must have
+                              // been hit by a ray this recently
 };
+
+/// When rays actually hit the target (a simulated recording's target_hits.csv): for each scan
+/// with returns on it, the times of the first and the last, seconds on the recording's clock.
+class TargetSightings {
+ public:
+  TargetSightings() = default;
+  /// Spans in scan order (first <= last each; they may overlap).
+  explicit TargetSightings(std::vector<std::pair<double, double>> spans);
+  /// From the recording's target hits; none when it has no target_hits.csv.
+  static std::optional<TargetSightings> of(const Recording& recording);
+
+  /// Whether some hit lies in [from, to].
+  bool hit_between(double from, double to) const;
+
+ private:
+  std::vector<double> first_;     // ascending
+  std::vector<double> last_max_;  // the latest `last` of the spans up to each
+};
+
+enum class Observability {
+  field_of_view,           // the ground truth inside the sensor's field of view
+  field_of_view_and_hits,  // that, and a ray hit the target within hit_window_s
+};
+std::string to_string(Observability observability);  // "fov", "fov+hits"
+
 
 /// Coverage while observable: over the ground-truth time from the first estimate on during
 /// which the target is inside the sensor's field of view (from the ground truth and the
-/// extrinsic), the share during which the latest estimate, at most max_age_s old, is within D.
+/// extrinsic) and, when the recording knows its hits (TargetSightings), was hit by a ray within
+/// the last hit_window_s, the share during which the latest estimate, at most max_age_s old, is within D.
 /// A tracker that outputs nothing while it has lost the target is charged for that time; one
 /// that coasts on is charged too unless its coasting happens to stay within D.
 struct ObservableCoverage {
+  Observability observability = Observability::field_of_view;  // what "observable" meant
   double coverage = 0;
   double observable_s = 0;         // ground-truth time in the field of view
   std::size_t reacquisitions = 0;  // a run of uncovered observable time that ended covered
@@ -72,9 +101,11 @@ TrackQuality track_quality(const std::vector<FrameResult>& frames, const Traject
 /// Inside the field of view of the recording's sensor (a point in the world frame).
 bool in_field_of_view(const RecordingMeta& meta, const Eigen::Vector3d& world_point);
 
+/// `sightings`: the recording's hits, or nullptr (field of view only).
 ObservableCoverage observable_coverage(const Trajectory& estimate_world,
                                        const Trajectory& ground_truth, const RecordingMeta& meta,
-                                       const QualityOptions& options = {});
+                                       const QualityOptions& options = {},
+                                       const TargetSightings* sightings = nullptr);
 
 /// The trajectory's position at t, linearly interpolated; nullopt outside its time span.
 std::optional<Eigen::Vector3d> position_at(const Trajectory& trajectory, double t);
@@ -90,7 +121,8 @@ struct RunEvaluation {
 /// ground truth or the frames are empty, or when no frame can be associated.
 RunEvaluation evaluate_run(const std::vector<FrameResult>& frames, const RecordingMeta& meta,
                            const Trajectory& ground_truth, const ApeOptions& ape_options = {},
-                           const QualityOptions& quality_options = {});
+                           const QualityOptions& quality_options = {},
+                           const TargetSightings* sightings = nullptr);
 
 /// An estimate made by any tracker (e.g. a TUM file a ROS tracker wrote while replaying the
 /// recording), judged as a run is: APE unaligned and SE(3)-aligned over its poses, coverage and
@@ -105,7 +137,8 @@ struct TrajectoryEvaluation {
 TrajectoryEvaluation evaluate_trajectory(const Trajectory& estimate_world,
                                          const RecordingMeta& meta, const Trajectory& ground_truth,
                                          const ApeOptions& ape_options = {},
-                                         const QualityOptions& quality_options = {});
+                                         const QualityOptions& quality_options = {},
+                                         const TargetSightings* sightings = nullptr);
 nlohmann::json to_json(const TrajectoryEvaluation& evaluation);
 
 nlohmann::json to_json(const ApeStats& ape);  // rmse mean median std min max sse matched

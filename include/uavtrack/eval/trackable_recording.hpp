@@ -3,6 +3,7 @@
 // sweep, `uavtrack run`, `uavtrack perf replay`, the tests): opened, its returns taken (no-return
 // shots removed), the tracker started at the recording's known initial position.
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -42,6 +43,7 @@ class TrackableRecording {
   Recording recording_;
   ReturnScans returns_;
   TrackStart start_;
+  std::optional<TargetSightings> sightings_;  // a simulated recording's hits
 };
 
 }  // namespace uavtrack

@@ -3,6 +3,7 @@
 //   recording.json    metadata (human-readable)
 //   groundtruth.tum   ground truth, world frame (evo reads it as it is); absent when unknown
 //   scans.utr         the scans: checksummed, indexed, memory-mappable blocks (see README)
+//   target_hits.csv   optional: the scans' returns on the target, as a simulator knows them
 // Writers stage everything in a temporary sibling directory and rename it into place at the
 // end, so a recording that exists is complete; a writer that dies leaves only the staging
 // directory, whose scans.utr has no footer and is rejected by the reader.
@@ -12,11 +13,13 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "uavtrack/io/json_reader.hpp"
 #include "uavtrack/io/scan.hpp"
+#include "uavtrack/io/target_hits.hpp"
 #include "uavtrack/io/trajectory.hpp"
 
 namespace uavtrack {
@@ -105,6 +108,9 @@ class Recording {
   const std::filesystem::path& path() const;
   const RecordingMeta& meta() const;
   const Trajectory& ground_truth() const;  // empty when the recording has none
+  /// The scans with returns on the target (target_hits.csv); none when the recording does not
+  /// know them (an import, or a recording simulated before the file existed).
+  const std::optional<std::vector<TargetHitScan>>& target_hits() const;
   std::size_t scan_count() const;
   std::uint64_t point_count() const;
   ScanView scan(std::size_t k) const;   // random access through the index
@@ -130,6 +136,9 @@ class RecordingWriter {
   /// std::invalid_argument).
   void write_scan(const ScanView& scan);
   void set_ground_truth(Trajectory ground_truth);
+  /// Which scans had returns on the target (written as target_hits.csv by finish(), which
+  /// checks them against the scans written).
+  void set_target_hits(std::vector<TargetHitScan> hits);
   void set_meta(RecordingMeta meta);  // e.g. provenance known only at the end
   void finish();                      // index, footer, metadata, ground truth; rename into place
 

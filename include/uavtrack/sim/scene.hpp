@@ -2,9 +2,11 @@
 // The static world a simulated Horizon looks at: a ground (a plane with gentle analytic relief)
 // and a list of primitives, read from a JSON data file (datasets/scenes/*.json; see
 // docs/simulator.md for the format). Whatever a ray misses is sky: no return.
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -40,6 +42,10 @@ struct Scene {
 
   /// The nearest surface along the ray, or nothing (sky).
   std::optional<Hit> cast(const Ray& ray, double max_range) const;
+  /// The same, testing only the primitives `candidates` (ascending indices) besides the ground:
+  /// equal to cast() whenever the others cannot be hit (see beam_culling.hpp).
+  std::optional<Hit> cast(const Ray& ray, double max_range,
+                          std::span<const std::uint32_t> candidates) const;
 };
 
 /// Throws InputError naming the file and the offending key.

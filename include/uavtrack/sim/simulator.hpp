@@ -12,6 +12,7 @@
 #include "uavtrack/io/recording.hpp"
 #include "uavtrack/io/scan.hpp"
 #include "uavtrack/io/trajectory.hpp"
+#include "uavtrack/sim/beam_culling.hpp"
 #include "uavtrack/sim/flight.hpp"
 #include "uavtrack/sim/return_model.hpp"
 #include "uavtrack/sim/scan_pattern.hpp"
@@ -23,7 +24,8 @@ namespace uavtrack::sim {
 /// Names the simulator's output format in a recording's provenance. Whether a recording can be
 /// reused (`simulate --reuse`) does not rest on bumping it: the provenance also records the
 /// code id (engine/code_id.hpp) of the binary that simulated it, and reuse needs both equal.
-inline constexpr const char* kSimulatorVersion = "uavtrack-sim 1";
+/// 2: the recording has target_hits.csv (scans.utr is byte for byte what version 1 wrote).
+inline constexpr const char* kSimulatorVersion = "uavtrack-sim 2";
 
 struct World {
   Scene scene;
@@ -59,7 +61,7 @@ class Simulator {
   std::size_t points_per_scan() const { return points_per_scan_; }
 
   /// Scan k into `out` (sensor frame). `on_target`, when given, gets 1 per point whose echo
-  /// came from the UAV (for measurements; a recording does not store it).
+  /// came from the UAV (a recording stores it per scan: target_hits.csv).
   void scan(std::size_t k, ScanBuffer& out, std::vector<std::uint8_t>* on_target = nullptr) const;
   /// Any run of `count` shots from point index `first` (offsets from that shot's time).
   void points(std::uint64_t first, std::size_t count, ScanBuffer& out,
@@ -75,6 +77,7 @@ class Simulator {
   World world_;
   SimulationConfig config_;
   HorizonScanPattern pattern_;
+  BeamCulling culling_;
   std::size_t points_per_scan_;
 };
 

@@ -1,0 +1,32 @@
+#pragma once
+// Which of a scene's primitives a beam from the sensor can meet, looked up by the beam's angles:
+// a grid over azimuth and elevation in the sensor frame, each cell listing (in scene order) the
+// primitives whose bounding sphere comes within the cell's directions plus a margin. A skipped
+// primitive is one whose bounding-sphere test would have failed anyway, so a cast over the
+// candidates returns bit for bit what a cast over all primitives returns.
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "uavtrack/sim/scene.hpp"
+
+namespace uavtrack::sim {
+
+class BeamCulling {
+ public:
+  /// `margin_deg`: how far a ray cast for a beam may turn from the beam's own direction (the
+  /// footprint's sub-rays); the primitives must be in the world frame.
+  BeamCulling(std::span<const Primitive> primitives, const Eigen::Isometry3d& sensor_to_world,
+              double margin_deg);
+
+  /// Indices into the primitives, ascending; every one of them when the beam is off the grid.
+  std::span<const std::uint32_t> candidates(double azimuth_deg, double elevation_deg) const;
+
+ private:
+  std::vector<std::uint32_t> all_;
+  std::vector<std::uint32_t> lists_;   // every cell's candidates, one after the other
+  std::vector<std::uint32_t> starts_;  // cell c's list: lists_[starts_[c], starts_[c + 1])
+};
+
+}  // namespace uavtrack::sim

@@ -1,0 +1,65 @@
+#include "uavtrack/sim/beam_culling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "uavtrack/sim/scan_pattern.hpp"
+
+namespace uavtrack::sim {
+namespace {
+
+// The grid covers the Horizon's field of view with room to spare; beams off it see everything.
+constexpr double kAzimuthMinDeg = -48.0, kElevationMinDeg = -20.0, kCellDeg = 1.0;
+constexpr int kAzimuthCells = 96, kElevationCells = 40;
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+// Rounding of the ray's direction and of a pass-through ray's moved origin: far below this.
+constexpr double kSlackRad = 1e-6;
+
+/// Whether a ray from the origin whose direction is within `spread_rad` of `axis` (unit) may
+/// pass within the sphere (centre c, radius r, sensor frame): passes_near() for such a ray
+/// needs its angle to c within asin(r / |c|) (or the origin inside the sphere).
+bool may_meet(const Eigen::Vector3d& axis, double spread_rad, const Eigen::Vector3d& c, double r) {
+  const double distance = c.norm();
+  if (distance <= r * (1 + 1e-9) + 1e-9) return true;
+  const double angular_radius = std::asin(std::min(1.0, r / distance));
+  const double angle = std::acos(std::clamp(axis.dot(c) / distance, -1.0, 1.0));
+  return angle <= spread_rad + angular_radius + kSlackRad;
+}
+
+}  // namespace
+
+BeamCulling::BeamCulling(std::span<const Primitive> primitives,
+                         const Eigen::Isometry3d& sensor_to_world, double margin_deg) {
+  for (std::uint32_t k = 0; k < primitives.size(); ++k) all_.push_back(k);
+  const Eigen::Isometry3d world_to_sensor = sensor_to_world.inverse();
+  // The angle between two directions is at most their elevation difference plus their azimuth
+  // difference, so a cell's directions lie within this of its centre's.
+  const double spread_rad = (kCellDeg + 2 * margin_deg) * kDegToRad;
+  starts_.push_back(0);
+  for (int e = 0; e < kElevationCells; ++e) {
+    for (int a = 0; a < kAzimuthCells; ++a) {
+      const Eigen::Vector3d axis = direction_from_angles(kAzimuthMinDeg + (a + 0.5) * kCellDeg,
+                                                         kElevationMinDeg + (e + 0.5) * kCellDeg);
+      for (std::uint32_t k = 0; k < primitives.size(); ++k) {
+        const Primitive& p = primitives[k];
+        // A room is tested from inside, without its bounding sphere: always a candidate.
+        if (p.shape == Shape::room ||
+            may_meet(axis, spread_rad, world_to_sensor * p.centre, p.bounding_radius))
+          lists_.push_back(k);
+      }
+      starts_.push_back(static_cast<std::uint32_t>(lists_.size()));
+    }
+  }
+}
+
+std::span<const std::uint32_t> BeamCulling::candidates(double azimuth_deg,
+                                                       double elevation_deg) const {
+  const double a = std::floor((azimuth_deg - kAzimuthMinDeg) / kCellDeg);
+  const double e = std::floor((elevation_deg - kElevationMinDeg) / kCellDeg);
+  if (!(a >= 0 && a < kAzimuthCells && e >= 0 && e < kElevationCells)) return all_;
+  const auto cell = static_cast<std::size_t>(e) * kAzimuthCells + static_cast<std::size_t>(a);
+  return std::span(lists_).subspan(starts_[cell], starts_[cell + 1] - starts_[cell]);
+}
+
+}  // namespace uavtrack::sim

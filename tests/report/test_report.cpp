@@ -72,6 +72,9 @@ TEST(Report, WritesEveryFileOfTheReport) {
   std::size_t rows = 0;
   std::getline(csv, line);
   EXPECT_EQ(line.rfind("recording,filter,scans,mode,backend,radius_m,ape_mean_m", 0), 0u);
+  // Which observability counted comes last, so the other columns keep their places.
+  EXPECT_EQ(line.substr(line.size() - std::string(",hash,observability").size()),
+            ",hash,observability");
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, outcome.plan.combinations.size());
   const auto json = engine::ResultStore::read_json(root / "report" / "results.json");
@@ -81,6 +84,7 @@ TEST(Report, WritesEveryFileOfTheReport) {
   EXPECT_NE(md.find("| in view |"), std::string::npos);
   for (const auto& run : json.at("runs")) {
     ASSERT_TRUE(run.at("coverage_in_view").is_number());
+    EXPECT_TRUE(run.at("observability") == "fov" || run.at("observability") == "fov+hits");
     EXPECT_GE(run.at("coverage_in_view").get<double>(), 0.0);
     EXPECT_LE(run.at("coverage_in_view").get<double>(), 1.0);
   }

@@ -8,6 +8,10 @@
 //   loss         no detection for too long, or too uncertain: the track is lost, the frame
 //                outputs nothing, and the detector looks for target-sized foreground clusters
 //                in a region growing from the last position until one re-acquires the track.
+//                A target not yet seen at its known start rests there (a small one hides in
+//                the surface it sits on): it is held there, not lost;
+//   de-skew      (measurement.deskew) each point found is moved by the predicted velocity to
+//                the time the gate is centred on, so a long window's smear does not widen it.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -58,6 +62,7 @@ class RobustLane final : public Lane {
       last_detection_s_ = start.stamp_s;
       last_position_ = start.position_sensor;
       acquired_ = true;
+      unseen_at_start_ = true;
     }
   }
 
@@ -98,7 +103,10 @@ class RobustLane final : public Lane {
       // UAV too). Later the guard is wider: the track may lag a manoeuvre, and a hovering UAV
       // must not persist into the scene.
       const bool initial = at_start();
-      const double guard_m = initial ? target_radius_ + 0.2 : c_.background.guard_m;
+      // Not seen yet: the target may be climbing away from its start unseen, so the wide guard
+      // keeps its returns from becoming scene until it is found.
+      const double guard_m =
+          initial && !resting_unseen() ? target_radius_ + 0.2 : c_.background.guard_m;
       const double guard2 = guard_m * guard_m;
       for (std::size_t i = 0; i < scan.size(); ++i) {
         const Eigen::Vector3d p(scan.x[i], scan.y[i], scan.z[i]);
@@ -119,6 +127,20 @@ class RobustLane final : public Lane {
     if (!start_.position_known || !filter_) return false;
     return !left_start_ &&
            (filter_->position() - start_.position_sensor).norm() < target_radius_ / 2;
+  }
+
+  // A target known to start here and not seen since rests where it is known to be: a small one
+  // sitting on a floor is within the floor's noise (a 4 cm Tello within the support plane's
+  // 6 cm), so seeing nothing there is no sign of a loss. Loss handling only.
+  bool resting_unseen() const { return c_.loss.enabled && unseen_at_start_ && filter_ != nullptr; }
+
+  // The first sight of a target resting unseen is an acquisition: as many points as the
+  // detector wants of a candidate (a lone return just above the floor is the floor's noise), and
+  // only once the support surface is known (until then what is found near a resting target is
+  // as likely the surface as the target).
+  bool first_sight(const Found& found) const {
+    const bool support_pending = background_ && c_.background.support_plane && !support_done_;
+    return !support_pending && found.points >= static_cast<std::size_t>(c_.loss.min_points);
   }
 
   double support_radius() const {
@@ -200,6 +222,16 @@ class RobustLane final : public Lane {
     return in;
   }
 
+  // Each point moved by the predicted velocity to `t_ref`: the window's points as if all had
+  // been taken then. The measurement is then at t_ref (summarise averages the times).
+  void deskew(std::vector<TimedPoint>& points, double t_ref) const {
+    const Eigen::Vector3d v = filter_->extrapolate(t_ref + 1.0) - filter_->extrapolate(t_ref);
+    for (TimedPoint& q : points) {
+      q.p += v * (t_ref - q.t);
+      q.t = t_ref;
+    }
+  }
+
   static Found summarise(const std::vector<TimedPoint>& points) {
     Found f;
     for (const TimedPoint& q : points) {
@@ -224,8 +256,10 @@ class RobustLane final : public Lane {
     const auto t0 = Clock::now();
     std::vector<TimedPoint> points = foreground(search, frame, centre, radius);
     r.search_s = seconds(t0, Clock::now());
+    if (c_.measurement.deskew) deskew(points, query_t);
     if (c_.measurement.mode_seeking) points = densest_target(std::move(points), centre);
-    const Found found = summarise(points);
+    Found found = summarise(points);
+    if (resting_unseen() && !first_sight(found)) found.points = 0;
     r.search_centre = centre;
     if (found.points > 0) {
       const double t = std::max(c_.measurement.point_time ? found.time_s : end, filter_->stamp());
@@ -237,6 +271,11 @@ class RobustLane final : public Lane {
           left_start_ || (last_position_ - start_.position_sensor).norm() >= target_radius_ / 2;
       r.detected = true;
       r.points = found.points;
+      unseen_at_start_ = false;
+    } else if (resting_unseen()) {
+      // At rest where it is known to be: the start again, not a prediction drifting from it.
+      filter_ = make_filter(c_, std::max(end, filter_->stamp()), start_.position_sensor);
+      last_detection_s_ = filter_->stamp();
     }
     const bool hold = !r.detected && c_.miss == MissPolicy::hold;
     r.estimate = hold ? filter_->position() : filter_->extrapolate(std::max(end, filter_->stamp()));
@@ -300,6 +339,7 @@ class RobustLane final : public Lane {
   std::vector<Eigen::Vector3d> support_points_;
   bool support_done_ = false;
   bool left_start_ = false;  // the track has been away from the known start
+  bool unseen_at_start_ = false;  // a known start, and no detection since
 };
 
 }  // namespace

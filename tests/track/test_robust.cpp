@@ -213,3 +213,91 @@ TEST(RobustTracker, ABackgroundRecordingIsSceneFromTheFirstFrame) {
 
 }  // namespace
 }  // namespace uavtrack
+
+namespace uavtrack {
+namespace {
+
+TEST(RobustTracker, ASmallTargetHiddenInItsFloorRestsAtItsStart) {
+  // A Tello-sized target sits in the floor's noise band (its returns within the support plane's
+  // thickness): nothing can be seen of it until it takes off. It is held at its known start,
+  // not declared lost (which would stop the scene learning and send the detector to unlearned
+  // floor), and followed once it climbs.
+  FloorScene s;
+  s.target_radius_m = 0.05;
+  s.path = [](const FloorScene& scene, double t) {
+    if (t < 2.5) return Eigen::Vector3d(8.0, 0.0, scene.floor_z);
+    const double u = t - 2.5;  // climbs at 1 m/s to 1.2 m, drifting sideways
+    return Eigen::Vector3d(8.0 + 0.2 * u, 0.4 * u, scene.floor_z + std::min(u, 1.2));
+  };
+  const FloorRun run{s};
+  const auto frames = track(run.scans, run.start(), profile("robust", 5));
+  for (const FrameResult& f : frames) {
+    const double t = f.stamp_s - s.start_s();
+    if (t >= 2.5) continue;
+    EXPECT_TRUE(f.tracked) << t;
+    EXPECT_LT(run.error(f), 0.05) << t;
+  }
+  ASSERT_FALSE(frames.empty());
+  EXPECT_TRUE(frames.back().tracked);
+  EXPECT_LT(run.max_error_after(frames, 3.5), 0.2);
+}
+
+// A target crossing at 6 m/s, integrated over 20 scans (0.2 s: 1.2 m of smear).
+struct FastCrossing {
+  test::SyntheticTarget target;
+  std::vector<ScanBuffer> buffers;
+  std::vector<ScanView> scans;
+  FastCrossing() {
+    target.scans = 400;
+    target.path = [](double s) { return Eigen::Vector3d(10.0, -6.0 + 6.0 * s, 1.0); };
+    buffers = target.make();
+    scans = test::views(buffers);
+  }
+  TrackStart start() const {
+    TrackStart st{target.start_s(), target.centre(target.start_s())};
+    st.target_radius_m = target.radius_m;
+    return st;
+  }
+};
+
+TEST(RobustTracker, DeskewGathersASmearedWindow) {
+  // Without de-skew the mode seeking keeps the target-sized part of the smear; moved to one
+  // time by the predicted velocity, the window's target points are one target-sized cluster.
+  const FastCrossing run;
+  TrackerConfig plain = profile("robust", 20);
+  plain.background.enabled = false;  // the clutter is far from the target
+  TrackerConfig deskewed = plain;
+  deskewed.measurement.deskew = true;
+  const auto a = track(run.scans, run.start(), plain);
+  const auto b = track(run.scans, run.start(), deskewed);
+  ASSERT_EQ(a.size(), b.size());
+  auto mean_points = [](const std::vector<FrameResult>& frames) {
+    double sum = 0, n = 0;
+    for (const FrameResult& f : frames)
+      if (f.detected) sum += static_cast<double>(f.points), ++n;
+    return n > 0 ? sum / n : 0.0;
+  };
+  auto mean_error = [&](const std::vector<FrameResult>& frames) {
+    double sum = 0, n = 0;
+    for (const FrameResult& f : frames)
+      if (f.tracked) sum += (f.estimate - run.target.centre(f.stamp_s)).norm(), ++n;
+    return n > 0 ? sum / n : 1e9;
+  };
+  for (const FrameResult& f : b) EXPECT_TRUE(f.tracked) << f.stamp_s;
+  EXPECT_GT(mean_points(b), 1.5 * mean_points(a));
+  EXPECT_LT(mean_error(b), 0.2);
+}
+
+TEST(RobustTracker, DeskewIsOffAndUnwrittenByDefault) {
+  // Configurations without it keep their bytes (and so their sweep identities).
+  EXPECT_FALSE(profile("paper").measurement.deskew);
+  EXPECT_FALSE(to_json(profile("robust")).at("measurement").contains("deskew"));
+  TrackerConfig c = profile("robust");
+  c.measurement.deskew = true;
+  const nlohmann::json j = to_json(c);
+  EXPECT_TRUE(j.at("measurement").at("deskew").get<bool>());
+  EXPECT_TRUE(config_from_json(j).measurement.deskew);
+}
+
+}  // namespace
+}  // namespace uavtrack

@@ -177,6 +177,10 @@ struct MeasurementConfig {
   /// recent points count more (the authors' code: gamma = 5e-9 per ns, tau = 0.2 s); 0: the
   /// plain mean. Needs an exact backend (the points' times).
   double recency_tau_s = 0;
+  /// Each point found is moved by the predicted velocity to the time the gate is centred on (the
+  /// window's middle with point_time, else its end) before the measurement: a fast target's
+  /// smear over a long window becomes one target-sized cluster, measured at that time.
+  bool deskew = false;
 };
 
 /// Declaring the track lost, outputting nothing while it is, and re-acquiring it.
@@ -209,7 +213,7 @@ struct TrackerConfig {
   /// Any part of the robust tracker on: the loop works on the points found, not their sum.
   bool robust() const {
     return background.enabled || gate.adaptive || measurement.mode_seeking ||
-           measurement.point_time || loss.enabled;
+           measurement.point_time || measurement.deskew || loss.enabled;
   }
   /// The loop needs the points found, not only their sum: only exact backends give them.
   bool needs_points() const { return robust() || measurement.recency_tau_s > 0; }
@@ -307,6 +311,8 @@ void fields(V& v, S& m) {
   v("mode_seeking", m.mode_seeking);
   v("point_time", m.point_time);
   v("recency_tau_s", m.recency_tau_s, json_io::at_least(0));
+  // Written only when on: every configuration of before keeps its bytes and sweep identity.
+  if (!json_io::writing<V> || m.deskew) v("deskew", m.deskew);
 }
 
 template <class V, json_io::Either<LossConfig> S>

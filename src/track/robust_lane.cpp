@@ -135,12 +135,16 @@ class RobustLane final : public Lane {
   bool resting_unseen() const { return c_.loss.enabled && unseen_at_start_ && filter_ != nullptr; }
 
   // The first sight of a target resting unseen is an acquisition: as many points as the
-  // detector wants of a candidate (a lone return just above the floor is the floor's noise), and
-  // only once the support surface is known (until then what is found near a resting target is
-  // as likely the surface as the target).
+  // detector wants of a candidate, clear of the support surface by twice its noise band (returns
+  // just above a floor seen at a grazing angle are the floor's noise), and only once that
+  // surface is known (until then what is found near a resting target is as likely the surface
+  // as the target).
   bool first_sight(const Found& found) const {
-    const bool support_pending = background_ && c_.background.support_plane && !support_done_;
-    return !support_pending && found.points >= static_cast<std::size_t>(c_.loss.min_points);
+    if (found.points < static_cast<std::size_t>(c_.loss.min_points)) return false;
+    if (!background_ || !c_.background.support_plane) return true;
+    if (!support_done_) return false;
+    const auto& plane = background_->support();
+    return !plane || std::abs(plane->distance(found.position)) > 2 * background_->support_thickness();
   }
 
   double support_radius() const {

@@ -73,6 +73,8 @@ class BackgroundModel {
   bool set_support(const std::vector<Eigen::Vector3d>& around_start, const Eigen::Vector3d& centre,
                    double target_radius, double region_radius);
   const std::optional<Plane>& support() const { return support_; }
+  /// Half the thickness of the band around the support plane that counts as scene.
+  double support_thickness() const { return support_thickness_; }
 
   std::size_t scene_voxels() const { return scene_voxels_; }
 

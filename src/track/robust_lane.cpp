@@ -142,7 +142,9 @@ class RobustLane final : public Lane {
   bool first_sight(const Found& found) const {
     if (found.points < static_cast<std::size_t>(c_.loss.min_points)) return false;
     if (!background_ || !c_.background.support_plane) return true;
-    if (!support_done_) return false;
+    // A surface is being sampled around the start (as many returns as a plane fit wants) but
+    // not fitted yet. A target in the air has none: it waits for nothing.
+    if (!support_done_ && support_ring_points_ >= 20) return false;
     const auto& plane = background_->support();
     return !plane || std::abs(plane->distance(found.position)) > 2 * background_->support_thickness();
   }
@@ -158,7 +160,10 @@ class RobustLane final : public Lane {
     const double r2 = support_radius() * support_radius();
     for (std::size_t i = 0; i < scan.size(); ++i) {
       const Eigen::Vector3d p(scan.x[i], scan.y[i], scan.z[i]);
-      if ((p - start_.position_sensor).squaredNorm() <= r2) support_points_.push_back(p);
+      const double d2 = (p - start_.position_sensor).squaredNorm();
+      if (d2 > r2) continue;
+      support_points_.push_back(p);
+      if (d2 > std::pow(target_radius_ + 0.1, 2)) ++support_ring_points_;
     }
     const bool found = background_->set_support(support_points_, start_.position_sensor,
                                                 target_radius_, support_radius());
@@ -342,6 +347,7 @@ class RobustLane final : public Lane {
   Eigen::Vector3d last_position_ = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> support_points_;
   bool support_done_ = false;
+  std::size_t support_ring_points_ = 0;  // returns around the start beyond the target's sphere
   bool left_start_ = false;  // the track has been away from the known start
   bool unseen_at_start_ = false;  // a known start, and no detection since
 };

@@ -301,3 +301,23 @@ TEST(RobustTracker, DeskewIsOffAndUnwrittenByDefault) {
 
 }  // namespace
 }  // namespace uavtrack
+
+namespace uavtrack {
+namespace {
+
+TEST(RobustTracker, ATargetStartingInTheAirIsMeasuredAtOnce) {
+  // No surface around the start (the floor 1.5 m below): nothing to wait for before the first
+  // sight, which would hold a target that sets off at once on its start for a second.
+  FloorScene s;
+  s.path = [](const FloorScene& scene, double t) {
+    return Eigen::Vector3d(8.0 + 0.8 * t, 0.5 * t, scene.floor_z + 1.5);
+  };
+  const FloorRun run{s};
+  const auto frames = track(run.scans, run.start(), profile("robust", 5));
+  ASSERT_FALSE(frames.empty());
+  EXPECT_TRUE(frames.front().detected);
+  EXPECT_LT(run.max_error_after(frames, 0), 0.3);
+}
+
+}  // namespace
+}  // namespace uavtrack

@@ -8,6 +8,10 @@
 //   loss         no detection for too long, or too uncertain: the track is lost, the frame
 //                outputs nothing, and the detector looks for target-sized foreground clusters
 //                in a region growing from the last position until one re-acquires the track.
+//                A target not yet seen at its known start rests there (a small one hides in
+//                the surface it sits on): it is held there, not lost;
+//   de-skew      (measurement.deskew) each point found is moved by the predicted velocity to
+//                the time the gate is centred on, so a long window's smear does not widen it.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -60,6 +64,7 @@ class RobustLane final : public Lane {
       last_detection_s_ = start.stamp_s;
       last_position_ = start.position_sensor;
       acquired_ = true;
+      unseen_at_start_ = true;
     }
   }
 
@@ -100,7 +105,10 @@ class RobustLane final : public Lane {
       // UAV too). Later the guard is wider: the track may lag a manoeuvre, and a hovering UAV
       // must not persist into the scene.
       const bool initial = at_start();
-      const double guard_m = initial ? target_radius_ + 0.2 : c_.background.guard_m;
+      // Not seen yet: the target may be climbing away from its start unseen, so the wide guard
+      // keeps its returns from becoming scene until it is found.
+      const double guard_m =
+          initial && !resting_unseen() ? target_radius_ + 0.2 : c_.background.guard_m;
       const double guard2 = guard_m * guard_m;
       if (guard) background_->free_space(scan, *guard, guard_m, static_cast<float>(t));
       for (std::size_t i = 0; i < scan.size(); ++i) {
@@ -124,6 +132,26 @@ class RobustLane final : public Lane {
            (filter_->position() - start_.position_sensor).norm() < target_radius_ / 2;
   }
 
+  // A target known to start here and not seen since rests where it is known to be: a small one
+  // sitting on a floor is within the floor's noise (a 4 cm Tello within the support plane's
+  // 6 cm), so seeing nothing there is no sign of a loss. Loss handling only.
+  bool resting_unseen() const { return c_.loss.enabled && unseen_at_start_ && filter_ != nullptr; }
+
+  // The first sight of a target resting unseen is an acquisition: as many points as the
+  // detector wants of a candidate, clear of the support surface by twice its noise band (returns
+  // just above a floor seen at a grazing angle are the floor's noise), and only once that
+  // surface is known (until then what is found near a resting target is as likely the surface
+  // as the target).
+  bool first_sight(const Found& found) const {
+    if (found.points < static_cast<std::size_t>(c_.loss.min_points)) return false;
+    if (!background_ || !c_.background.support_plane) return true;
+    // A surface is being sampled around the start (as many returns as a plane fit wants) but
+    // not fitted yet. A target in the air has none: it waits for nothing.
+    if (!support_done_ && support_ring_points_ >= 20) return false;
+    const auto& plane = background_->support();
+    return !plane || std::abs(plane->distance(found.position)) > 2 * background_->support_thickness();
+  }
+
   double support_radius() const {
     return std::max(2.5 * target_radius_, c_.background.guard_m + 0.2);
   }
@@ -135,7 +163,10 @@ class RobustLane final : public Lane {
     const double r2 = support_radius() * support_radius();
     for (std::size_t i = 0; i < scan.size(); ++i) {
       const Eigen::Vector3d p(scan.x[i], scan.y[i], scan.z[i]);
-      if ((p - start_.position_sensor).squaredNorm() <= r2) support_points_.push_back(p);
+      const double d2 = (p - start_.position_sensor).squaredNorm();
+      if (d2 > r2) continue;
+      support_points_.push_back(p);
+      if (d2 > std::pow(target_radius_ + 0.1, 2)) ++support_ring_points_;
     }
     const bool found = background_->set_support(support_points_, start_.position_sensor,
                                                 target_radius_, support_radius());
@@ -203,6 +234,16 @@ class RobustLane final : public Lane {
     return in;
   }
 
+  // Each point moved by the predicted velocity to `t_ref`: the window's points as if all had
+  // been taken then. The measurement is then at t_ref (summarise averages the times).
+  void deskew(std::vector<TimedPoint>& points, double t_ref) const {
+    const Eigen::Vector3d v = filter_->extrapolate(t_ref + 1.0) - filter_->extrapolate(t_ref);
+    for (TimedPoint& q : points) {
+      q.p += v * (t_ref - q.t);
+      q.t = t_ref;
+    }
+  }
+
   static Found summarise(const std::vector<TimedPoint>& points) {
     Found f;
     for (const TimedPoint& q : points) {
@@ -227,8 +268,10 @@ class RobustLane final : public Lane {
     const auto t0 = Clock::now();
     std::vector<TimedPoint> points = foreground(search, frame, centre, radius);
     r.search_s = seconds(t0, Clock::now());
+    if (c_.measurement.deskew) deskew(points, query_t);
     if (c_.measurement.mode_seeking) points = densest_target(std::move(points), centre);
-    const Found found = summarise(points);
+    Found found = summarise(points);
+    if (resting_unseen() && !first_sight(found)) found.points = 0;
     r.search_centre = centre;
     if (found.points > 0) {
       const double t = std::max(c_.measurement.point_time ? found.time_s : end, filter_->stamp());
@@ -240,6 +283,11 @@ class RobustLane final : public Lane {
           left_start_ || (last_position_ - start_.position_sensor).norm() >= target_radius_ / 2;
       r.detected = true;
       r.points = found.points;
+      unseen_at_start_ = false;
+    } else if (resting_unseen()) {
+      // At rest where it is known to be: the start again, not a prediction drifting from it.
+      filter_ = make_filter(c_, std::max(end, filter_->stamp()), start_.position_sensor);
+      last_detection_s_ = filter_->stamp();
     }
     const bool hold = !r.detected && c_.miss == MissPolicy::hold;
     r.estimate = hold ? filter_->position() : filter_->extrapolate(std::max(end, filter_->stamp()));
@@ -302,7 +350,9 @@ class RobustLane final : public Lane {
   Eigen::Vector3d last_position_ = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> support_points_;
   bool support_done_ = false;
+  std::size_t support_ring_points_ = 0;  // returns around the start beyond the target's sphere
   bool left_start_ = false;  // the track has been away from the known start
+  bool unseen_at_start_ = false;  // a known start, and no detection since
 };
 
 }  // namespace

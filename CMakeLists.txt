@@ -175,6 +175,9 @@ endif()
 if(UAVTRACK_BENCH AND bench_sources)
   add_executable(uavtrack_bench ${bench_sources})
   target_link_libraries(uavtrack_bench PRIVATE uavtrack_engine benchmark::benchmark_main)
+  # Each benchmark file registers itself at static initialisation under names of its own choosing;
+  # five TUs, so batching buys little.
+  set_target_properties(uavtrack_bench PROPERTIES UNITY_BUILD OFF)
   target_include_directories(uavtrack_bench PRIVATE ${PROJECT_SOURCE_DIR}/bench)
   target_compile_definitions(uavtrack_bench PRIVATE ${UAVTRACK_SOURCE_DIR_DEFINE})
 endif()

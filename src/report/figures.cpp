@@ -24,11 +24,6 @@ namespace palette = plot::palette;
 
 constexpr double kErrorColourMax = 2.0;  // m: the error colour scale saturates here
 
-std::string upper(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::toupper(c); });
-  return s;
-}
-
 std::string slug(std::string s) {
   for (char& c : s)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '_';
@@ -75,6 +70,11 @@ Png finish(Figure& figure, std::string file, std::string title, std::string capt
 }
 
 }  // namespace
+
+std::string upper(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::toupper(c); });
+  return s;
+}
 
 std::string run_label(const std::string& filter, int scans) {
   if (scans == engine::kAdaptiveScans) return upper(filter) + " adaptive";

@@ -14,6 +14,7 @@ struct Png {
   std::vector<unsigned char> bytes;
 };
 
+std::string upper(std::string s);  // ASCII: "kf" -> "KF"
 std::string run_label(const std::string& filter, int scans);  // "KF I2"
 
 /// APE boxplot like the paper's figure: KF I2..I50, EKF I2..I50, CV ..., one row per mode.

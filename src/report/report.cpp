@@ -39,11 +39,6 @@ std::string percent(double v) {
   return fixed(v * 100, 1) + " %";
 }
 
-std::string upper(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::toupper(c); });
-  return s;
-}
-
 std::string paper_mean(const std::string& filter, int n) {
   if (filter == "cv") return fixed(kPaperCv, 4) + " †";
   const auto f = kPaperMean.find(filter);

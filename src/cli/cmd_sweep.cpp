@@ -185,7 +185,8 @@ CommandRegistration reg{
       sub->add_flag("--no-timing", o->no_timing, "Skip the latency timing pass");
       sub->add_option("--verify-frames", o->verify_frames,
                       "Frames of an exact backend checked against brute force before it is "
-                      "given brute force's results (N or 'all'; default 100)");
+                      "given brute force's results, and of an approximate backend against its "
+                      "fast path's (N or 'all'; default 100)");
       sub->add_flag("--reuse-results-from-other-code", o->reuse_other_code,
                     "Take finished results of another build for this one's (listed on stderr)");
       sub->add_option("--timing-frames", o->timing_frames, "Frames timed per group at most")

@@ -63,6 +63,9 @@ struct Sweep {
     return options.exact_backends == ExactBackends::share && g.backend != kReferenceBackend &&
            g.scans_per_frame != kAdaptiveScans && search_backend(g.backend).exact;
   }
+  bool uses_fast_path(const Group& g) const {  // replayed by its fast path, after a check
+    return options.exact_backends == ExactBackends::share && search_backend(g.backend).make_fast;
+  }
 };
 
 // 1. Every recording opened once, shared read-only by every task: the scans are its returns,
@@ -267,6 +270,8 @@ class AccuracyPass {
     s_.outcome.ran = ran_;
     s_.outcome.shared = shared_;
     s_.outcome.diverged = diverged_;
+    s_.outcome.fast = fast_;
+    s_.outcome.fast_diverged = fast_diverged_;
   }
 
  private:
@@ -276,9 +281,16 @@ class AccuracyPass {
     return out;
   }
 
-  std::vector<TrackedRun> track(const Loaded& rec,
-                                const std::vector<TrackerConfig>& configs) const {
-    return rec.tracked.run(configs, s_.spec.ape, s_.spec.quality);
+  std::vector<TrackedRun> track(const Loaded& rec, const std::vector<TrackerConfig>& configs,
+                                SearchPath path = SearchPath::backend) const {
+    return rec.tracked.run(configs, s_.spec.ape, s_.spec.quality, path);
+  }
+
+  void warn(const Group& group, const std::string& what, std::size_t frame) {
+    std::lock_guard lock(log_mutex_);
+    s_.log << "\nwarning: " << what << " at frame " << frame << " (" << group.backend
+           << ", N=" << scans_label(group.scans_per_frame) << ", " << mode_name(group.sliding)
+           << "); running it in full\n";
   }
 
   void store_run(std::size_t c, const Loaded& rec, const TrackedRun& run,
@@ -292,10 +304,27 @@ class AccuracyPass {
     progress_.advance();
   }
 
-  // One group run in full over the whole recording.
+  // One group run in full over the whole recording: by its backend's fast path when it has one
+  // (the same results, see SearchBackendEntry::make_fast), checked frame by frame against the
+  // backend itself over a prefix, as exact backends are against brute force.
   void run_group(std::size_t g) {
-    const Loaded& rec = s_.recording_of(s_.plan.groups[g]);
-    const auto runs = track(rec, configs(s_.todo[g]));
+    const Group& group = s_.plan.groups[g];
+    const Loaded& rec = s_.recording_of(group);
+    const std::vector<TrackerConfig> todo = configs(s_.todo[g]);
+    const bool fast = s_.uses_fast_path(group);
+    auto runs = track(rec, todo, fast ? SearchPath::fast : SearchPath::backend);
+    if (fast) {
+      const auto check = uavtrack::track_group(
+          prefix(rec.scans(), group, s_.options.verify_frames), rec.start(), todo);
+      if (const std::optional<std::size_t> differs = first_difference(check, runs)) {
+        ++fast_diverged_;
+        warn(group, "the fast path differs from the backend", *differs);
+        runs = track(rec, todo);
+      } else {
+        ++fast_;
+      }
+    }
+    // The fast path computes the backend's own frames: the record says so as before.
     for (std::size_t k = 0; k < s_.todo[g].size(); ++k)
       store_run(s_.todo[g][k], rec, runs[k], {runs[k].frames.size(), 0});
   }
@@ -330,12 +359,7 @@ class AccuracyPass {
       return;
     }
     ++diverged_;
-    {
-      std::lock_guard lock(log_mutex_);
-      s_.log << "\nwarning: exact backend " << group.backend << " differs from brute force at "
-             << "frame " << *differs << " (N=" << scans_label(group.scans_per_frame) << ", " << mode_name(group.sliding)
-             << "); running it in full\n";
-    }
+    warn(group, "exact backend differs from brute force", *differs);
     run_group(g);
   }
 
@@ -357,7 +381,7 @@ class AccuracyPass {
 
   Sweep& s_;
   Progress progress_;
-  std::atomic<std::size_t> ran_{0}, shared_{0}, diverged_{0};
+  std::atomic<std::size_t> ran_{0}, shared_{0}, diverged_{0}, fast_{0}, fast_diverged_{0};
   std::mutex log_mutex_;
 };
 
@@ -420,6 +444,15 @@ std::string exact_backends_method(const SweepOptions& o) {
          std::to_string(o.verify_frames) + " frames";
 }
 
+std::string fast_path_method(const SweepOptions& o) {
+  if (o.exact_backends == ExactBackends::run) return "run in full";
+  const std::string checked = o.verify_frames == kVerifyAllFrames
+                                  ? "every frame"
+                                  : "the first " + std::to_string(o.verify_frames) + " frames";
+  return "replayed by the backend's fast path (the same computation, docs/search.md) after a "
+         "frame-by-frame check against the backend itself over " + checked;
+}
+
 nlohmann::json sweep_info(const Sweep& s, int threads) {
   const SweepOptions& o = s.options;
   const SweepOutcome& outcome = s.outcome;
@@ -440,6 +473,9 @@ nlohmann::json sweep_info(const Sweep& s, int threads) {
     reused.push_back({{"run", s.plan.combinations[r.combination].hash}, {"code", r.from_code}});
   info["reused_from_other_code"] = reused;
   info["exact_groups_diverged"] = outcome.diverged;
+  info["approximate_backends"] = fast_path_method(o);
+  info["fast_path_groups"] = outcome.fast;
+  info["fast_path_groups_diverged"] = outcome.fast_diverged;
   info["timing_method"] =
       "latency from a single-threaded pass after the parallel accuracy pass (at most " +
       std::to_string(o.timing_max_frames) + " frames, about " + std::to_string(o.timing_budget_s) +

@@ -33,9 +33,10 @@ void TrackableRecording::set_background(const TrackableRecording& scene) {
 
 std::vector<TrackedRun> TrackableRecording::run(std::span<const TrackerConfig> configs,
                                                 const ApeOptions& ape,
-                                                const QualityOptions& quality) const {
+                                                const QualityOptions& quality,
+                                                SearchPath path) const {
   std::vector<TrackedRun> runs;
-  for (auto& frames : track_group(scans(), start_, configs)) {
+  for (auto& frames : track_group(scans(), start_, configs, path)) {
     RunEvaluation evaluation;
     try {
       evaluation = evaluate_run(frames, recording_.meta(), recording_.ground_truth(), ape, quality);

@@ -22,13 +22,16 @@ std::unique_ptr<NeighborSearch> make_backend([[maybe_unused]] const SearchParams
 
 }  // namespace detail
 
-/// The entry of backend Search, whose parameters are P (void: it has none).
+/// The entry of backend Search, whose parameters are P (void: it has none), with its fast path
+/// (SearchBackendEntry::make_fast) when it has one.
 template <class Search, class P = void>
-constexpr SearchBackendEntry backend_entry(std::string_view name, bool exact) {
+constexpr SearchBackendEntry backend_entry(
+    std::string_view name, bool exact,
+    std::unique_ptr<NeighborSearch> (*make_fast)(const SearchParams&) = nullptr) {
   if constexpr (std::is_void_v<P>)
-    return {name, exact, &detail::make_backend<Search, P>, nullptr};
+    return {name, exact, &detail::make_backend<Search, P>, nullptr, make_fast};
   else
-    return {name, exact, &detail::make_backend<Search, P>, &default_params<P>};
+    return {name, exact, &detail::make_backend<Search, P>, &default_params<P>, make_fast};
 }
 
 }  // namespace uavtrack

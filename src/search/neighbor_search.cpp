@@ -42,8 +42,11 @@ const SearchBackendEntry& search_backend(std::string_view name) {
   throw UsageError("unknown search backend '" + std::string(name) + "' (known: " + known + ")");
 }
 
-std::unique_ptr<NeighborSearch> make_search(std::string_view name, const SearchParams& params) {
-  return search_backend(name).make(params);
+std::unique_ptr<NeighborSearch> make_search(std::string_view name, const SearchParams& params,
+                                            SearchPath path) {
+  const SearchBackendEntry& entry = search_backend(name);
+  if (path == SearchPath::fast && entry.make_fast) return entry.make_fast(params);
+  return entry.make(params);
 }
 
 }  // namespace uavtrack

@@ -9,26 +9,16 @@
 // Error: every point moves to its leaf centre (at most h = sqrt(3)/2 * resolution away), and a
 // point is found when its leaf centre is within R: all points within R - h are found, none
 // beyond R + h. Points outside OctoMap's key range (+-32768 leaves) are dropped.
-#include <octomap/OcTree.h>
-
 #include <algorithm>
 #include <cmath>
 #include <deque>
 
 #include "backend_entry.hpp"
+#include "octomap_common.hpp"
 #include "window.hpp"
 
 namespace uavtrack {
 namespace {
-
-struct OctomapParams {
-  double octomap_resolution_m = 0.1;
-};
-
-template <class V, json_io::Either<OctomapParams> S>
-void fields(V& v, S& p) {
-  v("octomap_resolution_m", p.octomap_resolution_m, json_io::positive);
-}
 
 /// One scan as (leaf key, points in it, the leaf), so a scan leaves exactly as it entered. The
 /// leaf pointer stays valid while the scan is in the window: a leaf is deleted only when its
@@ -40,13 +30,6 @@ struct LeafCount {
 };
 using KeyCounts = std::vector<LeafCount>;
 
-std::uint64_t pack(const octomap::OcTreeKey& k) {
-  return std::uint64_t(k[0]) << 32 | std::uint64_t(k[1]) << 16 | k[2];
-}
-octomap::OcTreeKey unpack(std::uint64_t p) {
-  return {static_cast<octomap::key_type>(p >> 32), static_cast<octomap::key_type>(p >> 16),
-          static_cast<octomap::key_type>(p)};
-}
 
 class OctomapSearch final : public NeighborSearch {
  public:
@@ -104,10 +87,10 @@ class OctomapSearch final : public NeighborSearch {
     if (leaves_ == 0 || std::isnan(radius) || !c.allFinite()) return sum;
     const float r2 = radius * radius;
     const double r = std::abs(static_cast<double>(radius));
-    const octomap::OcTreeKey lo{key(c.x() - r), key(c.y() - r), key(c.z() - r)};
-    const octomap::OcTreeKey hi{key(c.x() + r), key(c.y() + r), key(c.z() + r)};
+    const KeyBox box(tree_, c, r);
     const unsigned depth = tree_.getTreeDepth();
-    for (auto it = tree_.begin_leafs_bbx(lo, hi), end = tree_.end_leafs_bbx(); it != end; ++it) {
+    for (auto it = tree_.begin_leafs_bbx(box.lo, box.hi), end = tree_.end_leafs_bbx(); it != end;
+         ++it) {
       if (it.getDepth() != depth) continue;
       const octomap::point3d p = it.getCoordinate();
       if (in_ball(p.x(), p.y(), p.z(), c.x(), c.y(), c.z(), r2))
@@ -128,12 +111,6 @@ class OctomapSearch final : public NeighborSearch {
   }
 
  private:
-  /// The key of coordinate v, clamped into OctoMap's range (a query box may reach beyond it).
-  octomap::key_type key(double v) const {
-    const double scaled = std::floor(v * (1.0 / tree_.getResolution())) + 32768.0;
-    return static_cast<octomap::key_type>(std::clamp(scaled, 0.0, 65535.0));
-  }
-
   /// OcTree::deleteNode, minus its assertion failure: OctoMap 1.9 deletes an inner node that
   /// lost its last child without freeing its (empty) child array, and asserts on exactly that.
   /// Expanding and re-pruning such a node frees the array first.
@@ -188,6 +165,6 @@ class OctomapSearch final : public NeighborSearch {
 }  // namespace
 
 extern constinit const SearchBackendEntry kOctomapBackend =
-    backend_entry<OctomapSearch, OctomapParams>("octomap", false);
+    backend_entry<OctomapSearch, OctomapParams>("octomap", false, &make_octomap_fast);
 
 }  // namespace uavtrack

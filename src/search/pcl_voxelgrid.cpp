@@ -19,18 +19,10 @@
 #include "backend_entry.hpp"
 #include "kernel.hpp"
 #include "pcl_cloud.hpp"
+#include "pcl_voxelgrid_common.hpp"
 
 namespace uavtrack {
 namespace {
-
-struct PclVoxelgridParams {
-  double voxelgrid_leaf_m = 0.05;
-};
-
-template <class V, json_io::Either<PclVoxelgridParams> S>
-void fields(V& v, S& p) {
-  v("voxelgrid_leaf_m", p.voxelgrid_leaf_m, json_io::positive);
-}
 
 class PclVoxelGridSearch final : public NeighborSearch {
  public:
@@ -89,18 +81,12 @@ class PclVoxelGridSearch final : public NeighborSearch {
   }
 
  private:
-  /// VoxelGrid indexes leaves with int32 and passes the cloud through unfiltered (with a
-  /// console warning) when the window's bounding box holds more leaves than that — e.g. a 5 cm
-  /// leaf over a 260 m field with no-return points at the origin. Such a frame gets the smallest
-  /// leaf that fits instead, so the backend always downsamples (its error bound grows with it).
+  /// The leaf for this window (voxelgrid_leaf).
   float leaf_for(const pcl::PointCloud<pcl::PointXYZ>& cloud) const {
     pcl::PointXYZ lo, hi;
     pcl::getMinMax3D(cloud, lo, hi);
-    const double cells = (double(hi.x - lo.x) / leaf_ + 1) * (double(hi.y - lo.y) / leaf_ + 1) *
-                         (double(hi.z - lo.z) / leaf_ + 1);
-    constexpr double kMaxCells = 1 << 30;  // half of int32's range: margin for rounding
-    if (cells <= kMaxCells) return leaf_;
-    return static_cast<float>(leaf_ * std::cbrt(cells / kMaxCells) * 1.01);
+    const float l[3] = {lo.x, lo.y, lo.z}, h[3] = {hi.x, hi.y, hi.z};
+    return voxelgrid_leaf(leaf_, l, h);
   }
 
   /// Points per occupied leaf, in VoxelGrid's output order: the leaf indices computed as
@@ -135,6 +121,7 @@ class PclVoxelGridSearch final : public NeighborSearch {
 }  // namespace
 
 extern constinit const SearchBackendEntry kPclVoxelgridBackend =
-    backend_entry<PclVoxelGridSearch, PclVoxelgridParams>("pcl-voxelgrid", false);
+    backend_entry<PclVoxelGridSearch, PclVoxelgridParams>("pcl-voxelgrid", false,
+                                                          &make_pcl_voxelgrid_fast);
 
 }  // namespace uavtrack

@@ -52,8 +52,8 @@ std::unique_ptr<detail::Lane> make_lane(const TrackerConfig& config, const Track
 // Adaptive integration: before each frame the lane's motion and the points of the last frames
 // choose the next window (adaptive_integration.hpp); an incomplete last window is dropped.
 std::vector<FrameResult> track_adaptive(std::span<const ScanView> scans, const TrackStart& start,
-                                        const TrackerConfig& config) {
-  const std::unique_ptr<NeighborSearch> search = make_search(config.backend, config.search);
+                                        const TrackerConfig& config, SearchPath path) {
+  const std::unique_ptr<NeighborSearch> search = make_search(config.backend, config.search, path);
   const AdaptiveIntegration& params = *config.integration.adaptive;
   AdaptiveScans chooser(params, mean_scan_period_s(scans));
   WindowCursor cursor(scans);
@@ -100,7 +100,8 @@ TrackStart track_start(const RecordingMeta& meta) {
 
 std::vector<std::vector<FrameResult>> track_group(std::span<const ScanView> scans,
                                                   const TrackStart& start,
-                                                  std::span<const TrackerConfig> configs) {
+                                                  std::span<const TrackerConfig> configs,
+                                                  SearchPath path) {
   if (configs.empty()) return {};
   check_group(configs);
   if (scans.empty()) throw std::invalid_argument("track: no scans");
@@ -111,8 +112,8 @@ std::vector<std::vector<FrameResult>> track_group(std::span<const ScanView> scan
           "without a start position the tracker must acquire the target itself: enable loss "
           "handling (loss.enabled, as the robust profile does)");
   const TrackerConfig& shared = configs.front();
-  if (shared.integration.adaptive) return {track_adaptive(scans, start, shared)};
-  const std::unique_ptr<NeighborSearch> search = make_search(shared.backend, shared.search);
+  if (shared.integration.adaptive) return {track_adaptive(scans, start, shared, path)};
+  const std::unique_ptr<NeighborSearch> search = make_search(shared.backend, shared.search, path);
   const WindowStream stream(scans, shared.integration);
 
   // A start stamp after the first frame (a recording whose clock disagrees with its metadata)

@@ -14,6 +14,11 @@
 // comes from its own timing pass. The results are the same either way; each run file says how
 // many of its frames its own backend computed and how many were compared with brute force
 // (frames.computed_by_backend, frames.compared_with_brute).
+// The same option replays a backend that has a fast path (SearchBackendEntry::make_fast: the
+// approximate ones) through it in the accuracy pass, after the same frame-by-frame check
+// against the backend itself over `verify_frames` frames (run in full by the backend if
+// anything differs); the timing pass always runs the backend. The fast path is the backend's
+// computation by another route, so its run files say its frames were computed by the backend.
 // Finished work of the same code (see code_id.hpp: it is part of every hash) is skipped on a
 // re-run, results of other code are recomputed unless `reuse_other_code` says otherwise; a stop
 // request lets running tasks finish (each is one group), starts nothing new and returns
@@ -61,6 +66,8 @@ struct SweepOutcome {
   std::size_t timed = 0;          // groups timed in this session
   std::size_t shared = 0;         // exact-backend groups given brute force's verified results
   std::size_t diverged = 0;  // exact-backend groups that differed from brute force (run in full)
+  std::size_t fast = 0;           // groups replayed by their backend's fast path
+  std::size_t fast_diverged = 0;  // fast paths that differed from their backend (run in full)
   bool interrupted = false;
   double accuracy_s = 0, timing_s = 0;  // wall time of each pass in this session
 };

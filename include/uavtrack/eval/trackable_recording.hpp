@@ -35,8 +35,10 @@ class TrackableRecording {
   /// against the recording's ground truth; a run that cannot be (evaluate_run's
   /// std::invalid_argument: nothing associated, nothing tracked) is an InputError
   /// "<recording>: ground truth: <why>".
+  /// `path`: as track_group's.
   std::vector<TrackedRun> run(std::span<const TrackerConfig> configs, const ApeOptions& ape = {},
-                              const QualityOptions& quality = {}) const;
+                              const QualityOptions& quality = {},
+                              SearchPath path = SearchPath::backend) const;
 
  private:
   Recording recording_;

@@ -107,7 +107,16 @@ struct SearchBackendEntry {
   std::unique_ptr<NeighborSearch> (*make)(const SearchParams& params);
   /// Its own parameters' defaults (default_params<P>, search_params.hpp); nullptr: none.
   std::unique_ptr<detail::BackendParams> (*params)();
+  /// Its fast path, or nullptr: another computation of exactly the same radius_sum() results,
+  /// bit for bit, at a lower cost for bulk replays (the sweep's accuracy pass), where nothing is
+  /// timed. Never a stand-in for the backend's cost: latency is always measured on `make`'s.
+  /// What each fast path relies on: docs/search.md, "Fast paths".
+  std::unique_ptr<NeighborSearch> (*make_fast)(const SearchParams& params) = nullptr;
 };
+
+/// Which implementation make_search builds: the backend itself, or its fast path when it has
+/// one (the same results; see SearchBackendEntry::make_fast).
+enum class SearchPath { backend, fast };
 
 /// The backends built into this binary, in this order: "brute", "pcl-kdtree", "nanoflann",
 /// "pcl-octree", "octomap", "voxel-hash", "pcl-voxelgrid".
@@ -117,6 +126,7 @@ std::vector<std::string> search_backend_names();
 const SearchBackendEntry* find_search_backend(std::string_view name);
 /// Throws UsageError for an unknown name, listing the known ones.
 const SearchBackendEntry& search_backend(std::string_view name);
-std::unique_ptr<NeighborSearch> make_search(std::string_view name, const SearchParams& params = {});
+std::unique_ptr<NeighborSearch> make_search(std::string_view name, const SearchParams& params = {},
+                                            SearchPath path = SearchPath::backend);
 
 }  // namespace uavtrack

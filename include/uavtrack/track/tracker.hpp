@@ -8,6 +8,7 @@
 
 #include "uavtrack/io/recording.hpp"
 #include "uavtrack/io/scan.hpp"
+#include "uavtrack/search/neighbor_search.hpp"
 #include "uavtrack/track/config.hpp"
 
 namespace uavtrack {
@@ -50,9 +51,11 @@ std::vector<FrameResult> track(std::span<const ScanView> scans, const TrackStart
 /// integration (N, sliding), backend and search parameters (else UsageError). Result k equals
 /// track(scans, start, configs[k]) in everything but the wall times. An adaptive configuration
 /// (integration.adaptive) chooses its own frames from its state, so it shares no window: it
-/// must be the group's only configuration (else UsageError).
+/// must be the group's only configuration (else UsageError). SearchPath::fast: the backend's
+/// fast path when it has one (the same results, not its latency: see make_search).
 std::vector<std::vector<FrameResult>> track_group(std::span<const ScanView> scans,
                                                   const TrackStart& start,
-                                                  std::span<const TrackerConfig> configs);
+                                                  std::span<const TrackerConfig> configs,
+                                                  SearchPath path = SearchPath::backend);
 
 }  // namespace uavtrack

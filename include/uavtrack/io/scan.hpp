@@ -2,7 +2,9 @@
 // One Livox scan as columns (SoA). Every consumer on the hot path (the neighbour-search backends)
 // reads x, y and z as separate contiguous float arrays, which vectorises a distance test without
 // gathers; the per-point metadata columns are only touched by importers and exporters.
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -97,19 +99,22 @@ inline bool is_no_return(float x, float y, float z) {
 /// once, as a real tracker would on its arrival, so no frame's latency pays for it. When no
 /// scan has a no-return, the views are copies of the input's and no point is copied: what they
 /// view (a recording's memory map) must then outlive this object.
+/// The returns are copied into memory mapped from an unlinked temporary file, not the heap: a
+/// recording's worth of points (about 2.2 MB per second of the default preset) is then paged like
+/// the recording itself, and the process's anonymous memory does not grow with its length.
 class ReturnScans {
  public:
   explicit ReturnScans(std::span<const ScanView> scans);
   ReturnScans(const ReturnScans&) = delete;  // the views point into this object's storage
   ReturnScans& operator=(const ReturnScans&) = delete;
-  ReturnScans(ReturnScans&&) = default;  // vectors keep their buffers when moved
+  ReturnScans(ReturnScans&&) = default;  // the storage and the views move unchanged
   ReturnScans& operator=(ReturnScans&&) = default;
 
   std::span<const ScanView> scans() const { return views_; }
   std::size_t dropped() const { return dropped_; }
 
  private:
-  ScanBuffer points_;  // every scan's returns, back to back
+  std::shared_ptr<std::byte> storage_;  // every scan's returns, column by column
   std::vector<ScanView> views_;
   std::size_t dropped_ = 0;
 };

@@ -7,14 +7,10 @@
 namespace uavtrack {
 namespace {
 
-class BruteSearch final : public NeighborSearch {
+class BruteSearch final : public WindowSearch {
  public:
   std::string_view name() const override { return kReferenceBackend; }
   bool exact() const override { return true; }
-  void clear() override { window_.clear(); }
-  void add_scan(const ScanView& scan) override { window_.add(scan); }
-  void evict_oldest() override { window_.evict_oldest(); }
-  std::size_t window_scans() const override { return window_.size(); }
   void build() override {}
 
   PointSum radius_sum(const Eigen::Vector3f& c, float radius) const override {
@@ -37,9 +33,6 @@ class BruteSearch final : public NeighborSearch {
   }
 
   std::size_t memory_bytes() const override { return sizeof(*this) + window_.memory_bytes(); }
-
- private:
-  ScanWindow window_;
 };
 
 }  // namespace

@@ -22,17 +22,13 @@
 namespace uavtrack {
 namespace {
 
-class OctomapFastSearch final : public NeighborSearch {
+class OctomapFastSearch final : public WindowSearch {
  public:
   // The tree stays empty: it is OctoMap's key and centre arithmetic for this resolution.
   explicit OctomapFastSearch(const OctomapParams& p) : tree_(p.octomap_resolution_m) {}
 
   std::string_view name() const override { return "octomap"; }
   bool exact() const override { return false; }
-  void clear() override { window_.clear(); }
-  void add_scan(const ScanView& scan) override { window_.add(scan); }
-  void evict_oldest() override { window_.evict_oldest(); }
-  std::size_t window_scans() const override { return window_.size(); }
   void build() override {}
 
   PointSum radius_sum(const Eigen::Vector3f& c, float radius) const override {
@@ -79,7 +75,6 @@ class OctomapFastSearch final : public NeighborSearch {
     return keys;
   }
 
-  ScanWindow window_;
   octomap::OcTree tree_;
 };
 

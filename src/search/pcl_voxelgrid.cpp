@@ -24,17 +24,13 @@
 namespace uavtrack {
 namespace {
 
-class PclVoxelGridSearch final : public NeighborSearch {
+class PclVoxelGridSearch final : public WindowSearch {
  public:
   explicit PclVoxelGridSearch(const PclVoxelgridParams& p)
       : leaf_(static_cast<float>(p.voxelgrid_leaf_m)) {}
 
   std::string_view name() const override { return "pcl-voxelgrid"; }
   bool exact() const override { return false; }
-  void clear() override { window_.clear(); }
-  void add_scan(const ScanView& scan) override { window_.add(scan); }
-  void evict_oldest() override { window_.evict_oldest(); }
-  std::size_t window_scans() const override { return window_.size(); }
 
   void build() override {
     cloud_.assign(window_);
@@ -112,7 +108,6 @@ class PclVoxelGridSearch final : public NeighborSearch {
   }
 
   float leaf_;
-  ScanWindow window_;
   WindowCloud cloud_;
   std::vector<float> x_, y_, z_;  // centroids (SoA, for the kernel)
   std::vector<std::uint32_t> weights_;

@@ -53,17 +53,13 @@ struct Layout {
   }
 };
 
-class PclVoxelGridFastSearch final : public NeighborSearch {
+class PclVoxelGridFastSearch final : public WindowSearch {
  public:
   explicit PclVoxelGridFastSearch(const PclVoxelgridParams& p)
       : leaf_(static_cast<float>(p.voxelgrid_leaf_m)) {}
 
   std::string_view name() const override { return "pcl-voxelgrid"; }
   bool exact() const override { return false; }
-  void clear() override { window_.clear(); }
-  void add_scan(const ScanView& scan) override { window_.add(scan); }
-  void evict_oldest() override { window_.evict_oldest(); }
-  std::size_t window_scans() const override { return window_.size(); }
 
   void build() override {
     sorted_.clear();
@@ -200,7 +196,6 @@ class PclVoxelGridFastSearch final : public NeighborSearch {
   }
 
   float leaf_;
-  ScanWindow window_;
   std::vector<std::uint32_t> offsets_{0};  // first point of each window scan, then the total
   std::vector<LeafPoint> sorted_;          // VoxelGrid's sorted index vector
   Layout layout_;

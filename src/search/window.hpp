@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "uavtrack/io/scan.hpp"
+#include "uavtrack/search/neighbor_search.hpp"
 
 namespace uavtrack {
 
@@ -43,6 +44,19 @@ class ScanWindow {
  private:
   std::vector<ScanView> scans_;
   std::size_t front_ = 0;  // scans_[0, front_) are evicted
+};
+
+/// The window bookkeeping of a backend that keeps nothing per scan beyond the window itself
+/// (it reads the window in build() or at query time).
+class WindowSearch : public NeighborSearch {
+ public:
+  void clear() override { window_.clear(); }
+  void add_scan(const ScanView& scan) override { window_.add(scan); }
+  void evict_oldest() override { window_.evict_oldest(); }
+  std::size_t window_scans() const override { return window_.size(); }
+
+ protected:
+  ScanWindow window_;
 };
 
 }  // namespace uavtrack

@@ -16,14 +16,11 @@
 namespace uavtrack {
 namespace {
 
-class Rng {
- public:
-  explicit Rng(std::uint32_t seed) : gen_(seed) {}
-  float uniform(float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(gen_); }
-  int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(gen_); }
-
- private:
-  std::mt19937 gen_;
+// Random numbers as the other search tests draw them, from one mt19937 per test.
+struct Rng : std::mt19937 {
+  using std::mt19937::mt19937;
+  float uniform(float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(*this); }
+  int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(*this); }
 };
 
 Eigen::Vector3f random_point(Rng& rng, float extent) {

@@ -37,13 +37,10 @@ struct CellKey {
   std::int32_t x = 0, y = 0, z = 0;
 };
 
-/// One scan's points grouped by the hash bucket of their cell. The coordinates are copied in
-/// bucket order: a query then tests each bucket's points as one contiguous run instead of
-/// gathering them from the scan (a sliding N = 50 query visits about 50 such runs).
+/// One scan's points grouped by the hash bucket of their cell.
 struct ScanGrid {
-  std::vector<std::uint32_t> start;   // bucket b holds [start[b], start[b + 1]) (+1 spare)
+  std::vector<std::uint32_t> start;   // bucket b holds order[start[b] .. start[b + 1]) (+1 spare)
   std::vector<std::uint32_t> order;   // point indices, grouped by bucket
-  std::vector<float> x, y, z;         // the points, grouped by bucket
   std::vector<std::uint32_t> bucket;  // scratch: each point's bucket
   std::uint32_t mask = 0;
 };
@@ -69,18 +66,12 @@ class VoxelHashSearch final : public ExactSearch {
     // start[b + 1] is where bucket b begins, and after the scatter it is where b ends, which is
     // where b + 1 begins: start[b] .. start[b + 1] is bucket b without a shifting pass.
     grid.start.assign(grid.mask + 3, 0);
-    for (auto* column : {&grid.order, &grid.bucket}) column->resize(n);
-    for (auto* column : {&grid.x, &grid.y, &grid.z}) column->resize(n);
+    grid.bucket.resize(n);
+    grid.order.resize(n);
     cell_buckets(scan.x, scan.y, scan.z, inv_cell_, grid.mask, grid.bucket.data());
     for (std::uint32_t i = 0; i < n; ++i) ++grid.start[grid.bucket[i] + 2];
     std::partial_sum(grid.start.begin(), grid.start.end(), grid.start.begin());
-    for (std::uint32_t i = 0; i < n; ++i) {
-      const std::uint32_t at = grid.start[grid.bucket[i] + 1]++;
-      grid.order[at] = i;
-      grid.x[at] = scan.x[i];
-      grid.y[at] = scan.y[i];
-      grid.z[at] = scan.z[i];
-    }
+    for (std::uint32_t i = 0; i < n; ++i) grid.order[grid.start[grid.bucket[i] + 1]++] = i;
     grids_.push_back(std::move(grid));
   }
 
@@ -98,8 +89,8 @@ class VoxelHashSearch final : public ExactSearch {
     // Branch-free: a third of the candidates match, in no order a predictor could learn.
     PointSum sum;
     const float r2 = radius * radius;
-    for_each_candidate(c, radius, [&](std::uint32_t, const ScanGrid& g, std::uint32_t j) {
-      const float x = g.x[j], y = g.y[j], z = g.z[j];
+    for_each_candidate(c, radius, [&](std::uint32_t, const ScanView& s, std::uint32_t i) {
+      const float x = s.x[i], y = s.y[i], z = s.z[i];
       const std::int64_t match = in_ball(x, y, z, c.x(), c.y(), c.z(), r2);
       sum.sx += PointSum::fixed(x) * match;
       sum.sy += PointSum::fixed(y) * match;
@@ -115,16 +106,15 @@ class VoxelHashSearch final : public ExactSearch {
     for (const auto* list : {&grids_, &spare_})
       for (const ScanGrid& g : *list)
         bytes +=
-            (g.start.capacity() + g.order.capacity() + g.bucket.capacity()) * sizeof(std::uint32_t) +
-            (g.x.capacity() + g.y.capacity() + g.z.capacity()) * sizeof(float);
+            (g.start.capacity() + g.order.capacity() + g.bucket.capacity()) * sizeof(std::uint32_t);
     return bytes;
   }
 
  protected:
   std::vector<PointRef> candidates(const Eigen::Vector3f& c, float radius) const override {
     std::vector<PointRef> out;
-    for_each_candidate(c, radius, [&](std::uint32_t k, const ScanGrid& g, std::uint32_t j) {
-      out.push_back({k, g.order[j]});
+    for_each_candidate(c, radius, [&](std::uint32_t k, const ScanView&, std::uint32_t i) {
+      out.push_back({k, i});
     });
     return out;
   }
@@ -146,9 +136,10 @@ class VoxelHashSearch final : public ExactSearch {
     std::uint32_t buckets_mask = 0;
     for (std::uint32_t k = 0; k < grids_.size(); ++k) {
       const ScanGrid& g = grids_[k];
+      const ScanView& scan = window_[k];
       if (every_point || box_cells >= static_cast<double>(g.order.size())) {
         // More cells than the scan has points: every point is a candidate.
-        for (std::uint32_t j = 0; j < g.order.size(); ++j) visit(k, g, j);
+        for (std::uint32_t i = 0; i < g.order.size(); ++i) visit(k, scan, i);
         continue;
       }
       if (buckets.empty() || g.mask != buckets_mask) {  // scans of one size share their buckets
@@ -160,7 +151,7 @@ class VoxelHashSearch final : public ExactSearch {
         buckets_mask = g.mask;
       }
       for (const std::uint32_t b : buckets)
-        for (std::uint32_t j = g.start[b]; j < g.start[b + 1]; ++j) visit(k, g, j);
+        for (std::uint32_t j = g.start[b]; j < g.start[b + 1]; ++j) visit(k, scan, g.order[j]);
     }
   }
 

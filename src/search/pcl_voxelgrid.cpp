@@ -19,30 +19,18 @@
 #include "backend_entry.hpp"
 #include "kernel.hpp"
 #include "pcl_cloud.hpp"
+#include "pcl_voxelgrid_common.hpp"
 
 namespace uavtrack {
 namespace {
 
-struct PclVoxelgridParams {
-  double voxelgrid_leaf_m = 0.05;
-};
-
-template <class V, json_io::Either<PclVoxelgridParams> S>
-void fields(V& v, S& p) {
-  v("voxelgrid_leaf_m", p.voxelgrid_leaf_m, json_io::positive);
-}
-
-class PclVoxelGridSearch final : public NeighborSearch {
+class PclVoxelGridSearch final : public WindowSearch {
  public:
   explicit PclVoxelGridSearch(const PclVoxelgridParams& p)
       : leaf_(static_cast<float>(p.voxelgrid_leaf_m)) {}
 
   std::string_view name() const override { return "pcl-voxelgrid"; }
   bool exact() const override { return false; }
-  void clear() override { window_.clear(); }
-  void add_scan(const ScanView& scan) override { window_.add(scan); }
-  void evict_oldest() override { window_.evict_oldest(); }
-  std::size_t window_scans() const override { return window_.size(); }
 
   void build() override {
     cloud_.assign(window_);
@@ -89,18 +77,12 @@ class PclVoxelGridSearch final : public NeighborSearch {
   }
 
  private:
-  /// VoxelGrid indexes leaves with int32 and passes the cloud through unfiltered (with a
-  /// console warning) when the window's bounding box holds more leaves than that — e.g. a 5 cm
-  /// leaf over a 260 m field with no-return points at the origin. Such a frame gets the smallest
-  /// leaf that fits instead, so the backend always downsamples (its error bound grows with it).
+  /// The leaf for this window (voxelgrid_leaf).
   float leaf_for(const pcl::PointCloud<pcl::PointXYZ>& cloud) const {
     pcl::PointXYZ lo, hi;
     pcl::getMinMax3D(cloud, lo, hi);
-    const double cells = (double(hi.x - lo.x) / leaf_ + 1) * (double(hi.y - lo.y) / leaf_ + 1) *
-                         (double(hi.z - lo.z) / leaf_ + 1);
-    constexpr double kMaxCells = 1 << 30;  // half of int32's range: margin for rounding
-    if (cells <= kMaxCells) return leaf_;
-    return static_cast<float>(leaf_ * std::cbrt(cells / kMaxCells) * 1.01);
+    const float l[3] = {lo.x, lo.y, lo.z}, h[3] = {hi.x, hi.y, hi.z};
+    return voxelgrid_leaf(leaf_, l, h);
   }
 
   /// Points per occupied leaf, in VoxelGrid's output order: the leaf indices computed as
@@ -126,7 +108,6 @@ class PclVoxelGridSearch final : public NeighborSearch {
   }
 
   float leaf_;
-  ScanWindow window_;
   WindowCloud cloud_;
   std::vector<float> x_, y_, z_;  // centroids (SoA, for the kernel)
   std::vector<std::uint32_t> weights_;
@@ -135,6 +116,7 @@ class PclVoxelGridSearch final : public NeighborSearch {
 }  // namespace
 
 extern constinit const SearchBackendEntry kPclVoxelgridBackend =
-    backend_entry<PclVoxelGridSearch, PclVoxelgridParams>("pcl-voxelgrid", false);
+    backend_entry<PclVoxelGridSearch, PclVoxelgridParams>("pcl-voxelgrid", false,
+                                                          &make_pcl_voxelgrid_fast);
 
 }  // namespace uavtrack

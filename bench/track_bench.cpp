@@ -3,7 +3,6 @@
 //   TrackGroup/<backend>/N:<n>/configs:<c>  c configurations over ONE shared window stream
 //   TrackSeparate/<backend>/N:<n>/configs:<c>  the same c configurations as c track() calls
 //   TrackProfile/<paper|robust>/N:<n>  one configuration of that profile (KF, brute force)
-//   track_profile/robust_octomap/N:<n>  robust with the octomap store (free-space rays)
 // Group vs separate shows what sharing the window saves the sweep (the build is paid once).
 // Counter sensor_s_per_s: seconds of sensor data tracked per second of wall time (the robust
 // profile's goal: a 90 s recording in under 1 s on one core, i.e. >= 90).
@@ -105,11 +104,9 @@ void track_group_bench(benchmark::State& state, const std::string& backend, bool
 }
 
 // One profile's tracking of the stream: every option of `robust` on, against `paper`.
-void track_profile(benchmark::State& state, const std::string& profile,
-                   SceneStore store = SceneStore::voxels) {
+void track_profile(benchmark::State& state, const std::string& profile) {
   const auto scans = views();
   TrackerConfig config = tracker_profile(profile, sim::default_datasets_dir());
-  config.background.store = store;
   config.integration.scans_per_frame = static_cast<int>(state.range(0));
   TrackStart start{0.0, target_at(0)};
   start.target_radius_m = 0.35;
@@ -121,11 +118,6 @@ void track_profile(benchmark::State& state, const std::string& profile,
 
 BENCHMARK_CAPTURE(track_profile, paper, "paper")->ArgName("N")->Arg(2)->Arg(10)->Arg(50);
 BENCHMARK_CAPTURE(track_profile, robust, "robust")->ArgName("N")->Arg(2)->Arg(10)->Arg(50);
-BENCHMARK_CAPTURE(track_profile, robust_octomap, "robust", SceneStore::octomap)
-    ->ArgName("N")
-    ->Arg(2)
-    ->Arg(10)
-    ->Arg(50);
 
 BENCHMARK_CAPTURE(filter_step, kf, FilterKind::kf);
 BENCHMARK_CAPTURE(filter_step, ekf, FilterKind::ekf);

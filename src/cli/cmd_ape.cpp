@@ -59,7 +59,7 @@ int run_ape(const ApeCommandOptions& o) {
   return 0;
 }
 
-CommandRegistration reg{
+CommandRegistration register_ape{
     "ape", [](CLI::App& app) {
       auto* sub =
           app.add_subcommand("ape", "Absolute position error of a TUM trajectory, as evo_ape");

@@ -65,7 +65,7 @@ int run_eval(const EvalOptions& o) {
   return 0;
 }
 
-CommandRegistration reg{
+CommandRegistration register_eval{
     "eval", [](CLI::App& app) {
       auto* sub = app.add_subcommand(
           "eval", "Score an estimate (TUM, world frame) from any tracker against a recording");

@@ -15,7 +15,7 @@ struct ExportOptions {
   bool ascii = false, world = false;
 };
 
-CommandRegistration reg{
+CommandRegistration register_export{
     "export", [](CLI::App& app) {
       CLI::App* group = cli::group(app, "export", "Export a recording for other tools");
       {

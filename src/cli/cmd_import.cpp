@@ -53,7 +53,7 @@ int run_import(const CommonOptions& o, Import&& import, FlagOfField flags = {}) 
   return 0;
 }
 
-CommandRegistration reg{
+CommandRegistration register_import{
     "import", [](CLI::App& app) {
       CLI::App* group = cli::group(app, "import", "Import real data");
 

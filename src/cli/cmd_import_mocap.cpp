@@ -25,7 +25,7 @@ int run(const MocapCommand& c) {
   return 0;
 }
 
-CommandRegistration reg{
+CommandRegistration register_import_mocap{
     "import-mocap", [](CLI::App& app) {
       CLI::App* group = cli::group(app, "import", "Import real data");
       auto* sub = group->add_subcommand(

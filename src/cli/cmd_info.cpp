@@ -204,7 +204,7 @@ int run(const InfoOptions& o) {
   return 0;
 }
 
-CommandRegistration reg{"info", [](CLI::App& app) {
+CommandRegistration register_info{"info", [](CLI::App& app) {
                           auto* sub = app.add_subcommand(
                               "info", "Summarise a recording (verifies every checksum)");
                           auto o = std::make_shared<InfoOptions>();

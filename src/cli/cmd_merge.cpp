@@ -13,7 +13,7 @@ struct MergeCliOptions {
   std::string output;
 };
 
-CommandRegistration reg{
+CommandRegistration register_merge{
     "merge", [](CLI::App& app) {
       auto* sub = app.add_subcommand("merge", "Merge the folders of sweep shards into one");
       auto o = std::make_shared<MergeCliOptions>();

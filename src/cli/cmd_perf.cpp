@@ -94,13 +94,13 @@ int run_replay(const ReplayOptions& o) {
   return 0;
 }
 
-struct SimulateOptions {
+struct PerfSimulateOptions {
   std::string preset = "open-field-paper";
   double duration_s = 0.2;
   std::uint64_t seed = 1;
 };
 
-int run_simulate(const SimulateOptions& o) {
+int run_perf_simulate(const PerfSimulateOptions& o) {
   tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
   sim::PresetOverrides overrides;
   overrides.duration_s = o.duration_s;
@@ -232,7 +232,7 @@ int run_compare(const CompareOptions& o) {
   return regression && o.fail_on_regression ? kExitRegression : 0;
 }
 
-CommandRegistration reg{
+CommandRegistration register_perf{
     "perf", [](CLI::App& app) {
       CLI::App* perf =
           group(app, "perf", "Per-commit performance tracking (scripts/perf, make perf)");
@@ -258,13 +258,13 @@ CommandRegistration reg{
 
       auto* simulate =
           perf->add_subcommand("simulate", "A short in-memory simulation, for callgrind");
-      auto s = std::make_shared<SimulateOptions>();
+      auto s = std::make_shared<PerfSimulateOptions>();
       simulate->add_option("--preset", s->preset, "Preset name or file")->capture_default_str();
       simulate->add_option("--duration", s->duration_s, "Seconds to simulate")
           ->capture_default_str()
           ->check(CLI::PositiveNumber);
       simulate->add_option("--seed", s->seed, "Random seed")->capture_default_str();
-      on_run(simulate, [s] { return run_simulate(*s); });
+      on_run(simulate, [s] { return run_perf_simulate(*s); });
 
       auto* record = perf->add_subcommand("record", "Append one run's measurements to the history");
       auto rec = std::make_shared<RecordOptions>();

@@ -13,7 +13,7 @@ struct ReportCliOptions {
   bool no_trajectories = false;
 };
 
-CommandRegistration reg{
+CommandRegistration register_report{
     "report", [](CLI::App& app) {
       auto* sub =
           app.add_subcommand("report", "Render a sweep folder into a report (PNG, md, html)");

@@ -167,7 +167,7 @@ int run(const RunOptions& o) {
   return 0;
 }
 
-CommandRegistration reg{
+CommandRegistration register_run{
     "run", [](CLI::App& app) {
       auto* sub =
           app.add_subcommand("run", "Track the UAV through a recording and evaluate the run");

@@ -125,7 +125,7 @@ int run_hits(const HitsOptions& o) {
   return 0;
 }
 
-CommandRegistration reg{
+CommandRegistration register_sim_pattern{
     "sim", [](CLI::App& app) {
       CLI::App* group = cli::group(app, "sim", "The Horizon simulator's own views");
       {

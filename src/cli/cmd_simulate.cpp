@@ -106,7 +106,7 @@ int run_simulate(const SimulateOptions& o) {
   return 0;
 }
 
-CommandRegistration reg{
+CommandRegistration register_simulate{
     "simulate", [](CLI::App& app) {
       auto* sub =
           app.add_subcommand("simulate", "Simulate a Livox Horizon recording from a preset");

@@ -152,7 +152,7 @@ int run(const SweepCliOptions& o, const CLI::App& sub) {
   return 0;
 }
 
-CommandRegistration reg{
+CommandRegistration register_sweep{
     "sweep", [](CLI::App& app) {
       auto* sub = app.add_subcommand("sweep", "Run every filter x N x mode x backend combination");
       auto o = std::make_shared<SweepCliOptions>();

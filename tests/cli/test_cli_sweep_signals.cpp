@@ -26,7 +26,7 @@ namespace uavtrack {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
+fs::path signals_scratch(const std::string& name) {
   const fs::path dir = fs::path(::testing::TempDir()) / "uavtrack_cli_signals" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -93,7 +93,7 @@ std::map<std::string, std::string> result_files(const fs::path& dir) {
 }
 
 TEST(CliSweepSignals, InterruptedAndResumedEqualsUninterrupted) {
-  const fs::path dir = scratch("sweep");
+  const fs::path dir = signals_scratch("sweep");
   testing_support::write_synthetic_recording(dir / "rec", 3.0);
   ASSERT_EQ(WEXITSTATUS(wait_for(spawn(sweep_args(dir / "rec", dir / "whole")))), 0);
   const auto whole = result_files(dir / "whole");

@@ -11,12 +11,12 @@ namespace {
 using namespace testing_support;
 
 constexpr std::uint32_t kMaxOffset = 40'000'000;  // four 10 ms periods
-const std::vector<std::uint32_t> kPoints = {5, 0, 7, 2};
+const std::vector<std::uint32_t> kScanPoints = {5, 0, 7, 2};
 
-std::string parse_error(const std::string& body) {
+std::string hits_parse_error(const std::string& body) {
   try {
     parse_target_hits("scan,points,first_offset_ns,last_offset_ns\n" + body, "rec/target_hits.csv",
-                      kPoints, kMaxOffset);
+                      kScanPoints, kMaxOffset);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -29,51 +29,51 @@ TEST(TargetHits, RoundTrip) {
   const std::string text = format_target_hits(rows);
   EXPECT_EQ(text,
             "scan,points,first_offset_ns,last_offset_ns\n0,1,500,500\n2,7,0,9999583\n3,2,10,20\n");
-  EXPECT_EQ(parse_target_hits(text, "x.csv", kPoints, kMaxOffset), rows);
+  EXPECT_EQ(parse_target_hits(text, "x.csv", kScanPoints, kMaxOffset), rows);
   // No hits at all is a header alone; a CRLF file reads the same.
-  EXPECT_TRUE(parse_target_hits(format_target_hits({}), "x.csv", kPoints, kMaxOffset).empty());
+  EXPECT_TRUE(parse_target_hits(format_target_hits({}), "x.csv", kScanPoints, kMaxOffset).empty());
   EXPECT_EQ(parse_target_hits("scan,points,first_offset_ns,last_offset_ns\r\n0,1,500,500\r\n",
-                              "x.csv", kPoints, kMaxOffset),
+                              "x.csv", kScanPoints, kMaxOffset),
             std::vector<TargetHitScan>{rows[0]});
 }
 
 TEST(TargetHits, EveryRuleIsAOneLineErrorAtItsLine) {
-  EXPECT_EQ(parse_error("0,1,5"),
+  EXPECT_EQ(hits_parse_error("0,1,5"),
             "rec/target_hits.csv: line 2: expected 4 comma-separated fields "
             "(scan,points,first_offset_ns,last_offset_ns), found 3");
-  EXPECT_EQ(parse_error("0,1,5,5,1"),
+  EXPECT_EQ(hits_parse_error("0,1,5,5,1"),
             "rec/target_hits.csv: line 2: expected 4 comma-separated fields "
             "(scan,points,first_offset_ns,last_offset_ns), found 5");
-  EXPECT_EQ(parse_error("0,x,5,5"),
+  EXPECT_EQ(hits_parse_error("0,x,5,5"),
             "rec/target_hits.csv: line 2: points 'x' is not an unsigned integer in range");
-  EXPECT_EQ(parse_error("0,1,-5,5"),
+  EXPECT_EQ(hits_parse_error("0,1,-5,5"),
             "rec/target_hits.csv: line 2: first_offset_ns '-5' is not an unsigned integer in range");
-  EXPECT_EQ(parse_error("0,1, 5,5"),
+  EXPECT_EQ(hits_parse_error("0,1, 5,5"),
             "rec/target_hits.csv: line 2: first_offset_ns ' 5' is not an unsigned integer in range");
-  EXPECT_EQ(parse_error("0,1,5,99999999999"),
+  EXPECT_EQ(hits_parse_error("0,1,5,99999999999"),
             "rec/target_hits.csv: line 2: last_offset_ns '99999999999' is not an unsigned integer "
             "in range");
-  EXPECT_EQ(parse_error("2,1,5,5\n2,1,6,6"),
+  EXPECT_EQ(hits_parse_error("2,1,5,5\n2,1,6,6"),
             "rec/target_hits.csv: line 3: scan 2 is not after the previous row's 2");
-  EXPECT_EQ(parse_error("4,1,5,5"),
+  EXPECT_EQ(hits_parse_error("4,1,5,5"),
             "rec/target_hits.csv: line 2: scan 4 is beyond the recording's 4 scans");
-  EXPECT_EQ(parse_error("0,0,5,5"), "rec/target_hits.csv: line 2: scan 0: points must be at least "
+  EXPECT_EQ(hits_parse_error("0,0,5,5"), "rec/target_hits.csv: line 2: scan 0: points must be at least "
                                     "1 (scans without hits are not listed)");
-  EXPECT_EQ(parse_error("3,3,5,6"),
+  EXPECT_EQ(hits_parse_error("3,3,5,6"),
             "rec/target_hits.csv: line 2: scan 3: points 3 exceed the scan's 2 points");
-  EXPECT_EQ(parse_error("0,2,9,8"),
+  EXPECT_EQ(hits_parse_error("0,2,9,8"),
             "rec/target_hits.csv: line 2: scan 0: first_offset_ns 9 is after last_offset_ns 8");
-  EXPECT_EQ(parse_error("0,2,9,40000001"),
+  EXPECT_EQ(hits_parse_error("0,2,9,40000001"),
             "rec/target_hits.csv: line 2: scan 0: last_offset_ns 40000001 is beyond four scan "
             "periods (40000000 ns)");
-  EXPECT_EQ(parse_error("0,1,8,9"), "rec/target_hits.csv: line 2: scan 0: one point, but "
+  EXPECT_EQ(hits_parse_error("0,1,8,9"), "rec/target_hits.csv: line 2: scan 0: one point, but "
                                     "first_offset_ns and last_offset_ns differ");
 }
 
 TEST(TargetHits, HeaderRequired) {
   auto error = [](const std::string& text) {
     try {
-      parse_target_hits(text, "h.csv", kPoints, kMaxOffset);
+      parse_target_hits(text, "h.csv", kScanPoints, kMaxOffset);
     } catch (const InputError& e) {
       return std::string(e.what());
     }

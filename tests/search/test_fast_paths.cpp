@@ -17,20 +17,20 @@ namespace uavtrack {
 namespace {
 
 // Random numbers as the other search tests draw them, from one mt19937 per test.
-struct Rng : std::mt19937 {
+struct WindowRng : std::mt19937 {
   using std::mt19937::mt19937;
   float uniform(float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(*this); }
   int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(*this); }
 };
 
-Eigen::Vector3f random_point(Rng& rng, float extent) {
+Eigen::Vector3f random_point(WindowRng& rng, float extent) {
   return {rng.uniform(-extent, extent), rng.uniform(-extent, extent),
           rng.uniform(-extent, extent)};
 }
 
 /// A scan: a dense cluster (a target) at `target`, points scattered over a field, and once in a
 /// while a far outlier or an exact duplicate.
-ScanBuffer random_scan(Rng& rng, const Eigen::Vector3f& target) {
+ScanBuffer random_scan(WindowRng& rng, const Eigen::Vector3f& target) {
   ScanBuffer s;
   const int cluster = rng.integer(0, 300), scattered = rng.integer(0, 300);
   const float spread = rng.uniform(0.02f, 0.4f);
@@ -48,7 +48,7 @@ ScanBuffer random_scan(Rng& rng, const Eigen::Vector3f& target) {
 }
 
 /// Queries around the target, exactly on a point, far away, and the corner cases.
-std::vector<std::pair<Eigen::Vector3f, float>> queries(Rng& rng, const Eigen::Vector3f& target,
+std::vector<std::pair<Eigen::Vector3f, float>> queries(WindowRng& rng, const Eigen::Vector3f& target,
                                                         const ScanBuffer& newest) {
   constexpr float kInf = std::numeric_limits<float>::infinity();
   std::vector<std::pair<Eigen::Vector3f, float>> q;
@@ -98,7 +98,7 @@ TEST_P(FastPath, SameSumsAsTheBackendOverRandomWindows) {
   const auto fast = make_search(GetParam().backend, p, SearchPath::fast);
   ASSERT_TRUE(search_backend(GetParam().backend).make_fast);
   EXPECT_EQ(fast->name(), backend->name());
-  Rng rng(7);
+  WindowRng rng(7);
   std::vector<ScanBuffer> scans;
   std::size_t compared = 0, nonempty = 0;
   for (int frame = 0; frame < 120; ++frame) {
@@ -138,7 +138,7 @@ TEST_P(FastPath, SameSumsThroughSlidingUpdates) {
   const SearchParams p = params();
   const auto backend = make_search(GetParam().backend, p);
   const auto fast = make_search(GetParam().backend, p, SearchPath::fast);
-  Rng rng(11);
+  WindowRng rng(11);
   std::vector<ScanBuffer> scans(60);
   for (std::size_t k = 0; k < scans.size(); ++k)
     scans[k] = random_scan(rng, Eigen::Vector3f(5 + 0.05f * k, 0, 0));

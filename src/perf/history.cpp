@@ -46,16 +46,27 @@ json to_json(const Record& record) {
   for (const auto& [name, count] : record.instructions) instructions[name] = count;
   json data = json::object();
   for (const auto& [name, what] : record.data) data[name] = what;
-  return {{"schema", kHistorySchema},      {"commit", record.commit}, {"dirty", record.dirty},
-          {"subject", record.subject},     {"date", record.date},     {"machine", record.machine},
-          {"reference", record.reference}, {"clock", record.clock},   {"times", times},
-          {"data", data},                  {"instructions", instructions}};
+  return {{"schema", kHistorySchema},
+          {"commit", record.commit},
+          {"dirty", record.dirty},
+          {"subject", record.subject},
+          {"date", record.date},
+          {"machine", record.machine},
+          {"reference", record.reference},
+          {"clock", record.clock},
+          {"times", times},
+          {"data", data},
+          {"instructions", instructions}};
 }
 
 Record record_from_json(const json& j, const std::filesystem::path& source, int line) {
   const std::string where = at_line(static_cast<std::uint64_t>(line));
   try {
     if (!j.is_object()) throw InputError(source, where, "a record must be a JSON object");
+    // nlohmann's get<> of a fraction or an out-of-range number into an integer is undefined.
+    if (!j.at("schema").is_number_integer())
+      throw InputError(source, where,
+                       "schema: expected an integer, found " + j.at("schema").dump());
     const int schema = j.at("schema").get<int>();
     if (schema != kHistorySchema)
       throw InputError(source, where,
@@ -80,8 +91,13 @@ Record record_from_json(const json& j, const std::filesystem::path& source, int 
     const json data = j.value("data", json::object());  // kept alive: items() only refers to it
     for (const auto& [name, what] : data.items())
       record.data.emplace(name, what.get<std::string>());
-    for (const auto& [name, count] : j.at("instructions").items())
+    for (const auto& [name, count] : j.at("instructions").items()) {
+      if (!count.is_number_unsigned())
+        throw InputError(
+            source, where,
+            "instructions." + name + ": expected a non-negative integer, found " + count.dump());
       record.instructions.emplace(name, count.get<std::uint64_t>());
+    }
     return record;
   } catch (const json::exception& e) {
     throw InputError(source, where, std::string("bad record: ") + e.what());

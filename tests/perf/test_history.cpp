@@ -105,6 +105,24 @@ TEST_F(PerfHistory, BadLineNamesFileAndLine) {
   EXPECT_THROW(read_history(future), InputError);
 }
 
+TEST_F(PerfHistory, NumbersThatAreNoCountsAreErrorsNotUndefinedConversions) {
+  nlohmann::json record = to_json(sample_record("aaaa1111"));
+  record["instructions"]["Replay/brute"] = 8.5e83;  // found by fuzz_perf_history (UBSan)
+  try {
+    read_history(write("fraction.jsonl", record.dump() + "\n"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "line 1");
+    EXPECT_NE(
+        std::string(e.what()).find("instructions.Replay/brute: expected a non-negative integer"),
+        std::string::npos)
+        << e.what();
+  }
+  record = to_json(sample_record("aaaa1111"));
+  record["schema"] = 1.5;
+  EXPECT_THROW(read_history(write("schema.jsonl", record.dump() + "\n")), InputError);
+}
+
 TEST_F(PerfHistory, FindsRecordsByIndexAndCommit) {
   const std::vector<Record> h{sample_record("aaaa1111"), sample_record("bbbb2222"),
                               sample_record("aaaa3333")};

@@ -295,20 +295,24 @@ void results_files(const SweepData& data, const fs::path& dir) {
 }
 
 // The radii swept, or each profile's own as its runs ran ("paper 0.5, authors 0.2").
-std::string radii_text(const SweepData& data) {
+template <class Values>
+std::string joined(const Values& values) {  // "a, b, c"
   std::ostringstream out;
-  if (data.radii != std::vector<double>{kOwnRadius}) {
-    for (std::size_t i = 0; i < data.radii.size(); ++i) out << (i ? ", " : "") << data.radii[i];
-    return out.str();
-  }
-  std::vector<std::pair<std::string, double>> own;
-  for (const RunData& r : data.runs)
-    if (std::none_of(own.begin(), own.end(), [&](const auto& o) { return o.first == r.tracker; }))
-      own.emplace_back(r.tracker, r.radius_m);
-  out << "each profile's own";
-  for (std::size_t i = 0; i < own.size(); ++i)
-    out << (i ? ", " : ": ") << (own[i].first.empty() ? "" : own[i].first + " ") << own[i].second;
+  for (std::size_t i = 0; i < values.size(); ++i) out << (i ? ", " : "") << values[i];
   return out.str();
+}
+
+std::string radii_text(const SweepData& data) {
+  if (data.radii != std::vector<double>{kOwnRadius}) return joined(data.radii);
+  std::vector<std::string> trackers, own;
+  for (const RunData& r : data.runs)
+    if (std::find(trackers.begin(), trackers.end(), r.tracker) == trackers.end()) {
+      trackers.push_back(r.tracker);
+      std::ostringstream radius;
+      radius << (r.tracker.empty() ? "" : r.tracker + " ") << r.radius_m;
+      own.push_back(radius.str());
+    }
+  return "each profile's own" + (own.empty() ? std::string() : ": " + joined(own));
 }
 
 void summary(Document& doc, const SweepData& data, const ReportOptions& options) {
@@ -334,11 +338,6 @@ void summary(Document& doc, const SweepData& data, const ReportOptions& options)
     recordings += (recordings.empty() ? "" : ", ") + rec.name + " (" + std::to_string(rec.scan_count) +
                   " scans, " + fixed(rec.duration_s, 1) + " s, " + std::to_string(rec.points) +
                   " points)";
-  auto joined = [](const auto& values) {
-    std::ostringstream out;
-    for (std::size_t i = 0; i < values.size(); ++i) out << (i ? ", " : "") << values[i];
-    return out.str();
-  };
   std::vector<std::string> scans_labels;
   for (int n : data.scans_per_frame) scans_labels.push_back(engine::scans_label(n));
   doc.table({"item", "value"},

@@ -218,10 +218,12 @@ if(UAVTRACK_TESTS)
 endif()
 
 # ---------------------------------------------------------------------------------------------
-# Fuzzers (clang): every tests/fuzz/fuzz_*.cpp becomes a libFuzzer target with ASan + UBSan.
-# Each links the smallest library holding its parser (track for the tracker config, engine for
-# sweep configs, report for sweep folders, sim for the simulator's JSON, io_rosbag for bags, perf for its
-# history inputs, else io), and `uavtrack_fuzzers` builds them all without the rest of the project.
+# Fuzzers (clang): every tests/fuzz/fuzz_*.cpp is a harness of the one libFuzzer binary
+# `uavtrack_fuzz` (ASan + UBSan; UAVTRACK_FUZZ_TARGET picks the harness, scripts/fuzz runs each),
+# and of the corpus replay binary of the tests. Each harness needs the library holding its parser
+# (track for the tracker config, engine for sweep configs, report for sweep folders, sim for the
+# simulator's JSON, io_rosbag for bags, perf for its history inputs, else io); `uavtrack_fuzzers`
+# builds the fuzzer without the rest of the project.
 file(GLOB fuzz_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_*.cpp)
 function(uavtrack_fuzz_link target name)
   if(name STREQUAL "fuzz_config")
@@ -248,26 +250,27 @@ endfunction()
 # The fuzzers and the corpus replays can share one sanitizer tree (`make test-asan` and `make fuzz`
 # both use build-san): its libraries are compiled once, with coverage hooks that the replays and
 # the tests leave to the sanitizer runtime's no-op defaults.
-if(UAVTRACK_FUZZ)
-  add_custom_target(uavtrack_fuzzers)
+if(UAVTRACK_FUZZ AND fuzz_sources)
+  add_executable(uavtrack_fuzz ${fuzz_sources} ${PROJECT_SOURCE_DIR}/tests/fuzz/libfuzzer_entry.cpp)
+  target_compile_options(uavtrack_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(uavtrack_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
   foreach(source ${fuzz_sources})
     get_filename_component(name ${source} NAME_WE)
-    add_executable(${name} ${source})
-    target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-    uavtrack_fuzz_link(${name} ${name})
-    add_dependencies(uavtrack_fuzzers ${name})
+    uavtrack_fuzz_link(uavtrack_fuzz ${name})
   endforeach()
+  add_custom_target(uavtrack_fuzzers DEPENDS uavtrack_fuzz)
 endif()
-if(UAVTRACK_TESTS)
-  # The kept corpus of every fuzz target, replayed by ctest through the same entry point (and so
-  # under ASan + UBSan in the sanitizer build).
+if(UAVTRACK_TESTS AND fuzz_sources)
+  # The kept corpus of every fuzz target, replayed by ctest through the same harness (and so
+  # under ASan + UBSan in the sanitizer build). Every harness is in one binary: one link and a few
+  # unity batches instead of a binary per harness.
+  add_executable(uavtrack_fuzz_replay ${fuzz_sources}
+                 ${PROJECT_SOURCE_DIR}/tests/fuzz/replay/replay_main.cpp)
   foreach(source ${fuzz_sources})
     get_filename_component(name ${source} NAME_WE)
+    uavtrack_fuzz_link(uavtrack_fuzz_replay ${name})
     string(REGEX REPLACE "^fuzz_" "" corpus ${name})
-    add_executable(${name}_replay ${source} ${PROJECT_SOURCE_DIR}/tests/fuzz/replay/replay_main.cpp)
-    uavtrack_fuzz_link(${name}_replay ${name})
     add_test(NAME fuzz_corpus.${corpus}
-             COMMAND ${name}_replay ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/${corpus})
+             COMMAND uavtrack_fuzz_replay ${corpus} ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/${corpus})
   endforeach()
 endif()

@@ -3,7 +3,7 @@
 // scans, --lidar-topic, --gt-topic), so a mutation that changes the size reaches every choice.
 #include "fuzz_support.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+UAVTRACK_FUZZ_TARGET(bag) {
   using namespace uavtrack;
   const auto bag = fuzz::scratch_dir() / "input.bag";
   fuzz::write_file(bag, fuzz::as_text(data, size));

@@ -4,7 +4,7 @@
 #include "fuzz_support.hpp"
 #include "ros2_msg.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+UAVTRACK_FUZZ_TARGET(cdr) {
   using namespace uavtrack;
   const auto [definition, message] = fuzz::split_at_nul(fuzz::as_text(data, size));
   return fuzz::guarded([&, definition = definition, message = message] {

@@ -5,7 +5,7 @@
 #include "fuzz_support.hpp"
 #include "uavtrack/track/config.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+UAVTRACK_FUZZ_TARGET(config) {
   using namespace uavtrack;
   const nlohmann::json j = nlohmann::json::parse(fuzz::as_text(data, size), nullptr, false);
   if (j.is_discarded()) return 0;

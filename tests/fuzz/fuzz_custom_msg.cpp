@@ -3,7 +3,7 @@
 #include "fuzz_support.hpp"
 #include "uavtrack/io/ros_messages.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+UAVTRACK_FUZZ_TARGET(custom_msg) {
   using namespace uavtrack;
   const auto [definition, message] = fuzz::split_at_nul(fuzz::as_text(data, size));
   return fuzz::guarded([&, definition = definition, message = message] {

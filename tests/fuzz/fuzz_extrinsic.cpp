@@ -3,7 +3,7 @@
 #include "fuzz_support.hpp"
 #include "uavtrack/io/importers.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+UAVTRACK_FUZZ_TARGET(extrinsic) {
   using namespace uavtrack;
   const auto path = fuzz::scratch_dir() / "extrinsic.json";
   fuzz::write_file(path, fuzz::as_text(data, size));

@@ -4,7 +4,7 @@
 #include "fuzz_support.hpp"
 #include "uavtrack/io/lvx.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+UAVTRACK_FUZZ_TARGET(lvx) {
   using namespace uavtrack;
   return fuzz::guarded([&] {
     fuzz::ImportSink sink(fuzz::as_text(data, size), size % 2 == 1);

@@ -3,7 +3,7 @@
 // back end. As fuzz_bag: the input's size picks the options (re-cut, --lidar-topic, --gt-topic).
 #include "fuzz_support.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+UAVTRACK_FUZZ_TARGET(mcap) {
   using namespace uavtrack;
   const auto bag = fuzz::scratch_dir() / "input.mcap";
   fuzz::write_file(bag, fuzz::as_text(data, size));

@@ -2,7 +2,7 @@
 #include "fuzz_support.hpp"
 #include "uavtrack/io/mocap.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+UAVTRACK_FUZZ_TARGET(mocap) {
   using namespace uavtrack;
   const auto path = fuzz::scratch_dir() / "mocap.csv";
   fuzz::write_file(path, fuzz::as_text(data, size));

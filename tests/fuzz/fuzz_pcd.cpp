@@ -2,7 +2,7 @@
 #include "fuzz_support.hpp"
 #include "uavtrack/io/pcd.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+UAVTRACK_FUZZ_TARGET(pcd) {
   using namespace uavtrack;
   return fuzz::guarded([&] {
     PcdCloud cloud = parse_pcd(fuzz::as_text(data, size), "fuzz.pcd", 1'000'000'000);

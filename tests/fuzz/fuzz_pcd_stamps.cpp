@@ -7,18 +7,18 @@
 #include "uavtrack/io/pcd.hpp"
 
 namespace {
-void check(const uavtrack::ParsedStamp& stamp) {
+void check_stamp(const uavtrack::ParsedStamp& stamp) {
   if (stamp.ns ? *stamp.ns < 0 || !stamp.problem.empty() : stamp.problem.empty()) std::abort();
 }
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+UAVTRACK_FUZZ_TARGET(pcd_stamps) {
   using namespace uavtrack;
   auto [name, lines] = fuzz::split_at_nul(fuzz::as_text(data, size));
-  check(stamp_from_name(name));
+  check_stamp(stamp_from_name(name));
   while (!lines.empty()) {
     const std::size_t end = lines.find('\n');
-    check(parse_seconds_ns(lines.substr(0, end)));
+    check_stamp(parse_seconds_ns(lines.substr(0, end)));
     lines.remove_prefix(end == std::string_view::npos ? lines.size() : end + 1);
   }
   return 0;

@@ -5,7 +5,7 @@
 #include "uavtrack/perf/compare.hpp"
 #include "uavtrack/perf/history.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+UAVTRACK_FUZZ_TARGET(perf_history) {
   using namespace uavtrack;
   const auto input = fuzz::scratch_dir() / "perf_input";
   fuzz::write_file(input, fuzz::as_text(data, size));

@@ -2,7 +2,7 @@
 #include "fuzz_support.hpp"
 #include "uavtrack/io/ros_messages.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+UAVTRACK_FUZZ_TARGET(pointcloud2) {
   using namespace uavtrack;
   const std::span<const std::uint8_t> bytes(data, size);
   fuzz::guarded([&] { (void)decode_pointcloud2(bytes, "fuzz.bag", "message 0"); });

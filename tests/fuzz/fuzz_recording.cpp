@@ -6,7 +6,7 @@
 #include "fuzz_support.hpp"
 #include "uavtrack/io/recording.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+UAVTRACK_FUZZ_TARGET(recording) {
   using namespace uavtrack;
   if (size < 4) return 0;
   std::uint16_t json_len, tum_len;

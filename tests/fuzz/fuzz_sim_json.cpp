@@ -9,7 +9,7 @@
 #include "uavtrack/sim/scene.hpp"
 #include "uavtrack/sim/uav_model.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+UAVTRACK_FUZZ_TARGET(sim_json) {
   using namespace uavtrack;
   if (size < 1) return 0;
   const std::string text(fuzz::as_text(data + 1, size - 1));

@@ -9,6 +9,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -16,6 +17,43 @@
 
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/io/importers.hpp"
+
+namespace uavtrack::fuzz {
+
+using Target = int (*)(const std::uint8_t* data, std::size_t size);
+
+/// Every harness of the replay binary, by name (the corpus directory's name).
+inline std::map<std::string, Target>& targets() {
+  static std::map<std::string, Target> all;
+  return all;
+}
+
+inline bool register_target(const char* name, Target target) {
+  targets().emplace(name, target);
+  return true;
+}
+
+/// The registered harness called `name`, or nullptr after printing the known names to stderr.
+inline Target find_target(const char* program, const char* name) {
+  const auto found = targets().find(name);
+  if (found != targets().end()) return found->second;
+  std::fprintf(stderr, "%s: unknown fuzz target '%s'; known:", program, name);
+  for (const auto& [known, harness] : targets()) std::fprintf(stderr, " %s", known.c_str());
+  std::fprintf(stderr, "\n");
+  return nullptr;
+}
+
+}  // namespace uavtrack::fuzz
+
+// A harness is written once, as `UAVTRACK_FUZZ_TARGET(name) { ... data, size ... }`, and registers
+// under its name (its corpus directory's). Every harness is linked into one libFuzzer binary
+// (tests/fuzz/libfuzzer_entry.cpp: UAVTRACK_FUZZ_TARGET=name picks the harness) and one corpus replay
+// binary (tests/fuzz/replay/): two links per build tree instead of two per harness.
+#define UAVTRACK_FUZZ_TARGET(name)                                               \
+  static int uavtrack_fuzz_##name(const std::uint8_t* data, std::size_t size);   \
+  [[maybe_unused]] static const bool uavtrack_fuzz_registered_##name =            \
+      uavtrack::fuzz::register_target(#name, uavtrack_fuzz_##name);               \
+  static int uavtrack_fuzz_##name(const std::uint8_t* data, std::size_t size)
 
 namespace uavtrack::fuzz {
 

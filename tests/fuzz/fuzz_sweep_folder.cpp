@@ -23,7 +23,7 @@ std::string run_name(std::string_view run) {
 }
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+UAVTRACK_FUZZ_TARGET(sweep_folder) {
   using namespace uavtrack;
   namespace fs = std::filesystem;
   const auto [manifest, rest] = fuzz::split_at_nul(fuzz::as_text(data, size));

@@ -2,7 +2,7 @@
 #include "fuzz_support.hpp"
 #include "uavtrack/io/trajectory.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+UAVTRACK_FUZZ_TARGET(tum) {
   return uavtrack::fuzz::guarded([&] {
     const uavtrack::Trajectory t =
         uavtrack::parse_tum(uavtrack::fuzz::as_text(data, size), "fuzz.tum");

@@ -247,7 +247,8 @@ CommandRegistration register_perf{
       auto r = std::make_shared<ReplayOptions>();
       replay->add_option("--rec", r->recording, "Recording directory")->required();
       replay->add_option("--backend", r->backend, "Search backend")->capture_default_str();
-      replay->add_option("--filter", r->filter, "kf | ekf | cv | cv-ekf | imm")->capture_default_str();
+      replay->add_option("--filter", r->filter, "kf | ekf | cv | cv-ekf | imm")
+          ->capture_default_str();
       replay->add_option("--scans", r->scans_per_frame, "N: scans per frame")
           ->capture_default_str()
           ->check(CLI::PositiveNumber);

@@ -26,8 +26,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RunOptions {
-  std::string recording, output, tracker = "paper", config_file, filter, backend, miss, scans_per_frame,
-      background;
+  std::string recording, output, tracker = "paper", config_file, filter, backend, miss,
+                                 scans_per_frame, background;
   bool sliding = false;
   bool no_initial_position = false;
   double radius = 0;
@@ -42,7 +42,8 @@ TrackerConfig make_config(const RunOptions& o) {
   if (!o.config_file.empty()) c = read_tracker_config(o.config_file, c);
   if (!o.filter.empty()) c.filter = parse_filter(o.filter);
   if (o.scans_opt->count() > 0) {
-    const int n = naming_flags({{"scans", "--scans"}}, [&] { return engine::parse_scans(o.scans_per_frame); });
+    const int n = naming_flags({{"scans", "--scans"}},
+                               [&] { return engine::parse_scans(o.scans_per_frame); });
     if (n == engine::kAdaptiveScans) {
       if (!c.integration.adaptive) c.integration.adaptive.emplace();  // else the profile's
     } else {
@@ -185,7 +186,8 @@ CommandRegistration register_run{
       sub->add_flag("--no-initial-position", o->no_initial_position,
                     "Ignore the recording's start position: the tracker acquires the target "
                     "itself (needs a profile with loss handling, e.g. robust)");
-      sub->add_option("--filter", o->filter, "kf | ekf | cv | cv-ekf | imm | cv-naive (default kf)");
+      sub->add_option("--filter", o->filter,
+                      "kf | ekf | cv | cv-ekf | imm | cv-naive (default kf)");
       o->scans_opt = sub->add_option(
           "--scans", o->scans_per_frame,
           "N scans integrated per frame (default 2), or 'adaptive': N chosen per frame");

@@ -98,7 +98,8 @@ int run_simulate(const SimulateOptions& o) {
   std::snprintf(line, sizeof line,
                 "%s: %zu scans, %llu points (%.0f points/s of sensor time), %zu ground-truth "
                 "poses; %.2f s, %.2f M rays/s (%.1fx real time); inputs %s\n",
-                o.output.c_str(), written.scan_count, static_cast<unsigned long long>(written.points),
+                o.output.c_str(), written.scan_count,
+                static_cast<unsigned long long>(written.points),
                 static_cast<double>(written.points) / duration, written.ground_truth_poses, seconds,
                 static_cast<double>(written.rays) / seconds * 1e-6, duration / seconds,
                 prepared.input_hash.c_str());

@@ -34,12 +34,15 @@ double TaskEta::estimate_s(std::size_t task) const {
     return seconds / prior;
   };
   const auto same_kind = rate([&](const EtaTask& o) {
-    return o.backend == t.backend && o.scans_per_frame == t.scans_per_frame && o.sliding == t.sliding;
+    return o.backend == t.backend && o.scans_per_frame == t.scans_per_frame &&
+           o.sliding == t.sliding;
   });
   if (same_kind) return *same_kind * t.prior;
   for (const auto& like : std::vector<std::function<bool(const EtaTask&)>>{
            [&](const EtaTask& o) { return o.backend == t.backend; },
-           [&](const EtaTask& o) { return o.scans_per_frame == t.scans_per_frame && o.sliding == t.sliding; },
+           [&](const EtaTask& o) {
+             return o.scans_per_frame == t.scans_per_frame && o.sliding == t.sliding;
+           },
            [](const EtaTask&) { return true; }})
     if (const auto r = rate(like)) return *r * t.prior;
   return 0;

@@ -91,8 +91,13 @@ std::vector<SweepSpec::Profile> profiles(const SweepSpec& spec) {
 // Each adaptive combination chooses its own frames: a group of its own, named by its hash.
 void split_adaptive(Plan& plan, Group group) {
   for (std::size_t m : group.members) {
-    Group own{
-        group.recording, group.scans_per_frame, group.sliding, group.extra_scans, group.backend, {m}, {}};
+    Group own{group.recording,
+              group.scans_per_frame,
+              group.sliding,
+              group.extra_scans,
+              group.backend,
+              {m},
+              {}};
     own.hash = hash_json({{"group", group.hash}, {"member", plan.combinations[m].hash}});
     plan.groups.push_back(std::move(own));
   }

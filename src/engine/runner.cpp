@@ -139,9 +139,9 @@ void report_reuse(std::ostream& log, const Plan& plan, const std::vector<ReusedR
   for (const ReusedRun& r : reused) {
     const Combination& c = plan.combinations[r.combination];
     log << "  reused " << c.hash << " (" << to_string(c.config.filter)
-        << " N=" << scans_label(scans_of(c.config)) << " " << mode_name(c.config.integration.sliding)
-        << " " << c.config.backend << " r=" << c.config.radius_m << ") from code " << r.from_code
-        << "\n";
+        << " N=" << scans_label(scans_of(c.config)) << " "
+        << mode_name(c.config.integration.sliding) << " " << c.config.backend
+        << " r=" << c.config.radius_m << ") from code " << r.from_code << "\n";
   }
 }
 
@@ -162,7 +162,8 @@ void take_reused(Sweep& s) {
 // The scans covering the first `frames` frames of a window stream.
 std::span<const ScanView> prefix(std::span<const ScanView> scans, const Group& g,
                                  std::size_t frames) {
-  if (g.scans_per_frame == kAdaptiveScans) {  // frames of state-dependent length: enough for the longest
+  if (g.scans_per_frame ==
+      kAdaptiveScans) {  // frames of state-dependent length: enough for the longest
     const auto longest = static_cast<std::size_t>(kMaxAdaptiveScans);
     return frames >= scans.size() / longest ? scans : scans.first(frames * longest);
   }
@@ -314,8 +315,8 @@ class AccuracyPass {
     const bool fast = s_.uses_fast_path(group);
     auto runs = track(rec, todo, fast ? SearchPath::fast : SearchPath::backend);
     if (fast) {
-      const auto check = uavtrack::track_group(
-          prefix(rec.scans(), group, s_.options.verify_frames), rec.start(), todo);
+      const auto check = uavtrack::track_group(prefix(rec.scans(), group, s_.options.verify_frames),
+                                               rec.start(), todo);
       if (const std::optional<std::size_t> differs = first_difference(check, runs)) {
         ++fast_diverged_;
         warn(group, "the fast path differs from the backend", *differs);
@@ -451,7 +452,8 @@ std::string fast_path_method(const SweepOptions& o) {
                                   ? "every frame"
                                   : "the first " + std::to_string(o.verify_frames) + " frames";
   return "replayed by the backend's fast path (the same computation, docs/search.md) after a "
-         "frame-by-frame check against the backend itself over " + checked;
+         "frame-by-frame check against the backend itself over " +
+         checked;
 }
 
 nlohmann::json sweep_info(const Sweep& s, int threads) {

@@ -13,9 +13,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::optional<std::vector<TargetHitScan>> read_target_hits(const fs::path& path,
-                                                           const std::vector<utr::ScanBlock>& blocks,
-                                                           const RecordingMeta& meta) {
+std::optional<std::vector<TargetHitScan>> read_target_hits(
+    const fs::path& path, const std::vector<utr::ScanBlock>& blocks, const RecordingMeta& meta) {
   if (!fs::exists(path)) return std::nullopt;
   std::vector<std::uint32_t> points;
   points.reserve(blocks.size());

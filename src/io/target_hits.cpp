@@ -21,7 +21,8 @@ std::string problem(const TargetHitScan& row, const TargetHitScan* previous,
     return scan + " is not after the previous row's " + std::to_string(previous->scan);
   if (row.scan >= scan_points.size())
     return scan + " is beyond the recording's " + std::to_string(scan_points.size()) + " scans";
-  if (row.points == 0) return scan + ": points must be at least 1 (scans without hits are not listed)";
+  if (row.points == 0)
+    return scan + ": points must be at least 1 (scans without hits are not listed)";
   if (row.points > scan_points[row.scan])
     return scan + ": points " + std::to_string(row.points) + " exceed the scan's " +
            std::to_string(scan_points[row.scan]) + " points";
@@ -101,8 +102,8 @@ std::vector<TargetHitScan> parse_target_hits(std::string_view text,
     rows.push_back(row);
   });
   if (!header)
-    throw InputError(source, at_line(1), "empty file (expected the header '" +
-                                             std::string(kHeader) + "')");
+    throw InputError(source, at_line(1),
+                     "empty file (expected the header '" + std::string(kHeader) + "')");
   return rows;
 }
 

@@ -98,8 +98,9 @@ std::vector<std::size_t> loss_starts(const RunData& run, double distance, double
 Png boxplot_figure(const SweepData& data, const std::string& recording, double radius) {
   const std::string backend = data.reference_backend();
   const int rows = static_cast<int>(data.modes.size());
-  Figure figure(std::max(900, 78 * static_cast<int>(data.filters.size() * data.scans_per_frame.size()) + 330),
-                48 + 380 * rows);
+  Figure figure(
+      std::max(900, 78 * static_cast<int>(data.filters.size() * data.scans_per_frame.size()) + 330),
+      48 + 380 * rows);
   std::string scope = "all recordings pooled";
   for (const RecordingData& rec : data.recordings)
     if (rec.id == recording) scope = rec.name;
@@ -162,8 +163,8 @@ Png boxplot_figure(const SweepData& data, const std::string& recording, double r
 Png trajectory_figure(const SweepData& data, const RunData& run, const RecordingData& rec) {
   Figure figure(1400, 600);
   const std::string filter = run.tracker_filter().label();
-  figure.suptitle(rec.name + ": " + run_label(filter, run.scans_per_frame) + ", " + run.mode + ", " +
-                  run.backend + " — mean APE " + std::to_string(run.ape_mean).substr(0, 6) +
+  figure.suptitle(rec.name + ": " + run_label(filter, run.scans_per_frame) + ", " + run.mode +
+                  ", " + run.backend + " — mean APE " + std::to_string(run.ape_mean).substr(0, 6) +
                   " m, coverage " +
                   std::to_string(static_cast<int>(std::lround(run.coverage * 100))) + " %");
   const auto losses = loss_starts(run, data.loss_distance_m, data.loss_min_s);
@@ -219,7 +220,8 @@ Png trajectory_figure(const SweepData& data, const RunData& run, const Recording
   }
   const std::string file = "figures/trajectories/" + slug(rec.name) + "_" + filter + "_n" +
                            engine::scans_label(run.scans_per_frame) + "_" + run.mode + ".png";
-  return finish(figure, file, rec.name + " " + run_label(filter, run.scans_per_frame) + " " + run.mode,
+  return finish(figure, file,
+                rec.name + " " + run_label(filter, run.scans_per_frame) + " " + run.mode,
                 "Ground truth (grey) and estimate coloured by APE; red crosses: starts of a loss "
                 "of track (APE above the loss distance for longer than the loss time).");
 }
@@ -251,8 +253,8 @@ Png error_over_time_figure(const SweepData& data, const RecordingData& rec, doub
       ax.hline(data.loss_distance_m, palette::kGrey, 1.0, true);
       std::vector<Axes::LegendEntry> legend;
       for (std::size_t k = 0; k < data.scans_per_frame.size(); ++k) {
-        const RunData* r =
-            data.find(rec.id, data.filters[f], data.scans_per_frame[k], data.modes[m], backend, radius);
+        const RunData* r = data.find(rec.id, data.filters[f], data.scans_per_frame[k],
+                                     data.modes[m], backend, radius);
         if (!r) continue;
         std::vector<double> t = r->estimate.t;
         for (double& v : t) v -= t0;

@@ -106,8 +106,8 @@ void accuracy_tables(Document& doc, const SweepData& data) {
             for (const std::string& id : ids)
               if (const RunData* r = data.find(id, f, n, mode, backend, radius)) runs.push_back(r);
             if (runs.empty()) {
-              rows.push_back(
-                  {upper(f.label()), engine::scans_label(n), "not run", "", "", "", "", "", "", ""});
+              rows.push_back({upper(f.label()), engine::scans_label(n), "not run", "", "", "", "",
+                              "", "", ""});
               continue;
             }
             const Pooled p = pool(runs, data);
@@ -175,7 +175,8 @@ void backend_tables(Document& doc, const SweepData& data, const RecordingData& r
       std::size_t compared = 0, identical = 0, frames = 0, computed = 0, checked = 0;
       for (const RunData& r : data.runs) {
         if (r.recording != rec.id || r.backend != b || r.mode != mode) continue;
-        const RunData* base = data.find(rec.id, r.tracker_filter(), r.scans_per_frame, mode, ref, r.radius_m);
+        const RunData* base =
+            data.find(rec.id, r.tracker_filter(), r.scans_per_frame, mode, ref, r.radius_m);
         if (!base) continue;
         ++compared;
         frames += r.frames;
@@ -234,15 +235,16 @@ void results_files(const SweepData& data, const fs::path& dir) {
     const double p50 = t ? t->total.p50 * 1e3 : NAN, p95 = t ? t->total.p95 * 1e3 : NAN,
                  p99 = t ? t->total.p99 * 1e3 : NAN;
     const std::string filter = r.tracker_filter().label();
-    csv << csv_field(name) << "," << filter << "," << engine::scans_label(r.scans_per_frame) << "," << r.mode << "," << r.backend
-        << "," << num(r.radius_m) << "," << num(r.ape_mean) << "," << num(r.ape_median) << ","
-        << num(r.ape_rmse) << "," << num(r.ape_std) << "," << num(r.ape_max) << "," << r.matched
-        << "," << num(r.coverage) << "," << num(r.coverage_in_view) << "," << r.reacquisitions
-        << "," << num(r.max_reacquire_s) << "," << num(r.false_track_s) << "," << r.loss_events
-        << "," << num(r.time_to_first_loss_s) << "," << num(r.detection_rate) << ","
-        << num(r.points_per_detection) << "," << (t ? num(p50) : "") << "," << (t ? num(p95) : "")
-        << "," << (t ? num(p99) : "") << "," << r.frames << "," << r.frames_computed << ","
-        << r.frames_compared << "," << r.hash << "," << r.observability << "\n";
+    csv << csv_field(name) << "," << filter << "," << engine::scans_label(r.scans_per_frame) << ","
+        << r.mode << "," << r.backend << "," << num(r.radius_m) << "," << num(r.ape_mean) << ","
+        << num(r.ape_median) << "," << num(r.ape_rmse) << "," << num(r.ape_std) << ","
+        << num(r.ape_max) << "," << r.matched << "," << num(r.coverage) << ","
+        << num(r.coverage_in_view) << "," << r.reacquisitions << "," << num(r.max_reacquire_s)
+        << "," << num(r.false_track_s) << "," << r.loss_events << "," << num(r.time_to_first_loss_s)
+        << "," << num(r.detection_rate) << "," << num(r.points_per_detection) << ","
+        << (t ? num(p50) : "") << "," << (t ? num(p95) : "") << "," << (t ? num(p99) : "") << ","
+        << r.frames << "," << r.frames_computed << "," << r.frames_compared << "," << r.hash << ","
+        << r.observability << "\n";
     nlohmann::json row = {{"recording", name},
                           {"recording_id", r.recording},
                           {"filter", filter},
@@ -335,9 +337,9 @@ void summary(Document& doc, const SweepData& data, const ReportOptions& options)
   };
   std::string recordings;
   for (const RecordingData& rec : data.recordings)
-    recordings += (recordings.empty() ? "" : ", ") + rec.name + " (" + std::to_string(rec.scan_count) +
-                  " scans, " + fixed(rec.duration_s, 1) + " s, " + std::to_string(rec.points) +
-                  " points)";
+    recordings += (recordings.empty() ? "" : ", ") + rec.name + " (" +
+                  std::to_string(rec.scan_count) + " scans, " + fixed(rec.duration_s, 1) + " s, " +
+                  std::to_string(rec.points) + " points)";
   std::vector<std::string> scans_labels;
   for (int n : data.scans_per_frame) scans_labels.push_back(engine::scans_label(n));
   doc.table({"item", "value"},
@@ -420,8 +422,8 @@ ReportOutcome write_report(const ReportOptions& options) {
 
   if (options.trajectories) {
     doc.heading(2, "Trajectories");
-    doc.paragraph("One image per filter, N and mode (backend " + data.reference_backend() +
-                  ", " + radius_text(radius) + "): top view and altitude over time.");
+    doc.paragraph("One image per filter, N and mode (backend " + data.reference_backend() + ", " +
+                  radius_text(radius) + "): top view and altitude over time.");
     for (const RecordingData& rec : data.recordings)
       for (const std::string& mode : data.modes)
         for (const TrackerFilter& f : data.filters)

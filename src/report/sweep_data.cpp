@@ -104,7 +104,8 @@ std::string radius_text(double radius) {
 const TimingData* SweepData::timing(const std::string& recording, int n, const std::string& mode,
                                     const std::string& backend) const {
   for (const TimingData& t : timings)
-    if (t.recording == recording && t.scans_per_frame == n && t.mode == mode && t.backend == backend)
+    if (t.recording == recording && t.scans_per_frame == n && t.mode == mode &&
+        t.backend == backend)
       return &t;
   return nullptr;
 }

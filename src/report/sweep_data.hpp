@@ -42,9 +42,9 @@ struct RunData {
   std::size_t matched = 0;
   double coverage = 0, time_to_first_loss_s = -1, detection_rate = 0, points_per_detection = 0;
   double coverage_in_view = NAN, max_reacquire_s = NAN,
-         false_track_s = NAN;      // NaN: a run file from before they were
+         false_track_s = NAN;         // NaN: a run file from before they were
   std::string observability = "fov";  // what coverage_in_view counted: "fov" or "fov+hits"
-  std::size_t reacquisitions = 0;  // recorded
+  std::size_t reacquisitions = 0;     // recorded
   std::size_t loss_events = 0;
   Series estimate;
   std::vector<double> error;  // per frame; NaN without a ground-truth match
@@ -72,7 +72,7 @@ struct TimingData {
 /// empty): it matches every run, since each run's profile fixes its radius.
 inline constexpr double kOwnRadius = 0;
 bool radius_matches(double run_radius_m, double radius);  // radius is kOwnRadius or equal
-std::string radius_text(double radius);                  // "radius 0.50 m" or "each profile's radius"
+std::string radius_text(double radius);  // "radius 0.50 m" or "each profile's radius"
 
 struct SweepData {
   nlohmann::json manifest, info;
@@ -87,10 +87,11 @@ struct SweepData {
   std::vector<TimingData> timings;
 
   /// The run of one combination, if finished.
-  const RunData* find(const std::string& recording, const TrackerFilter& filter, int scans_per_frame,
-                      const std::string& mode, const std::string& backend, double radius) const;
-  const TimingData* timing(const std::string& recording, int scans_per_frame, const std::string& mode,
-                           const std::string& backend) const;
+  const RunData* find(const std::string& recording, const TrackerFilter& filter,
+                      int scans_per_frame, const std::string& mode, const std::string& backend,
+                      double radius) const;
+  const TimingData* timing(const std::string& recording, int scans_per_frame,
+                           const std::string& mode, const std::string& backend) const;
   /// The latency of a run: its own timing for adaptive integration, its group's otherwise.
   const TimingData* timing_of(const RunData& run) const;
   /// brute when swept, else the first backend: the one accuracy tables and figures use.

@@ -40,8 +40,8 @@ double backend_factor(const EtaTask& t) {
 }
 // ... and every task by up to 20 % (fixed, not random: the test is deterministic).
 double truth(const EtaTask& t) {
-  return backend_factor(t) *
-         (1 + 0.2 * std::sin(3.0 * t.scans_per_frame + (t.sliding ? 7 : 0) + static_cast<double>(t.backend.size())));
+  return backend_factor(t) * (1 + 0.2 * std::sin(3.0 * t.scans_per_frame + (t.sliding ? 7 : 0) +
+                                                 static_cast<double>(t.backend.size())));
 }
 
 // Starts and finishes of the queue worked in order by `threads` threads.
@@ -128,8 +128,8 @@ TEST(TaskEta, ExactOnceEveryBackendHasBeenMeasured) {
 }
 
 TEST(TaskEta, AnUnmeasuredKindBorrowsItsBackendsRateFirst) {
-  std::vector<EtaTask> tasks{{"octomap", 50, true, 50}, {"brute", 50, true, 10},
-                             {"octomap", 10, true, 10}};
+  std::vector<EtaTask> tasks{
+      {"octomap", 50, true, 50}, {"brute", 50, true, 10}, {"octomap", 10, true, 10}};
   TaskEta eta(tasks, 1);
   eta.started(0, 0);
   eta.finished(0, 100);  // octomap: 2 s per unit of prior

@@ -447,8 +447,7 @@ TEST_F(SweepTest, AdaptiveIntegrationIsAScansValueWithAGroupPerCombination) {
     EXPECT_EQ(run.at("scans"), scans_json(scans_of(c.config)));
     EXPECT_GT(run.at("frames").at("count").get<int>(), 0);
   }
-  const SweepSpec from_file =
-      spec_from_json({{"scans", {2, "adaptive"}}}, "sweep.json");
+  const SweepSpec from_file = spec_from_json({{"scans", {2, "adaptive"}}}, "sweep.json");
   EXPECT_EQ(from_file.scans_per_frame, (std::vector<int>{2, kAdaptiveScans}));
   EXPECT_THROW(spec_from_json({{"scans", {2, "fast"}}}, "sweep.json"), InputError);
 }
@@ -514,8 +513,9 @@ TEST_F(SweepTest, EachProfileKeepsItsRadiusUnlessRadiiAreSwept) {
             (std::map<std::string, std::set<double>>{{"authors", {0.2}}, {"paper", {0.5}}}));
   s.radii = {0.3, 0.7};
   validate(s);
-  EXPECT_EQ(radii(make_plan(s, rec, "code-a")),
-            (std::map<std::string, std::set<double>>{{"authors", {0.3, 0.7}}, {"paper", {0.3, 0.7}}}));
+  EXPECT_EQ(
+      radii(make_plan(s, rec, "code-a")),
+      (std::map<std::string, std::set<double>>{{"authors", {0.3, 0.7}}, {"paper", {0.3, 0.7}}}));
 }
 
 }  // namespace

@@ -101,12 +101,14 @@ TEST(ObservableCoverage, WithSightingsOnlyTheTimeJustAfterAHitCounts) {
   const Trajectory gt = crossing();  // in view for t in [2.84, 7.16] s
   const RecordingMeta meta;
   // Rays hit the target only during [4, 5] s (a 1 ms burst 3 ms into every 10 ms): observable
-  // at the 110 samples from 4.01 s to 5.10 s (a hit in the last 100 ms), 1.1 s. The estimate is wrong during [3, 3.5) s (in view, but
-  // not seen: not charged) and during [4.5, 4.6) s (seen: charged).
+  // at the 110 samples from 4.01 s to 5.10 s (a hit in the last 100 ms), 1.1 s. The estimate is
+  // wrong during [3, 3.5) s (in view, but not seen: not charged) and during [4.5, 4.6) s (seen:
+  // charged).
   std::vector<std::pair<double, double>> spans;
   for (int k = 0; k <= 100; ++k) spans.emplace_back(4.003 + 0.01 * k, 4.004 + 0.01 * k);
   const TargetSightings sightings(spans);
-  const auto est = estimate(gt, [](double t) { return (t >= 3 && t < 3.5) || (t >= 4.5 && t < 4.6); });
+  const auto est =
+      estimate(gt, [](double t) { return (t >= 3 && t < 3.5) || (t >= 4.5 && t < 4.6); });
 
   const ObservableCoverage fov = observable_coverage(est, gt, meta);
   EXPECT_EQ(fov.observability, Observability::field_of_view);

@@ -47,12 +47,12 @@ inline Target find_target(const char* program, const char* name) {
 
 // A harness is written once, as `UAVTRACK_FUZZ_TARGET(name) { ... data, size ... }`, and registers
 // under its name (its corpus directory's). Every harness is linked into one libFuzzer binary
-// (tests/fuzz/libfuzzer_entry.cpp: UAVTRACK_FUZZ_TARGET=name picks the harness) and one corpus replay
-// binary (tests/fuzz/replay/): two links per build tree instead of two per harness.
-#define UAVTRACK_FUZZ_TARGET(name)                                               \
-  static int uavtrack_fuzz_##name(const std::uint8_t* data, std::size_t size);   \
-  [[maybe_unused]] static const bool uavtrack_fuzz_registered_##name =            \
-      uavtrack::fuzz::register_target(#name, uavtrack_fuzz_##name);               \
+// (tests/fuzz/libfuzzer_entry.cpp: UAVTRACK_FUZZ_TARGET=name picks the harness) and one corpus
+// replay binary (tests/fuzz/replay/): two links per build tree instead of two per harness.
+#define UAVTRACK_FUZZ_TARGET(name)                                             \
+  static int uavtrack_fuzz_##name(const std::uint8_t* data, std::size_t size); \
+  [[maybe_unused]] static const bool uavtrack_fuzz_registered_##name =         \
+      uavtrack::fuzz::register_target(#name, uavtrack_fuzz_##name);            \
   static int uavtrack_fuzz_##name(const std::uint8_t* data, std::size_t size)
 
 namespace uavtrack::fuzz {

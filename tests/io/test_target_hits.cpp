@@ -46,10 +46,12 @@ TEST(TargetHits, EveryRuleIsAOneLineErrorAtItsLine) {
             "(scan,points,first_offset_ns,last_offset_ns), found 5");
   EXPECT_EQ(hits_parse_error("0,x,5,5"),
             "rec/target_hits.csv: line 2: points 'x' is not an unsigned integer in range");
-  EXPECT_EQ(hits_parse_error("0,1,-5,5"),
-            "rec/target_hits.csv: line 2: first_offset_ns '-5' is not an unsigned integer in range");
-  EXPECT_EQ(hits_parse_error("0,1, 5,5"),
-            "rec/target_hits.csv: line 2: first_offset_ns ' 5' is not an unsigned integer in range");
+  EXPECT_EQ(
+      hits_parse_error("0,1,-5,5"),
+      "rec/target_hits.csv: line 2: first_offset_ns '-5' is not an unsigned integer in range");
+  EXPECT_EQ(
+      hits_parse_error("0,1, 5,5"),
+      "rec/target_hits.csv: line 2: first_offset_ns ' 5' is not an unsigned integer in range");
   EXPECT_EQ(hits_parse_error("0,1,5,99999999999"),
             "rec/target_hits.csv: line 2: last_offset_ns '99999999999' is not an unsigned integer "
             "in range");
@@ -57,8 +59,9 @@ TEST(TargetHits, EveryRuleIsAOneLineErrorAtItsLine) {
             "rec/target_hits.csv: line 3: scan 2 is not after the previous row's 2");
   EXPECT_EQ(hits_parse_error("4,1,5,5"),
             "rec/target_hits.csv: line 2: scan 4 is beyond the recording's 4 scans");
-  EXPECT_EQ(hits_parse_error("0,0,5,5"), "rec/target_hits.csv: line 2: scan 0: points must be at least "
-                                    "1 (scans without hits are not listed)");
+  EXPECT_EQ(hits_parse_error("0,0,5,5"),
+            "rec/target_hits.csv: line 2: scan 0: points must be at least "
+            "1 (scans without hits are not listed)");
   EXPECT_EQ(hits_parse_error("3,3,5,6"),
             "rec/target_hits.csv: line 2: scan 3: points 3 exceed the scan's 2 points");
   EXPECT_EQ(hits_parse_error("0,2,9,8"),
@@ -66,8 +69,9 @@ TEST(TargetHits, EveryRuleIsAOneLineErrorAtItsLine) {
   EXPECT_EQ(hits_parse_error("0,2,9,40000001"),
             "rec/target_hits.csv: line 2: scan 0: last_offset_ns 40000001 is beyond four scan "
             "periods (40000000 ns)");
-  EXPECT_EQ(hits_parse_error("0,1,8,9"), "rec/target_hits.csv: line 2: scan 0: one point, but "
-                                    "first_offset_ns and last_offset_ns differ");
+  EXPECT_EQ(hits_parse_error("0,1,8,9"),
+            "rec/target_hits.csv: line 2: scan 0: one point, but "
+            "first_offset_ns and last_offset_ns differ");
 }
 
 TEST(TargetHits, HeaderRequired) {
@@ -79,8 +83,9 @@ TEST(TargetHits, HeaderRequired) {
     }
     return std::string();
   };
-  EXPECT_EQ(error(""), "h.csv: line 1: empty file (expected the header "
-                       "'scan,points,first_offset_ns,last_offset_ns')");
+  EXPECT_EQ(error(""),
+            "h.csv: line 1: empty file (expected the header "
+            "'scan,points,first_offset_ns,last_offset_ns')");
   EXPECT_EQ(error("scan,points\n0,1,5,5\n"),
             "h.csv: line 1: expected the header 'scan,points,first_offset_ns,last_offset_ns'");
 }

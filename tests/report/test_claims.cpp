@@ -71,7 +71,8 @@ TEST(Claims, ASweepOfEachProfilesOwnRadiusComparesTheProfilesAtTheirRadii) {
   s.run("authors kf", 10, 0.7, 0.60, 0.2);
   s.run("authors ekf", 2, 2.5, 0.50, 0.2);
   s.run("authors ekf", 10, 3.5, 0.30, 0.2);
-  EXPECT_EQ(s.data.find("r1", {"authors", "kf"}, 2, "tumbling", "brute", kOwnRadius)->radius_m, 0.2);
+  EXPECT_EQ(s.data.find("r1", {"authors", "kf"}, 2, "tumbling", "brute", kOwnRadius)->radius_m,
+            0.2);
   EXPECT_EQ(s.data.find("r1", {"authors", "kf"}, 2, "tumbling", "brute", 0.5), nullptr);
   const std::string md = s.markdown();
   EXPECT_TRUE(has(md, "| flight | authors | tumbling | EKF is worse than KF | yes |")) << md;

@@ -51,7 +51,8 @@ struct SweepSpec {
 /// a wrong type is an InputError "<source>: <key path>: <what>" (e.g. tracker.kf.sigma_q).
 SweepSpec spec_from_json(const nlohmann::json& j, const std::filesystem::path& source,
                          SweepSpec base = {});
-/// Throws UsageError for empty axes (radii may be empty: the configurations' own), duplicates, N < 1, radius <= 0 or an unknown backend.
+/// Throws UsageError for empty axes (radii may be empty: the configurations' own), duplicates, N <
+/// 1, radius <= 0 or an unknown backend.
 void validate(const SweepSpec& spec);
 /// The profiles named (datasets/trackers/<name>.json or config files), in order.
 std::vector<SweepSpec::Profile> load_profiles(const std::vector<std::string>& names);

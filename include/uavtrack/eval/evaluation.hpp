@@ -14,9 +14,9 @@
 namespace uavtrack {
 
 struct QualityOptions {
-  double distance_m = 0.5;  // D: the estimate "has" the target within this distance
-  double loss_min_s = 0.5;  // a loss event: error above D for longer than this
-  double max_age_s = 0.6;   // coverage while observable: an estimate older than this is none
+  double distance_m = 0.5;    // D: the estimate "has" the target within this distance
+  double loss_min_s = 0.5;    // a loss event: error above D for longer than this
+  double max_age_s = 0.6;     // coverage while observable: an estimate older than this is none
   double hit_window_s = 0.1;  // and, where the recording knows its hits, the target must have
                               // been hit by a ray this recently
 };
@@ -45,13 +45,12 @@ enum class Observability {
 };
 std::string to_string(Observability observability);  // "fov", "fov+hits"
 
-
 /// Coverage while observable: over the ground-truth time from the first estimate on during
 /// which the target is inside the sensor's field of view (from the ground truth and the
 /// extrinsic) and, when the recording knows its hits (TargetSightings), was hit by a ray within
-/// the last hit_window_s, the share during which the latest estimate, at most max_age_s old, is within D.
-/// A tracker that outputs nothing while it has lost the target is charged for that time; one
-/// that coasts on is charged too unless its coasting happens to stay within D.
+/// the last hit_window_s, the share during which the latest estimate, at most max_age_s old, is
+/// within D. A tracker that outputs nothing while it has lost the target is charged for that time;
+/// one that coasts on is charged too unless its coasting happens to stay within D.
 struct ObservableCoverage {
   Observability observability = Observability::field_of_view;  // what "observable" meant
   double coverage = 0;

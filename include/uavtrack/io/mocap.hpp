@@ -12,7 +12,8 @@ namespace uavtrack {
 struct MocapOptions {
   double near_duplicate_s = 1e-3;  // rows closer than this to the previous kept row are dropped
   double gap_s = 0.05;             // spacing above this is reported as a gap
-  double glitch_speed_mps = 15.0;  // a single sample implying a faster jump (out and back) is a glitch
+  double glitch_speed_mps =
+      15.0;  // a single sample implying a faster jump (out and back) is a glitch
 };
 
 struct MocapReport {

@@ -177,7 +177,9 @@ if(UAVTRACK_BENCH AND bench_sources)
   # Each benchmark file registers itself at static initialisation under names of its own choosing;
   # five TUs, so batching buys little.
   set_target_properties(uavtrack_bench PROPERTIES UNITY_BUILD OFF)
-  target_include_directories(uavtrack_bench PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+  # src/search for the floor benchmark, which hashes with the voxel-hash kernel.
+  target_include_directories(uavtrack_bench PRIVATE ${PROJECT_SOURCE_DIR}/bench
+                                                    ${PROJECT_SOURCE_DIR}/src/search)
   target_compile_definitions(uavtrack_bench PRIVATE ${UAVTRACK_SOURCE_DIR_DEFINE})
 endif()
 

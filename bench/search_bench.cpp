@@ -5,7 +5,11 @@
 // Counters: build_us, query_us, total_us (per frame, this thread's CPU time), mem_bytes (the
 // backend's own estimate), heap_bytes (live heap growth measured with mallinfo2, PCL's and
 // OctoMap's internals included), window_points (mean per frame), and Gpts_per_s (window points
-// x queries / query time, over every frame; brute's throughput).
+// x queries / query time, over every frame; brute's throughput), ns_per_new_point (total over
+// the points that entered the window: the newest scan's when sliding) and clock_us (what reading
+// the clock costs, already taken off every interval).
+//   Search/floor/hash-one-scan
+// the cost of hashing one scan's points into buckets, the floor a sliding frame is read against.
 //   Track/<backend>/<tumbling|sliding>/N:<n>
 // the whole tracker (KF) over a 1 s stream: frame_us per frame (CPU time); integrate_us and
 // search_us as the tracker reports them (wall time).
@@ -22,13 +26,16 @@
 #include <malloc.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
+#include <numeric>
 #include <optional>
 #include <random>
 #include <string>
 
+#include "kernel.hpp"  // src/search: the voxel-hash kernel, for the floor
 #include "uavtrack/engine/plan.hpp"
 #include "uavtrack/io/recording.hpp"
 #include "uavtrack/search/neighbor_search.hpp"
@@ -42,6 +49,22 @@ double cpu_seconds() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// What one timed interval carries of the clock itself: reading this thread's CPU time is a
+/// system call (1.6 us on the 2-core VM), as long as a sliding voxel-hash frame's update. The
+/// least of many back-to-back readings, so never more than the clock really adds; the
+/// per-frame counters subtract it once per interval they time.
+double clock_overhead_s() {
+  static const double overhead = [] {
+    double least = 1;
+    for (int k = 0; k < 200; ++k) {
+      const double t0 = cpu_seconds();
+      least = std::min(least, cpu_seconds() - t0);
+    }
+    return least;
+  }();
+  return overhead;
 }
 
 struct Stream {
@@ -139,7 +162,7 @@ void bench_search(benchmark::State& state, const std::string& backend, bool slid
     search->build();
   }
   double build_s = 0, query_s = 0;
-  std::uint64_t found = 0, window_points = 0;  // summed over the frames
+  std::uint64_t found = 0, window_points = 0, new_points = 0;  // summed over the frames
   for (auto _ : state) {
     const double t0 = cpu_seconds();
     if (sliding) {
@@ -161,15 +184,20 @@ void bench_search(benchmark::State& state, const std::string& backend, bool slid
       benchmark::DoNotOptimize(sum);
     }
     const double t2 = cpu_seconds();
-    build_s += t1 - t0;
-    query_s += t2 - t1;
+    build_s += t1 - t0 - clock_overhead_s();
+    query_s += t2 - t1 - clock_overhead_s();
     for (std::size_t k = next - static_cast<std::size_t>(n); k < next; ++k)
       window_points += s.scans[k % pool].size();
+    new_points += sliding ? s.scans[(next - 1) % pool].size() : 0;
   }
   const double frames = static_cast<double>(state.iterations());
+  if (!sliding) new_points = window_points;
   state.counters["build_us"] = 1e6 * build_s / frames;
   state.counters["query_us"] = 1e6 * query_s / frames;
   state.counters["total_us"] = 1e6 * (build_s + query_s) / frames;
+  state.counters["clock_us"] = 1e6 * clock_overhead_s();
+  state.counters["ns_per_new_point"] =
+      new_points > 0 ? 1e9 * (build_s + query_s) / static_cast<double>(new_points) : 0;
   state.counters["found"] = static_cast<double>(found) / frames / queries;
   // Windows vary (a scan of sky has no returns): the mean window, and the points actually
   // scanned per second.
@@ -178,6 +206,47 @@ void bench_search(benchmark::State& state, const std::string& backend, bool slid
       query_s > 0 ? 1e-9 * static_cast<double>(window_points) * queries / query_s : 0;
   state.counters["mem_bytes"] = static_cast<double>(search->memory_bytes());
   state.counters["heap_bytes"] = static_cast<double>(heap_in_use() - heap_before);
+  state.SetLabel(s.source);
+}
+
+// The floor of an incremental structure (issue 15): the newest scan's points touched once.
+// A frame hashes the next scan of the stream (as cold as a sliding window's newest) with the
+// voxel-hash kernel, one bucket or more a point, and groups its point indices by bucket with a
+// counting sort, into buffers reused from frame to frame: hash_us + group_us = total_us. It is
+// kept apart from the backend so that the floor does not move when the backend changes.
+void bench_hash_floor(benchmark::State& state) {
+  const Stream& s = stream();
+  constexpr float kInvCell = 1.0f;  // voxel-hash's default 1 m cell
+  std::vector<std::uint32_t> bucket, start, order;
+  std::size_t next = 0;
+  double hash_s = 0, group_s = 0;
+  std::uint64_t points = 0;
+  for (auto _ : state) {
+    const ScanView& scan = s.scans[next++ % s.scans.size()];
+    const auto n = static_cast<std::uint32_t>(scan.size());
+    const std::uint32_t mask = std::bit_ceil(std::max<std::uint32_t>(n, 16)) - 1;
+    const double t0 = cpu_seconds();
+    bucket.resize(n);
+    cell_buckets(scan.x, scan.y, scan.z, kInvCell, mask, bucket.data());
+    benchmark::DoNotOptimize(bucket.data());
+    const double t1 = cpu_seconds();
+    start.assign(mask + 2, 0);
+    order.resize(n);
+    for (const std::uint32_t b : bucket) ++start[b + 1];
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    for (std::uint32_t i = 0; i < n; ++i) order[start[bucket[i]]++] = i;
+    benchmark::DoNotOptimize(order.data());
+    const double t2 = cpu_seconds();
+    hash_s += t1 - t0 - clock_overhead_s();
+    group_s += t2 - t1 - clock_overhead_s();
+    points += n;
+  }
+  const double frames = static_cast<double>(state.iterations());
+  state.counters["hash_us"] = 1e6 * hash_s / frames;
+  state.counters["group_us"] = 1e6 * group_s / frames;
+  state.counters["total_us"] = 1e6 * (hash_s + group_s) / frames;
+  state.counters["ns_per_new_point"] =
+      points > 0 ? 1e9 * (hash_s + group_s) / static_cast<double>(points) : 0;
   state.SetLabel(s.source);
 }
 
@@ -210,6 +279,8 @@ void bench_track(benchmark::State& state, const std::string& backend, bool slidi
 }
 
 const int kRegistered = [] {
+  benchmark::RegisterBenchmark("Search/floor/hash-one-scan", bench_hash_floor)
+      ->Unit(benchmark::kMicrosecond);
   for (const std::string& backend : search_backend_names()) {
     for (const bool sliding : {false, true}) {
       const std::string mode = sliding ? "sliding" : "tumbling";

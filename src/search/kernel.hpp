@@ -38,12 +38,18 @@ inline std::int32_t cell_coord(float v, float inv_cell) {
   return i - (static_cast<float>(i) > t);  // floor, branch-free
 }
 
-/// The spatial hash of Teschner et al. (2003) with a multiplicative mix, masked to a bucket.
+/// The hash of a row of cells (y, z): the spatial hash of Teschner et al. (2003) with a
+/// multiplicative mix.
+inline std::uint32_t row_hash(std::int32_t y, std::int32_t z) {
+  const std::uint32_t h = (std::uint32_t(y) * 19349663u) ^ (std::uint32_t(z) * 83492791u);
+  return (h * 0x9E3779B1u) >> 7 ^ h;
+}
+
+/// A cell's bucket: its row's hash plus x, so that the cells of a row that a query ball meets
+/// are consecutive buckets, one run of points in a grid grouped by bucket.
 inline std::uint32_t cell_bucket(std::int32_t x, std::int32_t y, std::int32_t z,
                                  std::uint32_t mask) {
-  const std::uint32_t h = (std::uint32_t(x) * 73856093u) ^ (std::uint32_t(y) * 19349663u) ^
-                          (std::uint32_t(z) * 83492791u);
-  return ((h * 0x9E3779B1u) >> 7 ^ h) & mask;
+  return (row_hash(y, z) + std::uint32_t(x)) & mask;
 }
 
 /// bucket[i] = the hash bucket of point i's cell, for every point (vectorised).

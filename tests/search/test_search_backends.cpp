@@ -310,6 +310,33 @@ TEST_P(SearchBackend, SlidingSequence) {
   }
 }
 
+// Long enough for backends that index scans in blocks (voxel-hash: 10 scans) to build several,
+// evict scans from the oldest one by one, and shrink and regrow the window; scans of a few points
+// give tables of a few buckets, so the rows of cells a query reaches wrap round and collide.
+TEST_P(SearchBackend, LongSlidingWindow) {
+  Rng rng(7);
+  std::vector<ScanBuffer> pool;
+  for (int k = 0; k < 90; ++k) {
+    const int size = k % 9 == 4 ? 0 : k % 4 == 1 ? 3 + k % 5 : 150 + 29 * (k % 6);
+    pool.push_back(horizon_scan(rng, size, {6, 1, 0}, 20));
+  }
+  std::size_t next = 0;
+  const auto slide = [&](int window) {
+    while (reference_.scans.size() > static_cast<std::size_t>(window)) evict();
+    add(pool[next++]);
+    if (reference_.scans.size() > static_cast<std::size_t>(window)) evict();
+    const ScanBuffer& some = *reference_.scans[reference_.scans.size() / 2];
+    std::vector<Query> queries = queries_around(rng, some.size() > 0 ? some : pool[0], 3, 0.5f);
+    queries.push_back({{6, 1, 0}, 0.5f});
+    queries.push_back({{6, 1, 0}, 2.5f});
+    queries.push_back({{6, 1, 0}, 1e6f});  // the box of every cell: every point a candidate
+    check(queries);
+  };
+  for (int frame = 0; frame < 50; ++frame) slide(23);
+  for (int frame = 0; frame < 15; ++frame) slide(4);  // shrink: whole blocks leave
+  for (int frame = 0; frame < 25; ++frame) slide(17);
+}
+
 /// The tracker's case: a compact target with clear space around it. Exact backends give the
 /// exact mean; octomap moves it by at most sqrt(3)/2 * resolution; pcl-voxelgrid (centroids
 /// weighted by their points) keeps it up to float rounding.

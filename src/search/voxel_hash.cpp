@@ -280,14 +280,15 @@ class VoxelHashSearch final : public ExactSearch {
     }
     std::sort(runs.begin(), runs.end(),
               [](const BucketRun& a, const BucketRun& b) { return a.begin < b.begin; });
-    std::vector<BucketRun> merged;
+    std::size_t kept = 0;  // merged in place: runs[0, kept) are disjoint
     for (const BucketRun& run : runs) {
-      if (!merged.empty() && run.begin <= merged.back().end)
-        merged.back().end = std::max(merged.back().end, run.end);
+      if (kept > 0 && run.begin <= runs[kept - 1].end)
+        runs[kept - 1].end = std::max(runs[kept - 1].end, run.end);
       else
-        merged.push_back(run);
+        runs[kept++] = run;
     }
-    return merged;
+    runs.resize(kept);
+    return runs;
   }
 
   /// The cell of a query bound: cell_coord() of the bound rounded to float, which keeps the

@@ -9,7 +9,11 @@
 //                outputs nothing, and the detector looks for target-sized foreground clusters
 //                in a region growing from the last position until one re-acquires the track.
 //                A target not yet seen at its known start rests there (a small one hides in
-//                the surface it sits on): it is held there, not lost;
+//                the surface it sits on): it is held there, not lost. With early search
+//                (loss.early_search_s) an unseen track looks for candidates before it is lost,
+//                and moves to the nearest one outside its gate;
+//   surface      (measurement.surface_offset) the centre is behind the returns' centroid, along
+//                the line of sight, by a fraction of the known target's radius.
 //   de-skew      (measurement.deskew) each point found is moved by the predicted velocity to
 //                the time the gate is centred on, so a long window's smear does not widen it.
 #include <algorithm>
@@ -145,8 +149,13 @@ class RobustLane final : public Lane {
     // A surface is being sampled around the start (as many returns as a plane fit wants) but
     // not fitted yet. A target in the air has none: it waits for nothing.
     if (!support_done_ && support_ring_points_ >= 20) return false;
-    const auto& plane = background_->support();
-    return !plane || std::abs(plane->distance(found.position)) > 2 * background_->support_thickness();
+    return !on_support(found.position);
+  }
+
+  // Within twice the support surface's noise band of it (the band first_sight keeps clear of).
+  bool on_support(const Eigen::Vector3d& p) const {
+    if (!background_ || !background_->support()) return false;
+    return std::abs(background_->support()->distance(p)) <= 2 * background_->support_thickness();
   }
 
   double support_radius() const {
@@ -255,6 +264,14 @@ class RobustLane final : public Lane {
     return f;
   }
 
+  // The target's centre from the centroid of its returns (measurement.surface_offset).
+  Eigen::Vector3d centre_behind(const Eigen::Vector3d& centroid) const {
+    const double offset = c_.measurement.surface_offset * target_radius_;
+    const double range = centroid.norm();  // the sensor is the origin
+    if (offset <= 0 || range <= 0) return centroid;
+    return centroid * (1 + offset / range);
+  }
+
   void follow(const NeighborSearch& search, const FrameInput& frame, FrameResult& r) {
     const double end = frame.stamp_s;
     const double window_start = frame.window.front().start_s();
@@ -268,6 +285,7 @@ class RobustLane final : public Lane {
     if (c_.measurement.deskew) deskew(points, query_t);
     if (c_.measurement.mode_seeking) points = densest_target(std::move(points), centre);
     Found found = summarise(points);
+    found.position = centre_behind(found.position);
     if (resting_unseen() && !first_sight(found)) found.points = 0;
     r.search_centre = centre;
     if (found.points > 0) {
@@ -285,6 +303,13 @@ class RobustLane final : public Lane {
       // At rest where it is known to be: the start again, not a prediction drifting from it.
       filter_ = make_filter(c_, std::max(end, filter_->stamp()), start_.position_sensor);
       last_detection_s_ = filter_->stamp();
+    } else if (early_search_due(end)) {
+      // Unseen for a while: the track may have gone off while the target is in view elsewhere.
+      // A target-sized candidate outside the gate is taken now, not after max_unseen_s.
+      if (const auto best = detect(frame, r, /*in_flight=*/true)) {
+        start_track(*best, frame, r);
+        return;
+      }
     }
     const bool hold = !r.detected && c_.miss == MissPolicy::hold;
     r.estimate = hold ? filter_->position() : filter_->extrapolate(std::max(end, filter_->stamp()));
@@ -300,12 +325,26 @@ class RobustLane final : public Lane {
     return std::sqrt(P.trace() / 3) > c_.loss.max_sigma_m;
   }
 
+  bool early_search_due(double t) const {
+    return c_.loss.enabled && c_.loss.early_search_s > 0 && !resting_unseen() &&
+           t - last_detection_s_ > c_.loss.early_search_s;
+  }
+
   // --- acquisition ------------------------------------------------------------------------
   void acquire(const FrameInput& frame, FrameResult& r) {
     r.tracked = false;
     r.estimate = last_position_;
     r.search_centre = last_position_;
     if (!acquired_ && background_ && frame.stamp_s < start_.stamp_s + kAcquireAfterS) return;
+    if (const auto best = detect(frame, r)) start_track(*best, frame, r);
+  }
+
+  // The detector's best candidate in a region grown from the last position at the target's
+  // speed since it was last seen (past a limit, or before any track, the whole view).
+  // A track not lost yet moves only to a candidate clear of the support surface (`in_flight`):
+  // an unlearned patch of floor is the likeliest target-sized foreground far from the track.
+  std::optional<Candidate> detect(const FrameInput& frame, FrameResult& r,
+                                  bool in_flight = false) const {
     DetectorOptions o;
     o.target_radius_m = target_radius_;
     o.min_points = static_cast<std::size_t>(c_.loss.min_points);  // validated >= 1
@@ -316,20 +355,24 @@ class RobustLane final : public Lane {
     const auto t0 = Clock::now();
     std::vector<Candidate> candidates =
         detect_targets(frame.window, background_ ? &*background_ : nullptr, o);
-    r.search_s = seconds(t0, Clock::now());
-    if (candidates.empty()) return;
+    r.search_s += seconds(t0, Clock::now());
+    if (in_flight)
+      std::erase_if(candidates, [&](const Candidate& c) { return on_support(c.centroid); });
+    if (candidates.empty()) return std::nullopt;
     // Re-acquisition takes the candidate nearest the last position; a first acquisition, with
     // nothing to be near, the one with the most returns.
-    const Candidate& best =
-        acquired_ ? candidates.front()
-                  : *std::max_element(
-                        candidates.begin(), candidates.end(),
-                        [](const Candidate& a, const Candidate& b) { return a.points < b.points; });
+    if (acquired_) return candidates.front();
+    return *std::max_element(
+        candidates.begin(), candidates.end(),
+        [](const Candidate& a, const Candidate& b) { return a.points < b.points; });
+  }
+
+  void start_track(const Candidate& best, const FrameInput& frame, FrameResult& r) {
     const double t = c_.measurement.point_time ? best.mean_time_s : frame.stamp_s;
-    filter_ = make_filter(c_, std::min(t, frame.stamp_s), best.centroid);
+    filter_ = make_filter(c_, std::min(t, frame.stamp_s), centre_behind(best.centroid));
     acquired_ = true;
     last_detection_s_ = filter_->stamp();
-    last_position_ = best.centroid;
+    last_position_ = filter_->position();
     r.tracked = true;
     r.detected = true;
     r.points = best.points;

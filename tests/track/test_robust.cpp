@@ -321,3 +321,56 @@ TEST(RobustTracker, ATargetStartingInTheAirIsMeasuredAtOnce) {
 
 }  // namespace
 }  // namespace uavtrack
+
+namespace uavtrack {
+namespace {
+
+// In flight from the start; hidden for 0.4 s (less than max_unseen_s), during which it moves
+// 2.5 m sideways: it reappears outside the gate of a track that is not lost yet.
+FloorScene side_step_scene() {
+  FloorScene s;
+  s.hidden_from_s = 2.0;
+  s.hidden_to_s = 2.4;
+  s.path = [](const FloorScene& scene, double t) {
+    const double side = t < 2.2 ? 0.0 : 2.5;
+    return Eigen::Vector3d(8.0 + 0.4 * t, side, scene.floor_z + 1.5);
+  };
+  return s;
+}
+
+// Seconds from the target's reappearance to the first frame within 0.3 m of it.
+double time_to_reacquire(const FloorRun& run, const std::vector<FrameResult>& frames) {
+  const double back = run.scene.start_s() + run.scene.hidden_to_s;
+  for (const FrameResult& f : frames)
+    if (f.stamp_s >= back && f.tracked && run.error(f) < 0.3) return f.stamp_s - back;
+  return 1e9;
+}
+
+TEST(RobustTracker, EarlySearchMovesAnUnseenTrackBeforeItIsLost) {
+  const FloorRun run{side_step_scene()};
+  TrackerConfig waiting = profile("robust");
+  waiting.loss.early_search_s = 0;
+  TrackerConfig early = waiting;
+  early.loss.early_search_s = 0.2;
+  const auto a = track(run.scans, run.start(), waiting);
+  const auto b = track(run.scans, run.start(), early);
+  // Waiting, the track is found again only once it is declared lost, 1 s after the last sight.
+  EXPECT_GT(time_to_reacquire(run, a), 0.5);
+  EXPECT_LT(time_to_reacquire(run, b), 0.1);
+  // It moved without being lost: every frame of the early-search run outputs an estimate.
+  for (const FrameResult& f : b) EXPECT_TRUE(f.tracked) << f.stamp_s;
+  EXPECT_LT(run.max_error_after(b, 2.5), 0.3);
+}
+
+TEST(RobustTracker, EarlySearchIsOffAndUnwrittenWhenZero) {
+  TrackerConfig c = profile("paper");
+  EXPECT_EQ(c.loss.early_search_s, 0);
+  EXPECT_FALSE(to_json(c).at("loss").contains("early_search_s"));
+  c.loss.early_search_s = 0.3;
+  EXPECT_EQ(config_from_json(to_json(c)).loss.early_search_s, 0.3);
+  EXPECT_THROW(config_from_json(nlohmann::json::parse(R"({"loss": {"early_search_s": -1}})")),
+               InputError);
+}
+
+}  // namespace
+}  // namespace uavtrack

@@ -181,6 +181,10 @@ struct MeasurementConfig {
   /// window's middle with point_time, else its end) before the measurement: a fast target's
   /// smear over a long window becomes one target-sized cluster, measured at that time.
   bool deskew = false;
+  /// > 0: a known target's returns lie on its side facing the sensor, so its centre is behind
+  /// their centroid: the measurement is moved away from the sensor, along the line of sight, by
+  /// this fraction of the target's radius. 0: the centroid itself.
+  double surface_offset = 0;
 };
 
 /// Declaring the track lost, outputting nothing while it is, and re-acquiring it.
@@ -191,6 +195,10 @@ struct LossConfig {
   double search_speed_mps = 3.0;    // the re-acquisition region grows at this speed
   double search_all_after_s = 2.0;  // then the whole field of view is searched
   int min_points = 2;               // a candidate cluster has at least this many points
+  /// > 0: a track unseen for longer than this (and not yet lost) also runs the detector, and
+  /// moves to its nearest candidate outside the gate: a track that went off while the target is
+  /// in view is corrected without waiting for max_unseen_s. 0: only a lost track searches.
+  double early_search_s = 0;
 };
 
 struct TrackerConfig {
@@ -213,7 +221,8 @@ struct TrackerConfig {
   /// Any part of the robust tracker on: the loop works on the points found, not their sum.
   bool robust() const {
     return background.enabled || gate.adaptive || measurement.mode_seeking ||
-           measurement.point_time || measurement.deskew || loss.enabled;
+           measurement.point_time || measurement.deskew || measurement.surface_offset > 0 ||
+           loss.enabled;
   }
   /// The loop needs the points found, not only their sum: only exact backends give them.
   bool needs_points() const { return robust() || measurement.recency_tau_s > 0; }
@@ -313,6 +322,8 @@ void fields(V& v, S& m) {
   v("recency_tau_s", m.recency_tau_s, json_io::at_least(0));
   // Written only when on: every configuration of before keeps its bytes and sweep identity.
   if (!json_io::writing<V> || m.deskew) v("deskew", m.deskew);
+  if (!json_io::writing<V> || m.surface_offset > 0)
+    v("surface_offset", m.surface_offset, json_io::within(0.0, 1.0));
 }
 
 template <class V, json_io::Either<LossConfig> S>
@@ -324,6 +335,9 @@ void fields(V& v, S& l) {
   v("search_speed_mps", l.search_speed_mps, positive);
   v("search_all_after_s", l.search_all_after_s, positive);
   v("min_points", l.min_points, json_io::at_least(1));
+  // Written only when on: every configuration of before keeps its bytes and sweep identity.
+  if (!json_io::writing<V> || l.early_search_s > 0)
+    v("early_search_s", l.early_search_s, json_io::at_least(0));
 }
 
 template <class V, json_io::Either<TrackerConfig> S>

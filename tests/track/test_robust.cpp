@@ -374,3 +374,50 @@ TEST(RobustTracker, EarlySearchIsOffAndUnwrittenWhenZero) {
 
 }  // namespace
 }  // namespace uavtrack
+
+namespace uavtrack {
+namespace {
+
+// The mean error along the line of sight (the sensor is the origin): negative is in front of
+// the target's centre, toward the sensor.
+double mean_error_along_sight(const FloorRun& run, const std::vector<FrameResult>& frames) {
+  double sum = 0, n = 0;
+  for (const FrameResult& f : frames) {
+    if (!f.tracked) continue;
+    const Eigen::Vector3d c = run.scene.centre_at(f.stamp_s);
+    sum += (f.estimate - c).dot(c.normalized());
+    ++n;
+  }
+  return n > 0 ? sum / n : 1e9;
+}
+
+TEST(RobustTracker, SurfaceOffsetPutsTheCentreBehindTheVisibleSide) {
+  // The scene's target returns lie on the half of its sphere facing the sensor: their centroid
+  // is about half a radius in front of the centre.
+  FloorScene s;
+  s.path = [](const FloorScene& scene, double t) {
+    return Eigen::Vector3d(8.0 + 0.8 * t, 0.5 * t, scene.floor_z + 1.5);
+  };
+  const FloorRun run{s};
+  TrackerConfig centroid = profile("robust", 5);
+  centroid.measurement.surface_offset = 0;
+  TrackerConfig behind = centroid;
+  behind.measurement.surface_offset = 0.5;
+  const double r = s.target_radius_m;
+  EXPECT_LT(mean_error_along_sight(run, track(run.scans, run.start(), centroid)), -0.3 * r);
+  EXPECT_LT(std::abs(mean_error_along_sight(run, track(run.scans, run.start(), behind))), 0.1 * r);
+}
+
+TEST(RobustTracker, SurfaceOffsetIsUnwrittenWhenZeroAndAFraction) {
+  TrackerConfig c = profile("paper");
+  EXPECT_FALSE(to_json(c).at("measurement").contains("surface_offset"));
+  c.measurement.surface_offset = 0.1;
+  EXPECT_EQ(config_from_json(to_json(c)).measurement.surface_offset, 0.1);
+  EXPECT_TRUE(c.robust());
+  EXPECT_THROW(
+      config_from_json(nlohmann::json::parse(R"({"measurement": {"surface_offset": 1.5}})")),
+      InputError);
+}
+
+}  // namespace
+}  // namespace uavtrack

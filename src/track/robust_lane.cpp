@@ -325,8 +325,10 @@ class RobustLane final : public Lane {
     return std::sqrt(P.trace() / 3) > c_.loss.max_sigma_m;
   }
 
+  // Only with a scene model: without one every target-sized patch of scene is a candidate, and
+  // a track merely unseen for a moment would move to one.
   bool early_search_due(double t) const {
-    return c_.loss.enabled && c_.loss.early_search_s > 0 && !resting_unseen() &&
+    return c_.loss.enabled && c_.loss.early_search_s > 0 && background_ && !resting_unseen() &&
            t - last_detection_s_ > c_.loss.early_search_s;
   }
 

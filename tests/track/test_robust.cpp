@@ -362,6 +362,23 @@ TEST(RobustTracker, EarlySearchMovesAnUnseenTrackBeforeItIsLost) {
   EXPECT_LT(run.max_error_after(b, 2.5), 0.3);
 }
 
+TEST(RobustTracker, EarlySearchNeedsTheSceneModel) {
+  // Without it every target-sized patch of floor would be a candidate: it does nothing.
+  const FloorRun run{side_step_scene()};
+  TrackerConfig waiting = profile("robust");
+  waiting.background.enabled = false;
+  waiting.loss.early_search_s = 0;
+  TrackerConfig early = waiting;
+  early.loss.early_search_s = 0.2;
+  const auto a = track(run.scans, run.start(), waiting);
+  const auto b = track(run.scans, run.start(), early);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].tracked, b[i].tracked) << i;
+    EXPECT_EQ(a[i].estimate, b[i].estimate) << i;
+  }
+}
+
 TEST(RobustTracker, EarlySearchIsOffAndUnwrittenWhenZero) {
   TrackerConfig c = profile("paper");
   EXPECT_EQ(c.loss.early_search_s, 0);

@@ -198,6 +198,7 @@ struct LossConfig {
   /// > 0: a track unseen for longer than this (and not yet lost) also runs the detector, and
   /// moves to its nearest candidate outside the gate: a track that went off while the target is
   /// in view is corrected without waiting for max_unseen_s. 0: only a lost track searches.
+  /// Needs the background model (without it every target-sized patch of scene is a candidate).
   double early_search_s = 0;
 };
 

@@ -321,3 +321,120 @@ TEST(RobustTracker, ATargetStartingInTheAirIsMeasuredAtOnce) {
 
 }  // namespace
 }  // namespace uavtrack
+
+namespace uavtrack {
+namespace {
+
+// In flight from the start; hidden for 0.4 s (less than max_unseen_s), during which it moves
+// 2.5 m sideways: it reappears outside the gate of a track that is not lost yet.
+FloorScene side_step_scene() {
+  FloorScene s;
+  s.hidden_from_s = 2.0;
+  s.hidden_to_s = 2.4;
+  s.path = [](const FloorScene& scene, double t) {
+    const double side = t < 2.2 ? 0.0 : 2.5;
+    return Eigen::Vector3d(8.0 + 0.4 * t, side, scene.floor_z + 1.5);
+  };
+  return s;
+}
+
+// Seconds from the target's reappearance to the first frame within 0.3 m of it.
+double time_to_reacquire(const FloorRun& run, const std::vector<FrameResult>& frames) {
+  const double back = run.scene.start_s() + run.scene.hidden_to_s;
+  for (const FrameResult& f : frames)
+    if (f.stamp_s >= back && f.tracked && run.error(f) < 0.3) return f.stamp_s - back;
+  return 1e9;
+}
+
+TEST(RobustTracker, EarlySearchMovesAnUnseenTrackBeforeItIsLost) {
+  const FloorRun run{side_step_scene()};
+  TrackerConfig waiting = profile("robust");
+  waiting.loss.early_search_s = 0;
+  TrackerConfig early = waiting;
+  early.loss.early_search_s = 0.2;
+  const auto a = track(run.scans, run.start(), waiting);
+  const auto b = track(run.scans, run.start(), early);
+  // Waiting, the track is found again only once it is declared lost, 1 s after the last sight.
+  EXPECT_GT(time_to_reacquire(run, a), 0.5);
+  EXPECT_LT(time_to_reacquire(run, b), 0.1);
+  // It moved without being lost: every frame of the early-search run outputs an estimate.
+  for (const FrameResult& f : b) EXPECT_TRUE(f.tracked) << f.stamp_s;
+  EXPECT_LT(run.max_error_after(b, 2.5), 0.3);
+}
+
+TEST(RobustTracker, EarlySearchNeedsTheSceneModel) {
+  // Without it every target-sized patch of floor would be a candidate: it does nothing.
+  const FloorRun run{side_step_scene()};
+  TrackerConfig waiting = profile("robust");
+  waiting.background.enabled = false;
+  waiting.loss.early_search_s = 0;
+  TrackerConfig early = waiting;
+  early.loss.early_search_s = 0.2;
+  const auto a = track(run.scans, run.start(), waiting);
+  const auto b = track(run.scans, run.start(), early);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].tracked, b[i].tracked) << i;
+    EXPECT_EQ(a[i].estimate, b[i].estimate) << i;
+  }
+}
+
+TEST(RobustTracker, EarlySearchIsOffAndUnwrittenWhenZero) {
+  TrackerConfig c = profile("paper");
+  EXPECT_EQ(c.loss.early_search_s, 0);
+  EXPECT_FALSE(to_json(c).at("loss").contains("early_search_s"));
+  c.loss.early_search_s = 0.3;
+  EXPECT_EQ(config_from_json(to_json(c)).loss.early_search_s, 0.3);
+  EXPECT_THROW(config_from_json(nlohmann::json::parse(R"({"loss": {"early_search_s": -1}})")),
+               InputError);
+}
+
+}  // namespace
+}  // namespace uavtrack
+
+namespace uavtrack {
+namespace {
+
+// The mean error along the line of sight (the sensor is the origin): negative is in front of
+// the target's centre, toward the sensor.
+double mean_error_along_sight(const FloorRun& run, const std::vector<FrameResult>& frames) {
+  double sum = 0, n = 0;
+  for (const FrameResult& f : frames) {
+    if (!f.tracked) continue;
+    const Eigen::Vector3d c = run.scene.centre_at(f.stamp_s);
+    sum += (f.estimate - c).dot(c.normalized());
+    ++n;
+  }
+  return n > 0 ? sum / n : 1e9;
+}
+
+TEST(RobustTracker, SurfaceOffsetPutsTheCentreBehindTheVisibleSide) {
+  // The scene's target returns lie on the half of its sphere facing the sensor: their centroid
+  // is about half a radius in front of the centre.
+  FloorScene s;
+  s.path = [](const FloorScene& scene, double t) {
+    return Eigen::Vector3d(8.0 + 0.8 * t, 0.5 * t, scene.floor_z + 1.5);
+  };
+  const FloorRun run{s};
+  TrackerConfig centroid = profile("robust", 5);
+  centroid.measurement.surface_offset = 0;
+  TrackerConfig behind = centroid;
+  behind.measurement.surface_offset = 0.5;
+  const double r = s.target_radius_m;
+  EXPECT_LT(mean_error_along_sight(run, track(run.scans, run.start(), centroid)), -0.3 * r);
+  EXPECT_LT(std::abs(mean_error_along_sight(run, track(run.scans, run.start(), behind))), 0.1 * r);
+}
+
+TEST(RobustTracker, SurfaceOffsetIsUnwrittenWhenZeroAndAFraction) {
+  TrackerConfig c = profile("paper");
+  EXPECT_FALSE(to_json(c).at("measurement").contains("surface_offset"));
+  c.measurement.surface_offset = 0.1;
+  EXPECT_EQ(config_from_json(to_json(c)).measurement.surface_offset, 0.1);
+  EXPECT_TRUE(c.robust());
+  EXPECT_THROW(
+      config_from_json(nlohmann::json::parse(R"({"measurement": {"surface_offset": 1.5}})")),
+      InputError);
+}
+
+}  // namespace
+}  // namespace uavtrack

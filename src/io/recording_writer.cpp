@@ -1,10 +1,17 @@
 // The streaming writer of a recording directory (docs/recording-format.md). Memory is constant
 // but for one 24-byte index entry per scan; everything goes to a staging sibling directory
 // renamed into place by finish().
+#include <fcntl.h>
+#include <sys/uio.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <climits>
 #include <cstring>
-#include <fstream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
+#include <vector>
 
 #include "recording_files.hpp"
 #include "scan_checks.hpp"
@@ -43,8 +50,10 @@ struct RecordingWriter::Impl {
   ScanLimits limits;
   Trajectory ground_truth;
   std::optional<std::vector<TargetHitScan>> target_hits;
-  std::ofstream out;
-  std::uint64_t offset = 0;  // bytes written to scans.utr so far
+  int fd = -1;
+  std::uint64_t offset = 0;     // bytes queued for scans.utr so far
+  std::uint64_t submitted = 0;  // bytes handed to the kernel's writeback
+  std::vector<iovec> pending;   // pieces queued since the last flush(), not copied
   std::vector<utr::IndexEntry> index;
   utr::Hasher hasher;
   std::uint8_t max_line = 0;
@@ -52,15 +61,57 @@ struct RecordingWriter::Impl {
   bool finished = false;
 
   void write(const void* data, std::size_t bytes) {
-    out.write(static_cast<const char*>(data), static_cast<std::streamsize>(bytes));
+    if (bytes > 0) pending.push_back({const_cast<void*>(data), bytes});
     offset += bytes;
   }
   void pad_to(std::uint64_t aligned) {
     static constexpr char zeros[utr::kAlign] = {};
     write(zeros, aligned - offset);
   }
-  void check_stream() const {
-    if (!out) throw std::runtime_error((staging / kScansFile).string() + ": write failed");
+  [[noreturn]] void fail(const char* what) const {
+    throw std::system_error(errno, std::generic_category(),
+                            (staging / kScansFile).string() + ": " + what);
+  }
+  // One writev per scan (a syscall per ~50 kB): a writer that dies leaves whole blocks behind.
+  void flush() {
+    std::size_t first = 0;
+    while (first < pending.size()) {
+      const int count = static_cast<int>(std::min<std::size_t>(pending.size() - first, IOV_MAX));
+      ssize_t done = ::writev(fd, pending.data() + first, count);
+      if (done < 0 && errno == EINTR) continue;
+      if (done < 0) fail("write failed");
+      while (done > 0) {  // a short write: skip what went, go on from the rest
+        iovec& piece = pending[first];
+        const auto step = std::min<std::size_t>(piece.iov_len, static_cast<std::size_t>(done));
+        piece.iov_base = static_cast<char*>(piece.iov_base) + step;
+        piece.iov_len -= step;
+        done -= static_cast<ssize_t>(step);
+        if (piece.iov_len == 0) ++first;
+      }
+    }
+    pending.clear();
+    start_writeback();
+  }
+  // The final fsync (replace_directory) would otherwise write the whole file while nothing
+  // else runs: hundreds of MB for a simulated recording. Starting the writeback as the file
+  // grows lets the disk work while the scans are still being made; the bytes are the same.
+  void start_writeback() {
+    constexpr std::uint64_t kWritebackStep = 8u << 20;
+    if (offset - submitted < kWritebackStep) return;
+#ifdef SYNC_FILE_RANGE_WRITE
+    // Advisory: a filesystem that cannot leaves it all to the fsync.
+    (void)::sync_file_range(fd, static_cast<off64_t>(submitted),
+                            static_cast<off64_t>(offset - submitted), SYNC_FILE_RANGE_WRITE);
+#endif
+    submitted = offset;
+  }
+  void close() {
+    const int closing = fd;
+    fd = -1;
+    if (closing >= 0 && ::close(closing) != 0) fail("write failed");
+  }
+  ~Impl() {
+    if (fd >= 0) ::close(fd);
   }
 };
 
@@ -77,8 +128,8 @@ RecordingWriter::RecordingWriter(fs::path dir, RecordingMeta meta)
   // Metadata first: a staging directory left by a dead writer then reads as a recording whose
   // scans.utr has no footer, which the reader reports as such.
   write_json(w.staging / kMetaFile, w.meta);
-  w.out.open(w.staging / kScansFile, std::ios::binary | std::ios::trunc);
-  if (!w.out) throw std::runtime_error((w.staging / kScansFile).string() + ": cannot create");
+  w.fd = ::open((w.staging / kScansFile).c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (w.fd < 0) w.fail("cannot create");
 
   utr::FileHeader header{};
   std::memcpy(header.magic, utr::kFileMagic, sizeof header.magic);
@@ -86,14 +137,15 @@ RecordingWriter::RecordingWriter(fs::path dir, RecordingMeta meta)
   header.header_size = sizeof header;
   header.checksum = utr::header_checksum(header);
   w.write(&header, sizeof header);
-  w.out.flush();
+  w.flush();
 }
 
 RecordingWriter::RecordingWriter(RecordingWriter&&) noexcept = default;
 
 RecordingWriter::~RecordingWriter() {
   if (!impl_ || impl_->finished) return;
-  impl_->out.close();
+  if (impl_->fd >= 0) ::close(impl_->fd);
+  impl_->fd = -1;
   std::error_code ignored;
   fs::remove_all(impl_->staging, ignored);
 }
@@ -151,9 +203,7 @@ void RecordingWriter::write_scan(const ScanView& scan) {
     w.write(columns[c].data(), columns[c].size());
     w.pad_to(start + padded[c]);
   }
-  // One flush per scan (a syscall per ~50 kB): a writer that dies leaves whole blocks behind.
-  w.out.flush();
-  w.check_stream();
+  w.flush();
   w.index.push_back({block_offset, scan.start_ns, static_cast<std::uint32_t>(n), 0});
 }
 
@@ -214,8 +264,8 @@ void RecordingWriter::finish() {
   hasher.update(&footer, sizeof footer - sizeof footer.checksum);
   footer.checksum = hasher.digest();
   w.write(&footer, sizeof footer);
-  w.out.close();
-  w.check_stream();
+  w.flush();
+  w.close();
 
   write_json(w.staging / kMetaFile, w.meta);
   if (!w.ground_truth.empty()) write_tum(w.staging / kGroundTruthFile, w.ground_truth);

@@ -15,38 +15,62 @@ Flight::Flight(std::vector<Knot> knots, std::vector<std::pair<double, double>> n
   for (std::size_t k = 1; k < knots_.size(); ++k)
     if (!(knots_[k].t > knots_[k - 1].t))
       throw std::invalid_argument("flight: knot times must increase strictly");
+  for (std::size_t k = 0; k + 1 < knots_.size(); ++k) {
+    const Knot& k0 = knots_[k];
+    const Knot& k1 = knots_[k + 1];
+    const double h = k1.t - k0.t;
+    // Power-basis coefficients of the quintic in u matching p, v, a at both ends.
+    const Eigen::Vector3d c0 = k0.position;
+    const Eigen::Vector3d c1 = h * k0.velocity;
+    const Eigen::Vector3d c2 = 0.5 * h * h * k0.acceleration;
+    const Eigen::Vector3d P = k1.position - (c0 + c1 + c2);
+    const Eigen::Vector3d V = h * k1.velocity - (c1 + 2.0 * c2);
+    const Eigen::Vector3d A = h * h * k1.acceleration - 2.0 * c2;
+    const Eigen::Vector3d c3 = 10.0 * P - 4.0 * V + 0.5 * A;
+    const Eigen::Vector3d c4 = -15.0 * P + 7.0 * V - A;
+    const Eigen::Vector3d c5 = 6.0 * P - 3.0 * V + 0.5 * A;
+    segments_.push_back({k0.t, h, {c0, c1, c2, c3, c4, c5}});
+  }
+}
+
+const Flight::Segment* Flight::segment_at(double t, const Eigen::Vector3d** hover) const {
+  if (t <= knots_.front().t || knots_.size() == 1) {
+    *hover = &knots_.front().position;
+    return nullptr;
+  }
+  if (t >= knots_.back().t) {
+    *hover = &knots_.back().position;
+    return nullptr;
+  }
+  const auto next = std::upper_bound(knots_.begin(), knots_.end(), t,
+                                     [](double v, const Knot& k) { return v < k.t; });
+  return &segments_[static_cast<std::size_t>(next - knots_.begin()) - 1];
 }
 
 FlightState Flight::state(double t) const {
   FlightState s;
-  if (t <= knots_.front().t || knots_.size() == 1) {
-    s.position = knots_.front().position;
+  const Eigen::Vector3d* hover = nullptr;
+  const Segment* seg = segment_at(t, &hover);
+  if (!seg) {
+    s.position = *hover;
     return s;
   }
-  if (t >= knots_.back().t) {
-    s.position = knots_.back().position;
-    return s;
-  }
-  const auto next = std::upper_bound(knots_.begin(), knots_.end(), t,
-                                     [](double v, const Knot& k) { return v < k.t; });
-  const Knot& k0 = *(next - 1);
-  const Knot& k1 = *next;
-  const double h = k1.t - k0.t;
-  const double u = (t - k0.t) / h;
-  // Power-basis coefficients of the quintic in u matching p, v, a at both ends.
-  const Eigen::Vector3d c0 = k0.position;
-  const Eigen::Vector3d c1 = h * k0.velocity;
-  const Eigen::Vector3d c2 = 0.5 * h * h * k0.acceleration;
-  const Eigen::Vector3d P = k1.position - (c0 + c1 + c2);
-  const Eigen::Vector3d V = h * k1.velocity - (c1 + 2.0 * c2);
-  const Eigen::Vector3d A = h * h * k1.acceleration - 2.0 * c2;
-  const Eigen::Vector3d c3 = 10.0 * P - 4.0 * V + 0.5 * A;
-  const Eigen::Vector3d c4 = -15.0 * P + 7.0 * V - A;
-  const Eigen::Vector3d c5 = 6.0 * P - 3.0 * V + 0.5 * A;
+  const double h = seg->h;
+  const double u = (t - seg->t0) / h;
+  const auto& [c0, c1, c2, c3, c4, c5] = seg->c;
   s.position = c0 + u * (c1 + u * (c2 + u * (c3 + u * (c4 + u * c5))));
   s.velocity = (c1 + u * (2.0 * c2 + u * (3.0 * c3 + u * (4.0 * c4 + u * 5.0 * c5)))) / h;
   s.acceleration = (2.0 * c2 + u * (6.0 * c3 + u * (12.0 * c4 + u * 20.0 * c5))) / (h * h);
   return s;
+}
+
+Eigen::Vector3d Flight::position(double t) const {
+  const Eigen::Vector3d* hover = nullptr;
+  const Segment* seg = segment_at(t, &hover);
+  if (!seg) return *hover;
+  const double u = (t - seg->t0) / seg->h;
+  const auto& [c0, c1, c2, c3, c4, c5] = seg->c;
+  return c0 + u * (c1 + u * (c2 + u * (c3 + u * (c4 + u * c5))));
 }
 
 bool Flight::has_ground_truth(double t) const {

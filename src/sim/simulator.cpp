@@ -1,11 +1,12 @@
 #include "uavtrack/sim/simulator.hpp"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_pipeline.h>
 
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "uavtrack/sim/random.hpp"
@@ -52,7 +53,9 @@ Simulator::Simulator(World world, SimulationConfig config)
       culling_(world_.scene.primitives, world_.sensor_to_world,
                0.5 * (config.returns.divergence_vertical_deg +
                       config.returns.divergence_horizontal_deg) +
-                   0.01) {
+                   0.01),
+      // The footprint's half height over its range, for the UAV's sub-ray margin.
+      footprint_tan_(std::tan(0.5 * config.returns.divergence_vertical_deg * kDegToRad)) {
   const double per_scan = config_.pattern.point_rate_hz * config_.scan_period_s;
   points_per_scan_ = static_cast<std::size_t>(std::llround(per_scan));
   if (points_per_scan_ == 0 || std::abs(per_scan - static_cast<double>(points_per_scan_)) > 1e-6)
@@ -99,9 +102,9 @@ bool Simulator::cast_point(std::uint64_t index, PointRecord& point, bool& on_tar
   std::optional<UavPose> uav;
   int samples = 1;
   if (world_.uav) {
-    const Eigen::Vector3d centre = world_.flight.state(t).position;
+    const Eigen::Vector3d centre = world_.flight.position(t);
     const double distance = (centre - origin).norm();
-    const double margin = distance * std::tan(0.5 * rc.divergence_vertical_deg * kDegToRad);
+    const double margin = distance * footprint_tan_;
     if (passes_near(primary, centre, world_.uav->bounding_radius_m + margin, kFarthestM)) {
       uav = uav_pose(t);
       samples = rc.footprint_samples;
@@ -222,6 +225,23 @@ std::optional<TargetHitScan> target_hit_row(std::size_t k, const ScanBuffer& sca
   return row;
 }
 
+constexpr std::size_t kScansPerChunk = 4;  // ~5 ms of casting: amortises a pipeline token
+
+/// Consecutive scans cast by one pipeline token.
+struct CastChunk {
+  std::size_t first = 0, count = 0;
+  std::array<ScanBuffer, kScansPerChunk> scans;
+  std::array<std::vector<std::uint8_t>, kScansPerChunk> on_target;
+  std::array<std::optional<TargetHitScan>, kScansPerChunk> hits;
+
+  void cast(const Simulator& simulator) {
+    for (std::size_t j = 0; j < count; ++j) {
+      simulator.scan(first + j, scans[j], &on_target[j]);
+      hits[j] = target_hit_row(first + j, scans[j], on_target[j]);
+    }
+  }
+};
+
 }  // namespace
 
 WrittenRecording write_recording(const Simulator& simulator, const std::filesystem::path& dir,
@@ -241,23 +261,44 @@ WrittenRecording write_recording(const Simulator& simulator, const std::filesyst
   RecordingWriter writer(dir, meta);
   WrittenRecording written;
   const std::size_t total = simulator.scan_count();
-  constexpr std::size_t kBatch = 64;  // scans cast together, then written in order
-  std::vector<ScanBuffer> batch(kBatch);
-  std::vector<std::vector<std::uint8_t>> on_target(kBatch);
   std::vector<TargetHitScan> hits;
-  for (std::size_t begin = 0; begin < total; begin += kBatch) {
-    const std::size_t n = std::min(kBatch, total - begin);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& range) {
-      for (std::size_t j = range.begin(); j < range.end(); ++j)
-        simulator.scan(begin + j, batch[j], &on_target[j]);
-    });
-    for (std::size_t j = 0; j < n; ++j) {
-      writer.write_scan(batch[j].view());
-      written.points += batch[j].size();
-      if (auto row = target_hit_row(begin + j, batch[j], on_target[j])) hits.push_back(*row);
-    }
-    if (progress) progress(begin + n, total);
-  }
+  // A pipeline rather than cast-a-batch-then-write: the ordered writer (checks, checksums, the
+  // kernel's copy) runs on one thread while the others go on casting, and no thread waits at a
+  // batch's end for the slowest scan. Chunks complete in order (the last stage is serial in
+  // order), so chunk c + tokens reuses the slots of chunk c, which is done by then.
+  const std::size_t tokens = 4 * static_cast<std::size_t>(tbb::global_control::active_value(
+                                     tbb::global_control::max_allowed_parallelism));
+  std::vector<CastChunk> slots(tokens);
+  std::size_t next_chunk = 0;
+  tbb::parallel_pipeline(
+      tokens,
+      tbb::make_filter<void, CastChunk*>(
+          tbb::filter_mode::serial_in_order,
+          [&](tbb::flow_control& fc) -> CastChunk* {
+            const std::size_t first = next_chunk * kScansPerChunk;
+            if (first >= total) {
+              fc.stop();
+              return nullptr;
+            }
+            CastChunk* chunk = &slots[next_chunk++ % tokens];
+            chunk->first = first;
+            chunk->count = std::min(kScansPerChunk, total - first);
+            return chunk;
+          }) &
+          tbb::make_filter<CastChunk*, CastChunk*>(tbb::filter_mode::parallel,
+                                                   [&](CastChunk* chunk) {
+                                                     chunk->cast(simulator);
+                                                     return chunk;
+                                                   }) &
+          tbb::make_filter<CastChunk*, void>(
+              tbb::filter_mode::serial_in_order, [&](CastChunk* chunk) {
+                for (std::size_t j = 0; j < chunk->count; ++j) {
+                  writer.write_scan(chunk->scans[j].view());
+                  written.points += chunk->scans[j].size();
+                  if (chunk->hits[j]) hits.push_back(*chunk->hits[j]);
+                }
+                if (progress) progress(chunk->first + chunk->count, total);
+              }));
   // Only where there is a target: a background recording has nothing to be hit.
   if (simulator.world().uav) writer.set_target_hits(std::move(hits));
   Trajectory gt = simulator.ground_truth(100.0);

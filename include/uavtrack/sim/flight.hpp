@@ -5,6 +5,7 @@
 // motion-capture samples) placed in the sensor's view.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -35,6 +36,8 @@ class Flight {
 
   /// Before the first knot and after the last the UAV hovers there.
   FlightState state(double t) const;
+  /// state(t).position, the same bits, without the derivatives (the simulator asks it per shot).
+  Eigen::Vector3d position(double t) const;
   double start_s() const { return knots_.empty() ? 0.0 : knots_.front().t; }
   double end_s() const { return knots_.empty() ? 0.0 : knots_.back().t; }
   bool has_ground_truth(double t) const;
@@ -42,8 +45,17 @@ class Flight {
   const std::vector<Knot>& knots() const { return knots_; }
 
  private:
+  // One segment's quintic in u = (t - t0) / h, power basis: computed once, not per call.
+  struct Segment {
+    double t0 = 0.0, h = 1.0;
+    std::array<Eigen::Vector3d, 6> c;
+  };
+  // The segment holding t, or none where the UAV hovers at an end knot (`*hover`).
+  const Segment* segment_at(double t, const Eigen::Vector3d** hover) const;
+
   std::vector<Knot> knots_;
   std::vector<std::pair<double, double>> no_truth_;
+  std::vector<Segment> segments_;  // segments_[k]: knots k to k + 1
 };
 
 /// {"name", "waypoints": [{"t", "p": [x,y,z], "v": [..], "a": [..], "stop": bool}]}, "v", "a"

@@ -78,11 +78,13 @@ class Simulator {
   SimulationConfig config_;
   HorizonScanPattern pattern_;
   BeamCulling culling_;
+  double footprint_tan_;
   std::size_t points_per_scan_;
 };
 
 /// Writes the whole simulation as a recording at `dir` (atomically, through RecordingWriter),
-/// casting batches of scans in parallel with TBB. `progress` is called with the scans done.
+/// casting scans in parallel with a TBB pipeline whose last stage writes them in order.
+/// `progress` is called with the scans done.
 struct WrittenRecording {
   std::size_t scan_count = 0;
   std::uint64_t points = 0;

@@ -30,6 +30,10 @@ Flight::Flight(std::vector<Knot> knots, std::vector<std::pair<double, double>> n
     const Eigen::Vector3d c4 = -15.0 * P + 7.0 * V - A;
     const Eigen::Vector3d c5 = 6.0 * P - 3.0 * V + 0.5 * A;
     segments_.push_back({k0.t, h, {c0, c1, c2, c3, c4, c5}});
+    // |dp/dt| <= (|c1| + 2|c2| + 3|c3| + 4|c4| + 5|c5|) / h for u in [0, 1]; 1e-9 for rounding.
+    const double bound =
+        (c1.norm() + 2 * c2.norm() + 3 * c3.norm() + 4 * c4.norm() + 5 * c5.norm()) / h;
+    max_speed_ = std::max(max_speed_, bound * (1.0 + 1e-9));
   }
 }
 

@@ -88,7 +88,28 @@ Trajectory Simulator::ground_truth(double rate_hz) const {
   return gt;
 }
 
-bool Simulator::cast_point(std::uint64_t index, PointRecord& point, bool& on_target) const {
+Simulator::UavCone Simulator::uav_cone(double first_s, double last_s) const {
+  UavCone cone;
+  if (!world_.uav || world_.flight.knots().empty()) return cone;
+  // Every position in the run is within `drift` of the middle one; the footprint margin of
+  // cast_point() grows with the distance, at most (distance + drift) * tan.
+  const double drift = world_.flight.max_speed() * 0.5 * (last_s - first_s) + 1e-6;
+  const Eigen::Vector3d oc =
+      world_.flight.position(0.5 * (first_s + last_s)) - world_.sensor_to_world.translation();
+  const double distance = oc.norm();
+  const double radius = world_.uav->bounding_radius_m + (distance + drift) * footprint_tan_ +
+                        drift + 1e-6;  // 1 um: passes_near()'s own rounding
+  if (!(distance > 1.001 * radius)) return cone;  // the sensor inside or at the sphere
+  const double sine = radius / distance;
+  cone.valid = true;
+  cone.axis = oc / distance;
+  // A ray whose angle to the axis exceeds asin(radius / distance) misses the sphere.
+  cone.cos_limit = std::sqrt(1.0 - sine * sine) - 1e-9;
+  return cone;
+}
+
+bool Simulator::cast_point(std::uint64_t index, const UavCone& cone, PointRecord& point,
+                           bool& on_target) const {
   const ReturnModelConfig& rc = config_.returns;
   const PointRandom random(config_.seed, index);
   const double t = pattern_.time_s(index);
@@ -101,7 +122,8 @@ bool Simulator::cast_point(std::uint64_t index, PointRecord& point, bool& on_tar
   // are large against the 0.28 deg footprint and one ray says the same.
   std::optional<UavPose> uav;
   int samples = 1;
-  if (world_.uav) {
+  const bool surely_far = cone.valid && primary.direction.dot(cone.axis) < cone.cos_limit;
+  if (world_.uav && !surely_far) {
     const Eigen::Vector3d centre = world_.flight.position(t);
     const double distance = (centre - origin).norm();
     const double margin = distance * footprint_tan_;
@@ -197,10 +219,12 @@ void Simulator::points(std::uint64_t first, std::size_t count, ScanBuffer& out,
   if (on_target) on_target->clear();
   const double start_s = static_cast<double>(first) * pattern_.point_period_s();
   out.start_ns = std::llround((config_.clock_start_s + start_s) * 1e9);
+  const UavCone cone =
+      count > 0 ? uav_cone(pattern_.time_s(first), pattern_.time_s(first + count - 1)) : UavCone{};
   for (std::size_t j = 0; j < count; ++j) {
     PointRecord point;
     bool target = false;
-    const bool returned = cast_point(first + j, point, target);
+    const bool returned = cast_point(first + j, cone, point, target);
     if (!returned && config_.no_return == NoReturnPolicy::dropped) continue;
     point.offset_ns = static_cast<std::uint32_t>(
         std::llround(static_cast<double>(j) * pattern_.point_period_s() * 1e9));

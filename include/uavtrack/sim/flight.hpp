@@ -38,6 +38,8 @@ class Flight {
   FlightState state(double t) const;
   /// state(t).position, the same bits, without the derivatives (the simulator asks it per shot).
   Eigen::Vector3d position(double t) const;
+  /// An upper bound of the speed at any time (from each segment's coefficients).
+  double max_speed() const { return max_speed_; }
   double start_s() const { return knots_.empty() ? 0.0 : knots_.front().t; }
   double end_s() const { return knots_.empty() ? 0.0 : knots_.back().t; }
   bool has_ground_truth(double t) const;
@@ -56,6 +58,7 @@ class Flight {
   std::vector<Knot> knots_;
   std::vector<std::pair<double, double>> no_truth_;
   std::vector<Segment> segments_;  // segments_[k]: knots k to k + 1
+  double max_speed_ = 0.0;
 };
 
 /// {"name", "waypoints": [{"t", "p": [x,y,z], "v": [..], "a": [..], "stop": bool}]}, "v", "a"

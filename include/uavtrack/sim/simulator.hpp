@@ -72,7 +72,17 @@ class Simulator {
   Trajectory ground_truth(double rate_hz = 100.0) const;
 
  private:
-  bool cast_point(std::uint64_t index, PointRecord& point, bool& on_target) const;
+  /// Directions that cannot pass near the UAV during a run of shots: those whose dot product
+  /// with `axis` is below `cos_limit` (a cone around a sphere holding every position of the
+  /// UAV and its footprint margin in the run). They skip the per-shot flight evaluation.
+  struct UavCone {
+    bool valid = false;
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+    double cos_limit = -2.0;
+  };
+  UavCone uav_cone(double first_s, double last_s) const;
+  bool cast_point(std::uint64_t index, const UavCone& cone, PointRecord& point,
+                  bool& on_target) const;
 
   World world_;
   SimulationConfig config_;

@@ -9,6 +9,26 @@
 
 namespace uavtrack::sim {
 
+namespace {
+
+// The speed on u in [0, 1] is at most the largest norm of the velocity's Bernstein control
+// points (a Bezier curve stays in their convex hull): 5 (b[i+1] - b[i]) / h, b the quintic's
+// own control points, b[i] = sum over j <= i of C(i, j) / C(5, j) c[j]. 1e-9 for rounding.
+double speed_bound(const std::array<Eigen::Vector3d, 6>& c, double h) {
+  constexpr double kBinomial[6][6] = {{1}, {1, 1}, {1, 2, 1}, {1, 3, 3, 1}, {1, 4, 6, 4, 1},
+                                      {1, 5, 10, 10, 5, 1}};
+  std::array<Eigen::Vector3d, 6> b;
+  for (int i = 0; i < 6; ++i) {
+    b[i].setZero();
+    for (int j = 0; j <= i; ++j) b[i] += kBinomial[i][j] / kBinomial[5][j] * c[j];
+  }
+  double fastest = 0.0;
+  for (int i = 0; i < 5; ++i) fastest = std::max(fastest, 5.0 * (b[i + 1] - b[i]).norm() / h);
+  return fastest * (1.0 + 1e-9);
+}
+
+}  // namespace
+
 Flight::Flight(std::vector<Knot> knots, std::vector<std::pair<double, double>> no_truth)
     : knots_(std::move(knots)), no_truth_(std::move(no_truth)) {
   if (knots_.empty()) throw std::invalid_argument("flight: no knots");
@@ -30,10 +50,7 @@ Flight::Flight(std::vector<Knot> knots, std::vector<std::pair<double, double>> n
     const Eigen::Vector3d c4 = -15.0 * P + 7.0 * V - A;
     const Eigen::Vector3d c5 = 6.0 * P - 3.0 * V + 0.5 * A;
     segments_.push_back({k0.t, h, {c0, c1, c2, c3, c4, c5}});
-    // |dp/dt| <= (|c1| + 2|c2| + 3|c3| + 4|c4| + 5|c5|) / h for u in [0, 1]; 1e-9 for rounding.
-    const double bound =
-        (c1.norm() + 2 * c2.norm() + 3 * c3.norm() + 4 * c4.norm() + 5 * c5.norm()) / h;
-    max_speed_ = std::max(max_speed_, bound * (1.0 + 1e-9));
+    max_speed_ = std::max(max_speed_, speed_bound(segments_.back().c, h));
   }
 }
 

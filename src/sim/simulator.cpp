@@ -122,8 +122,7 @@ bool Simulator::cast_point(std::uint64_t index, const UavCone& cone, PointRecord
   // are large against the 0.28 deg footprint and one ray says the same.
   std::optional<UavPose> uav;
   int samples = 1;
-  const bool surely_far = cone.valid && primary.direction.dot(cone.axis) < cone.cos_limit;
-  if (world_.uav && !surely_far) {
+  if (world_.uav && !cone.excludes(primary.direction)) {
     const Eigen::Vector3d centre = world_.flight.position(t);
     const double distance = (centre - origin).norm();
     const double margin = distance * footprint_tan_;

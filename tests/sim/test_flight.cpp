@@ -19,6 +19,24 @@ TEST(Flight, RestToRestSegmentIsMinimumJerk) {
   EXPECT_NEAR(flight.state(9.0).position.x(), 8.0, 1e-12);  // hovers after the end
 }
 
+TEST(Flight, PositionIsStatesPositionAndMaxSpeedBoundsTheSpeed) {
+  const Flight flight = parse_waypoint_flight(
+      R"({"name": "x", "waypoints": [{"t": 0, "p": [0, 0, 1]}, {"t": 1.5, "p": [3, 1, 2]},
+          {"t": 2, "p": [3.5, -1, 1.5], "a": [4, 0, -2]}, {"t": 5, "p": [-2, 0, 1]}]})",
+      "x.json");
+  double fastest = 0.0;
+  for (int k = -10; k <= 6000; ++k) {
+    const double t = k * 1e-3;
+    const FlightState s = flight.state(t);
+    // The same bits: the simulator's per-shot path takes position(), the ground truth state().
+    EXPECT_EQ(flight.position(t), s.position) << t;
+    fastest = std::max(fastest, s.velocity.norm());
+    ASSERT_LE(s.velocity.norm(), flight.max_speed()) << t;
+  }
+  EXPECT_GT(fastest, 1.0);
+  EXPECT_LT(flight.max_speed(), 4.0 * fastest);  // a bound, but not a useless one
+}
+
 TEST(Flight, WaypointErrorsNameTheKey) {
   try {
     parse_waypoint_flight(R"({"waypoints": [{"t": 0, "p": [0, 0, 1]}, {"t": 0, "p": [1, 0, 1]}]})",

@@ -67,11 +67,6 @@ class Simulator {
   void points(std::uint64_t first, std::size_t count, ScanBuffer& out,
               std::vector<std::uint8_t>* on_target = nullptr) const;
 
-  UavPose uav_pose(double t) const;  // t from the start of the recording
-  /// World-frame pose of the UAV centre at `rate_hz`, omitting times without ground truth.
-  Trajectory ground_truth(double rate_hz = 100.0) const;
-
- private:
   /// Directions that cannot pass near the UAV during a run of shots: those whose dot product
   /// with `axis` is below `cos_limit` (a cone around a sphere holding every position of the
   /// UAV and its footprint margin in the run). They skip the per-shot flight evaluation.
@@ -79,8 +74,17 @@ class Simulator {
     bool valid = false;
     Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
     double cos_limit = -2.0;
+    bool excludes(const Eigen::Vector3d& direction) const {
+      return valid && direction.dot(axis) < cos_limit;
+    }
   };
   UavCone uav_cone(double first_s, double last_s) const;
+
+  UavPose uav_pose(double t) const;  // t from the start of the recording
+  /// World-frame pose of the UAV centre at `rate_hz`, omitting times without ground truth.
+  Trajectory ground_truth(double rate_hz = 100.0) const;
+
+ private:
   bool cast_point(std::uint64_t index, const UavCone& cone, PointRecord& point,
                   bool& on_target) const;
 

@@ -39,8 +39,8 @@ BeamCulling::BeamCulling(std::span<const Primitive> primitives,
   starts_.push_back(0);
   for (int e = 0; e < kElevationCells; ++e) {
     for (int a = 0; a < kAzimuthCells; ++a) {
-      const Eigen::Vector3d axis = direction_from_angles(kAzimuthMinDeg + (a + 0.5) * kCellDeg,
-                                                         kElevationMinDeg + (e + 0.5) * kCellDeg);
+      const Eigen::Vector3d axis =
+          cell_axis(static_cast<std::size_t>(e) * kAzimuthCells + static_cast<std::size_t>(a));
       for (std::uint32_t k = 0; k < primitives.size(); ++k) {
         const Primitive& p = primitives[k];
         // A room is tested from inside, without its bounding sphere: always a candidate.
@@ -53,13 +53,31 @@ BeamCulling::BeamCulling(std::span<const Primitive> primitives,
   }
 }
 
-std::span<const std::uint32_t> BeamCulling::candidates(double azimuth_deg,
-                                                       double elevation_deg) const {
+std::size_t BeamCulling::cell(double azimuth_deg, double elevation_deg) const {
   const double a = std::floor((azimuth_deg - kAzimuthMinDeg) / kCellDeg);
   const double e = std::floor((elevation_deg - kElevationMinDeg) / kCellDeg);
-  if (!(a >= 0 && a < kAzimuthCells && e >= 0 && e < kElevationCells)) return all_;
-  const auto cell = static_cast<std::size_t>(e) * kAzimuthCells + static_cast<std::size_t>(a);
+  if (!(a >= 0 && a < kAzimuthCells && e >= 0 && e < kElevationCells)) return kOffGrid;
+  return static_cast<std::size_t>(e) * kAzimuthCells + static_cast<std::size_t>(a);
+}
+
+std::span<const std::uint32_t> BeamCulling::cell_candidates(std::size_t cell) const {
   return std::span(lists_).subspan(starts_[cell], starts_[cell + 1] - starts_[cell]);
 }
+
+std::span<const std::uint32_t> BeamCulling::candidates(double azimuth_deg,
+                                                       double elevation_deg) const {
+  const std::size_t c = cell(azimuth_deg, elevation_deg);
+  return c == kOffGrid ? std::span<const std::uint32_t>(all_) : cell_candidates(c);
+}
+
+Eigen::Vector3d BeamCulling::cell_axis(std::size_t cell) const {
+  const auto a = static_cast<double>(cell % kAzimuthCells);
+  const auto e = static_cast<double>(cell / kAzimuthCells);
+  return direction_from_angles(kAzimuthMinDeg + (a + 0.5) * kCellDeg,
+                               kElevationMinDeg + (e + 0.5) * kCellDeg);
+}
+
+// Half the cell in elevation plus half in azimuth (see the constructor).
+double BeamCulling::cell_spread_rad() { return kCellDeg * kDegToRad; }
 
 }  // namespace uavtrack::sim

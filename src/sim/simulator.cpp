@@ -64,6 +64,15 @@ Simulator::Simulator(World world, SimulationConfig config)
   if (config_.returns.footprint_samples < 1 ||
       config_.returns.footprint_samples > static_cast<int>(kMaxFootprintSamples))
     throw std::invalid_argument("simulator: 1 to 32 footprint samples");
+  const Eigen::Matrix3d& r_sw = world_.sensor_to_world.linear();
+  for (std::size_t c = 0; c < culling_.cell_count(); ++c) {
+    cell_axes_.push_back(r_sw * culling_.cell_axis(c));
+    // A unit vector within `spread` of the axis has a z at most `spread` lower; Ground misses
+    // every ray whose z is above -1e-9, so above 0 with a micro-radian to spare is sure.
+    const double lowest_z = cell_axes_.back().z() - BeamCulling::cell_spread_rad() - 1e-6;
+    const bool rising = !world_.scene.ground || lowest_z > 0.0;
+    sky_cells_.push_back(rising && culling_.cell_candidates(c).empty());
+  }
 }
 
 std::size_t Simulator::scan_count() const {
@@ -104,8 +113,18 @@ Simulator::UavCone Simulator::uav_cone(double first_s, double last_s) const {
   cone.valid = true;
   cone.axis = oc / distance;
   // A ray whose angle to the axis exceeds asin(radius / distance) misses the sphere.
-  cone.cos_limit = std::sqrt(1.0 - sine * sine) - 1e-9;
+  const double cosine = std::sqrt(1.0 - sine * sine);
+  cone.cos_limit = cosine - 1e-9;
+  // cos(asin(sine) + spread), the spread of a culling cell plus a micro-radian of rounding.
+  const double spread = BeamCulling::cell_spread_rad() + 1e-6;
+  cone.cos_cell_limit = cosine * std::cos(spread) - sine * std::sin(spread) - 1e-9;
   return cone;
+}
+
+bool Simulator::surely_sky(const Beam& beam, const UavCone& cone) const {
+  const std::size_t c = culling_.cell(beam.azimuth_deg, beam.elevation_deg);
+  return c != BeamCulling::kOffGrid && sky_cells_[c] &&
+         (!world_.uav || cone.excludes_cell(cell_axes_[c]));
 }
 
 bool Simulator::cast_point(std::uint64_t index, const UavCone& cone, PointRecord& point,
@@ -114,6 +133,15 @@ bool Simulator::cast_point(std::uint64_t index, const UavCone& cone, PointRecord
   const PointRandom random(config_.seed, index);
   const double t = pattern_.time_s(index);
   const Beam beam = pattern_.beam(index);
+  // Every draw is a pure function of its number, so a shot that returns nothing (half of them:
+  // the sky) can stop early without changing any other shot's noise; one surely in the sky
+  // needs not even its direction: its point is (0, 0, 0) whatever the angles.
+  const bool false_alarm = random.uniform(kFalseAlarm) < rc.false_alarm_rate;
+  if (!false_alarm && surely_sky(beam, cone)) {
+    point.line = static_cast<std::uint8_t>(beam.laser);
+    point.tag = 0;
+    return no_return(point, on_target);
+  }
   const Eigen::Matrix3d& r_sw = world_.sensor_to_world.linear();
   const Eigen::Vector3d origin = world_.sensor_to_world.translation();
   const Ray primary{origin, r_sw * direction_from_angles(beam.azimuth_deg, beam.elevation_deg)};
@@ -182,9 +210,6 @@ bool Simulator::cast_point(std::uint64_t index, const UavCone& cone, PointRecord
   on_target = returned && echo.target;
   point.line = static_cast<std::uint8_t>(beam.laser);
   point.tag = 0;
-  // Every draw is a pure function of its number, so a shot that returns nothing (half of them:
-  // the sky) can stop here without changing any other shot's noise.
-  const bool false_alarm = random.uniform(kFalseAlarm) < rc.false_alarm_rate;
   if (!returned && !false_alarm) return no_return(point, on_target);
   double azimuth = beam.azimuth_deg + rc.angular_noise_deg * random.normal(kAzimuthNoise);
   double elevation = beam.elevation_deg + rc.angular_noise_deg * random.normal(kElevationNoise);

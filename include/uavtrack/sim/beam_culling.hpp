@@ -5,6 +5,7 @@
 // primitive is one whose bounding-sphere test would have failed anyway, so a cast over the
 // candidates returns bit for bit what a cast over all primitives returns.
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -22,6 +23,16 @@ class BeamCulling {
 
   /// Indices into the primitives, ascending; every one of them when the beam is off the grid.
   std::span<const std::uint32_t> candidates(double azimuth_deg, double elevation_deg) const;
+
+  static constexpr std::size_t kOffGrid = SIZE_MAX;
+  /// The cell holding a beam's angles, or kOffGrid.
+  std::size_t cell(double azimuth_deg, double elevation_deg) const;
+  std::size_t cell_count() const { return starts_.size() - 1; }
+  std::span<const std::uint32_t> cell_candidates(std::size_t cell) const;
+  /// The unit direction (sensor frame) of a cell's centre: every beam of the cell is within
+  /// cell_spread_rad() of it.
+  Eigen::Vector3d cell_axis(std::size_t cell) const;
+  static double cell_spread_rad();
 
  private:
   std::vector<std::uint32_t> all_;

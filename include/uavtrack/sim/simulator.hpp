@@ -74,8 +74,12 @@ class Simulator {
     bool valid = false;
     Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
     double cos_limit = -2.0;
+    double cos_cell_limit = -2.0;  // the same for every direction within a culling cell's spread
     bool excludes(const Eigen::Vector3d& direction) const {
       return valid && direction.dot(axis) < cos_limit;
+    }
+    bool excludes_cell(const Eigen::Vector3d& cell_axis) const {
+      return valid && cell_axis.dot(axis) < cos_cell_limit;
     }
   };
   UavCone uav_cone(double first_s, double last_s) const;
@@ -87,12 +91,18 @@ class Simulator {
  private:
   bool cast_point(std::uint64_t index, const UavCone& cone, PointRecord& point,
                   bool& on_target) const;
+  // A beam in a sky cell, outside the UAV's cone, returns nothing: no direction is needed.
+  bool surely_sky(const Beam& beam, const UavCone& cone) const;
 
   World world_;
   SimulationConfig config_;
   HorizonScanPattern pattern_;
   BeamCulling culling_;
   double footprint_tan_;
+  // Per culling cell: whether every beam in it rises (the ground cannot be hit) and no
+  // primitive is a candidate, and its centre's direction in the world frame.
+  std::vector<std::uint8_t> sky_cells_;
+  std::vector<Eigen::Vector3d> cell_axes_;
   std::size_t points_per_scan_;
 };
 

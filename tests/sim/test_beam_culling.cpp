@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "uavtrack/sim/beam_culling.hpp"
@@ -70,6 +71,31 @@ TEST(BeamCulling, NeverSkipsAPrimitiveARayCanMeet) {
   EXPECT_GT(met, 100000u);  // the enclosing sphere alone is met by every ray
   // And it does cull: far fewer candidates than primitives on average.
   EXPECT_LT(static_cast<double>(listed) / 100000, 0.4 * static_cast<double>(primitives.size()));
+}
+
+// The simulator's sky cells rest on this: every beam of a cell is within cell_spread_rad() of
+// the cell's axis, and candidates() is the cell's list.
+TEST(BeamCulling, EveryBeamIsWithinTheSpreadOfItsCellsAxis) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> azimuth(-50, 50), elevation(-22, 22);
+  const std::vector<Primitive> primitives = random_primitives(rng);
+  const BeamCulling culling(primitives, Eigen::Isometry3d::Identity(), 0.2);
+  std::size_t on_grid = 0;
+  double widest = 0.0;
+  for (int i = 0; i < 100000; ++i) {
+    const double a = azimuth(rng), e = elevation(rng);
+    const std::size_t cell = culling.cell(a, e);
+    if (cell == BeamCulling::kOffGrid) continue;
+    ++on_grid;
+    const double angle = std::acos(
+        std::clamp(direction_from_angles(a, e).dot(culling.cell_axis(cell)), -1.0, 1.0));
+    widest = std::max(widest, angle);
+    ASSERT_LE(angle, BeamCulling::cell_spread_rad()) << a << " " << e;
+    const auto listed = culling.candidates(a, e);
+    ASSERT_EQ(listed.data(), culling.cell_candidates(cell).data());
+  }
+  EXPECT_GT(on_grid, 50000u);
+  EXPECT_GT(widest, 0.5 * BeamCulling::cell_spread_rad());  // the bound is not a loose one
 }
 
 }  // namespace

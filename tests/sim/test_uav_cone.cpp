@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "uavtrack/core/units.hpp"
+#include "uavtrack/sim/beam_culling.hpp"
 #include "uavtrack/sim/preset.hpp"
 
 namespace uavtrack::sim {
@@ -19,6 +20,7 @@ TEST(UavCone, HoldsEveryShotThatPassesNearTheUav) {
   const HorizonScanPattern& pattern = sim.pattern();
   const double tan_half = std::tan(0.5 * sim.config().returns.divergence_vertical_deg * kDegToRad);
   const Eigen::Vector3d origin = world.sensor_to_world.translation();
+  const BeamCulling culling(world.scene.primitives, world.sensor_to_world, 0.0);
   std::size_t near = 0, excluded = 0, shots = 0;
   for (std::size_t k = 0; k < sim.scan_count(); k += 90) {
     const std::uint64_t first = k * sim.points_per_scan();
@@ -33,9 +35,13 @@ TEST(UavCone, HoldsEveryShotThatPassesNearTheUav) {
       const bool passes = passes_near(ray, centre, world.uav->bounding_radius_m + margin, 300.0);
       near += passes;
       excluded += cone.excludes(ray.direction);
-      if (passes) {
-        ASSERT_FALSE(cone.excludes(ray.direction)) << "shot " << i;
-      }
+      if (!passes) continue;
+      ASSERT_FALSE(cone.excludes(ray.direction)) << "shot " << i;
+      // The sky cells' test: the cone around the whole culling cell of the beam.
+      const std::size_t cell = culling.cell(beam.azimuth_deg, beam.elevation_deg);
+      if (cell == BeamCulling::kOffGrid) continue;
+      ASSERT_FALSE(cone.excludes_cell(world.sensor_to_world.linear() * culling.cell_axis(cell)))
+          << "shot " << i;
     }
   }
   EXPECT_GT(near, 100u);

@@ -1,11 +1,12 @@
 #include "uavtrack/sim/simulator.hpp"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_pipeline.h>
 
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "uavtrack/sim/random.hpp"
@@ -52,7 +53,9 @@ Simulator::Simulator(World world, SimulationConfig config)
       culling_(world_.scene.primitives, world_.sensor_to_world,
                0.5 * (config.returns.divergence_vertical_deg +
                       config.returns.divergence_horizontal_deg) +
-                   0.01) {
+                   0.01),
+      // The footprint's half height over its range, for the UAV's sub-ray margin.
+      footprint_tan_(std::tan(0.5 * config.returns.divergence_vertical_deg * kDegToRad)) {
   const double per_scan = config_.pattern.point_rate_hz * config_.scan_period_s;
   points_per_scan_ = static_cast<std::size_t>(std::llround(per_scan));
   if (points_per_scan_ == 0 || std::abs(per_scan - static_cast<double>(points_per_scan_)) > 1e-6)
@@ -61,6 +64,15 @@ Simulator::Simulator(World world, SimulationConfig config)
   if (config_.returns.footprint_samples < 1 ||
       config_.returns.footprint_samples > static_cast<int>(kMaxFootprintSamples))
     throw std::invalid_argument("simulator: 1 to 32 footprint samples");
+  const Eigen::Matrix3d& r_sw = world_.sensor_to_world.linear();
+  for (std::size_t c = 0; c < culling_.cell_count(); ++c) {
+    cell_axes_.push_back(r_sw * culling_.cell_axis(c));
+    // A unit vector within `spread` of the axis has a z at most `spread` lower; Ground misses
+    // every ray whose z is above -1e-9, so above 0 with a micro-radian to spare is sure.
+    const double lowest_z = cell_axes_.back().z() - BeamCulling::cell_spread_rad() - 1e-6;
+    const bool rising = !world_.scene.ground || lowest_z > 0.0;
+    sky_cells_.push_back(rising && culling_.cell_candidates(c).empty());
+  }
 }
 
 std::size_t Simulator::scan_count() const {
@@ -85,11 +97,51 @@ Trajectory Simulator::ground_truth(double rate_hz) const {
   return gt;
 }
 
-bool Simulator::cast_point(std::uint64_t index, PointRecord& point, bool& on_target) const {
+Simulator::UavCone Simulator::uav_cone(double first_s, double last_s) const {
+  UavCone cone;
+  if (!world_.uav || world_.flight.knots().empty()) return cone;
+  // Every position in the run is within `drift` of the middle one; the footprint margin of
+  // cast_point() grows with the distance, at most (distance + drift) * tan.
+  const double drift = world_.flight.max_speed() * 0.5 * (last_s - first_s) + 1e-6;
+  const Eigen::Vector3d oc =
+      world_.flight.position(0.5 * (first_s + last_s)) - world_.sensor_to_world.translation();
+  const double distance = oc.norm();
+  const double radius = world_.uav->bounding_radius_m + (distance + drift) * footprint_tan_ +
+                        drift + 1e-6;  // 1 um: passes_near()'s own rounding
+  if (!(distance > 1.001 * radius)) return cone;  // the sensor inside or at the sphere
+  const double sine = radius / distance;
+  cone.valid = true;
+  cone.axis = oc / distance;
+  // A ray whose angle to the axis exceeds asin(radius / distance) misses the sphere.
+  const double cosine = std::sqrt(1.0 - sine * sine);
+  cone.cos_limit = cosine - 1e-9;
+  // cos(asin(sine) + spread), the spread of a culling cell plus a micro-radian of rounding.
+  const double spread = BeamCulling::cell_spread_rad() + 1e-6;
+  cone.cos_cell_limit = cosine * std::cos(spread) - sine * std::sin(spread) - 1e-9;
+  return cone;
+}
+
+bool Simulator::surely_sky(const Beam& beam, const UavCone& cone) const {
+  const std::size_t c = culling_.cell(beam.azimuth_deg, beam.elevation_deg);
+  return c != BeamCulling::kOffGrid && sky_cells_[c] &&
+         (!world_.uav || cone.excludes_cell(cell_axes_[c]));
+}
+
+bool Simulator::cast_point(std::uint64_t index, const UavCone& cone, PointRecord& point,
+                           bool& on_target) const {
   const ReturnModelConfig& rc = config_.returns;
   const PointRandom random(config_.seed, index);
   const double t = pattern_.time_s(index);
   const Beam beam = pattern_.beam(index);
+  // Every draw is a pure function of its number, so a shot that returns nothing (half of them:
+  // the sky) can stop early without changing any other shot's noise; one surely in the sky
+  // needs not even its direction: its point is (0, 0, 0) whatever the angles.
+  const bool false_alarm = random.uniform(kFalseAlarm) < rc.false_alarm_rate;
+  if (!false_alarm && surely_sky(beam, cone)) {
+    point.line = static_cast<std::uint8_t>(beam.laser);
+    point.tag = 0;
+    return no_return(point, on_target);
+  }
   const Eigen::Matrix3d& r_sw = world_.sensor_to_world.linear();
   const Eigen::Vector3d origin = world_.sensor_to_world.translation();
   const Ray primary{origin, r_sw * direction_from_angles(beam.azimuth_deg, beam.elevation_deg)};
@@ -98,10 +150,10 @@ bool Simulator::cast_point(std::uint64_t index, PointRecord& point, bool& on_tar
   // are large against the 0.28 deg footprint and one ray says the same.
   std::optional<UavPose> uav;
   int samples = 1;
-  if (world_.uav) {
-    const Eigen::Vector3d centre = world_.flight.state(t).position;
+  if (world_.uav && !cone.excludes(primary.direction)) {
+    const Eigen::Vector3d centre = world_.flight.position(t);
     const double distance = (centre - origin).norm();
-    const double margin = distance * std::tan(0.5 * rc.divergence_vertical_deg * kDegToRad);
+    const double margin = distance * footprint_tan_;
     if (passes_near(primary, centre, world_.uav->bounding_radius_m + margin, kFarthestM)) {
       uav = uav_pose(t);
       samples = rc.footprint_samples;
@@ -158,9 +210,6 @@ bool Simulator::cast_point(std::uint64_t index, PointRecord& point, bool& on_tar
   on_target = returned && echo.target;
   point.line = static_cast<std::uint8_t>(beam.laser);
   point.tag = 0;
-  // Every draw is a pure function of its number, so a shot that returns nothing (half of them:
-  // the sky) can stop here without changing any other shot's noise.
-  const bool false_alarm = random.uniform(kFalseAlarm) < rc.false_alarm_rate;
   if (!returned && !false_alarm) return no_return(point, on_target);
   double azimuth = beam.azimuth_deg + rc.angular_noise_deg * random.normal(kAzimuthNoise);
   double elevation = beam.elevation_deg + rc.angular_noise_deg * random.normal(kElevationNoise);
@@ -194,10 +243,12 @@ void Simulator::points(std::uint64_t first, std::size_t count, ScanBuffer& out,
   if (on_target) on_target->clear();
   const double start_s = static_cast<double>(first) * pattern_.point_period_s();
   out.start_ns = std::llround((config_.clock_start_s + start_s) * 1e9);
+  const UavCone cone =
+      count > 0 ? uav_cone(pattern_.time_s(first), pattern_.time_s(first + count - 1)) : UavCone{};
   for (std::size_t j = 0; j < count; ++j) {
     PointRecord point;
     bool target = false;
-    const bool returned = cast_point(first + j, point, target);
+    const bool returned = cast_point(first + j, cone, point, target);
     if (!returned && config_.no_return == NoReturnPolicy::dropped) continue;
     point.offset_ns = static_cast<std::uint32_t>(
         std::llround(static_cast<double>(j) * pattern_.point_period_s() * 1e9));
@@ -222,6 +273,23 @@ std::optional<TargetHitScan> target_hit_row(std::size_t k, const ScanBuffer& sca
   return row;
 }
 
+constexpr std::size_t kScansPerChunk = 4;  // ~5 ms of casting: amortises a pipeline token
+
+/// Consecutive scans cast by one pipeline token.
+struct CastChunk {
+  std::size_t first = 0, count = 0;
+  std::array<ScanBuffer, kScansPerChunk> scans;
+  std::array<std::vector<std::uint8_t>, kScansPerChunk> on_target;
+  std::array<std::optional<TargetHitScan>, kScansPerChunk> hits;
+
+  void cast(const Simulator& simulator) {
+    for (std::size_t j = 0; j < count; ++j) {
+      simulator.scan(first + j, scans[j], &on_target[j]);
+      hits[j] = target_hit_row(first + j, scans[j], on_target[j]);
+    }
+  }
+};
+
 }  // namespace
 
 WrittenRecording write_recording(const Simulator& simulator, const std::filesystem::path& dir,
@@ -241,23 +309,44 @@ WrittenRecording write_recording(const Simulator& simulator, const std::filesyst
   RecordingWriter writer(dir, meta);
   WrittenRecording written;
   const std::size_t total = simulator.scan_count();
-  constexpr std::size_t kBatch = 64;  // scans cast together, then written in order
-  std::vector<ScanBuffer> batch(kBatch);
-  std::vector<std::vector<std::uint8_t>> on_target(kBatch);
   std::vector<TargetHitScan> hits;
-  for (std::size_t begin = 0; begin < total; begin += kBatch) {
-    const std::size_t n = std::min(kBatch, total - begin);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& range) {
-      for (std::size_t j = range.begin(); j < range.end(); ++j)
-        simulator.scan(begin + j, batch[j], &on_target[j]);
-    });
-    for (std::size_t j = 0; j < n; ++j) {
-      writer.write_scan(batch[j].view());
-      written.points += batch[j].size();
-      if (auto row = target_hit_row(begin + j, batch[j], on_target[j])) hits.push_back(*row);
-    }
-    if (progress) progress(begin + n, total);
-  }
+  // A pipeline rather than cast-a-batch-then-write: the ordered writer (checks, checksums, the
+  // kernel's copy) runs on one thread while the others go on casting, and no thread waits at a
+  // batch's end for the slowest scan. Chunks complete in order (the last stage is serial in
+  // order), so chunk c + tokens reuses the slots of chunk c, which is done by then.
+  const std::size_t tokens = 4 * static_cast<std::size_t>(tbb::global_control::active_value(
+                                     tbb::global_control::max_allowed_parallelism));
+  std::vector<CastChunk> slots(tokens);
+  std::size_t next_chunk = 0;
+  tbb::parallel_pipeline(
+      tokens,
+      tbb::make_filter<void, CastChunk*>(
+          tbb::filter_mode::serial_in_order,
+          [&](tbb::flow_control& fc) -> CastChunk* {
+            const std::size_t first = next_chunk * kScansPerChunk;
+            if (first >= total) {
+              fc.stop();
+              return nullptr;
+            }
+            CastChunk* chunk = &slots[next_chunk++ % tokens];
+            chunk->first = first;
+            chunk->count = std::min(kScansPerChunk, total - first);
+            return chunk;
+          }) &
+          tbb::make_filter<CastChunk*, CastChunk*>(tbb::filter_mode::parallel,
+                                                   [&](CastChunk* chunk) {
+                                                     chunk->cast(simulator);
+                                                     return chunk;
+                                                   }) &
+          tbb::make_filter<CastChunk*, void>(
+              tbb::filter_mode::serial_in_order, [&](CastChunk* chunk) {
+                for (std::size_t j = 0; j < chunk->count; ++j) {
+                  writer.write_scan(chunk->scans[j].view());
+                  written.points += chunk->scans[j].size();
+                  if (chunk->hits[j]) hits.push_back(*chunk->hits[j]);
+                }
+                if (progress) progress(chunk->first + chunk->count, total);
+              }));
   // Only where there is a target: a background recording has nothing to be hit.
   if (simulator.world().uav) writer.set_target_hits(std::move(hits));
   Trajectory gt = simulator.ground_truth(100.0);

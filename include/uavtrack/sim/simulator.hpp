@@ -67,22 +67,48 @@ class Simulator {
   void points(std::uint64_t first, std::size_t count, ScanBuffer& out,
               std::vector<std::uint8_t>* on_target = nullptr) const;
 
+  /// Directions that cannot pass near the UAV during a run of shots: those whose dot product
+  /// with `axis` is below `cos_limit` (a cone around a sphere holding every position of the
+  /// UAV and its footprint margin in the run). They skip the per-shot flight evaluation.
+  struct UavCone {
+    bool valid = false;
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+    double cos_limit = -2.0;
+    double cos_cell_limit = -2.0;  // the same for every direction within a culling cell's spread
+    bool excludes(const Eigen::Vector3d& direction) const {
+      return valid && direction.dot(axis) < cos_limit;
+    }
+    bool excludes_cell(const Eigen::Vector3d& cell_axis) const {
+      return valid && cell_axis.dot(axis) < cos_cell_limit;
+    }
+  };
+  UavCone uav_cone(double first_s, double last_s) const;
+
   UavPose uav_pose(double t) const;  // t from the start of the recording
   /// World-frame pose of the UAV centre at `rate_hz`, omitting times without ground truth.
   Trajectory ground_truth(double rate_hz = 100.0) const;
 
  private:
-  bool cast_point(std::uint64_t index, PointRecord& point, bool& on_target) const;
+  bool cast_point(std::uint64_t index, const UavCone& cone, PointRecord& point,
+                  bool& on_target) const;
+  // A beam in a sky cell, outside the UAV's cone, returns nothing: no direction is needed.
+  bool surely_sky(const Beam& beam, const UavCone& cone) const;
 
   World world_;
   SimulationConfig config_;
   HorizonScanPattern pattern_;
   BeamCulling culling_;
+  double footprint_tan_;
+  // Per culling cell: whether every beam in it rises (the ground cannot be hit) and no
+  // primitive is a candidate, and its centre's direction in the world frame.
+  std::vector<std::uint8_t> sky_cells_;
+  std::vector<Eigen::Vector3d> cell_axes_;
   std::size_t points_per_scan_;
 };
 
 /// Writes the whole simulation as a recording at `dir` (atomically, through RecordingWriter),
-/// casting batches of scans in parallel with TBB. `progress` is called with the scans done.
+/// casting scans in parallel with a TBB pipeline whose last stage writes them in order.
+/// `progress` is called with the scans done.
 struct WrittenRecording {
   std::size_t scan_count = 0;
   std::uint64_t points = 0;

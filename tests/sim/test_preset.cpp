@@ -18,6 +18,12 @@ bool shared_present() {
   return fs::is_directory(fs::path(UAVTRACK_SOURCE_DIR) / ".." / "shared");
 }
 
+bool uses_shared_mocap(const fs::path& preset) {
+  std::ifstream in(preset);
+  const std::string text{std::istreambuf_iterator<char>(in), {}};
+  return text.find("\"shared_mocap\"") != std::string::npos;
+}
+
 void write(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
   std::ofstream(p) << text;
@@ -59,8 +65,10 @@ TEST(Preset, EveryShippedPresetLoads) {
   const auto names = list_presets(kDatasets);
   ASSERT_GE(names.size(), 5u);
   for (const std::string& name : names) {
-    if (name.starts_with("hall-") && !shared_present()) continue;
-    const PreparedSimulation p = prepare_simulation(find_preset(name, kDatasets));
+    const fs::path preset = find_preset(name, kDatasets);
+    // A preset replaying a shared flight needs ../shared, which a clone may lack.
+    if (uses_shared_mocap(preset) && !shared_present()) continue;
+    const PreparedSimulation p = prepare_simulation(preset);
     EXPECT_EQ(p.meta.provenance["preset"], name);
     EXPECT_GT(p.simulator.scan_count(), 0u) << name;
     EXPECT_EQ(p.input_hash.size(), 16u);

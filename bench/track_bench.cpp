@@ -3,18 +3,29 @@
 //   TrackGroup/<backend>/N:<n>/configs:<c>  c configurations over ONE shared window stream
 //   TrackSeparate/<backend>/N:<n>/configs:<c>  the same c configurations as c track() calls
 //   TrackProfile/<paper|robust>/N:<n>  one configuration of that profile (KF, brute force)
+//   TrackRecording/<paper|robust>/N:<n>  the same over the whole default recording
+//     (datasets/generated/open-field-paper, 90 s, returns only, as `uavtrack run` tracks it;
+//     not registered when the recording is missing: `make perf` simulates it first)
 // Group vs separate shows what sharing the window saves the sweep (the build is paid once).
 // Counter sensor_s_per_s: seconds of sensor data tracked per second of wall time (the robust
 // profile's goal: a 90 s recording in under 1 s on one core, i.e. >= 90).
 // Counter frames_per_s: tracker frames per second of wall time, all configurations together.
 // Stream: 1 s of synthetic Horizon-density scans (2,400 points per 10 ms, a 0.5 m target at
-// ~10 m taking ~20 of them), so the benchmark needs no recording.
+// ~10 m taking ~20 of them), so the benchmark needs no recording. Its background is noise, not a
+// scene: every return lands in a voxel never seen before, which the robust profile's scene model
+// must learn, so TrackProfile/robust is a worst case and TrackRecording/robust is the goal's
+// measure (a static scene returns to the voxels it has already filled).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <random>
 #include <vector>
 
+#include "uavtrack/engine/plan.hpp"
+#include "uavtrack/io/recording.hpp"
 #include "uavtrack/sim/preset.hpp"
 #include "uavtrack/track/filter.hpp"
 #include "uavtrack/track/profile.hpp"
@@ -116,6 +127,42 @@ void track_profile(benchmark::State& state, const std::string& profile) {
       sensor_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// The default recording's returns, as `uavtrack run` tracks them; nullptr when it is missing.
+struct RecordingStream {
+  Recording recording;
+  ReturnScans returns;
+  std::string id;
+};
+
+const RecordingStream* recording_stream() {
+  static const std::optional<RecordingStream> s = []() -> std::optional<RecordingStream> {
+    const auto dir = sim::default_datasets_dir() / "generated" / "open-field-paper";
+    if (!std::filesystem::exists(dir / "recording.json")) return std::nullopt;
+    try {
+      Recording rec = Recording::open(dir, Verify::lazy);
+      ReturnScans returns(rec.scans());
+      std::string id = engine::describe(rec).id + " (returns only)";
+      return RecordingStream{std::move(rec), std::move(returns), std::move(id)};
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "track_bench: %s; TrackRecording not registered\n", e.what());
+      return std::nullopt;
+    }
+  }();
+  return s ? &*s : nullptr;
+}
+
+void track_recording(benchmark::State& state, const std::string& profile, int n) {
+  const RecordingStream& s = *recording_stream();
+  TrackerConfig config = tracker_profile(profile, sim::default_datasets_dir());
+  config.integration.scans_per_frame = n;
+  const TrackStart start = track_start(s.recording.meta());
+  for (auto _ : state) benchmark::DoNotOptimize(track(s.returns.scans(), start, config).size());
+  const double sensor_s = static_cast<double>(s.returns.scans().size()) * 0.01;
+  state.counters["sensor_s_per_s"] = benchmark::Counter(
+      sensor_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.SetLabel(s.id);
+}
+
 BENCHMARK_CAPTURE(track_profile, paper, "paper")->ArgName("N")->Arg(2)->Arg(10)->Arg(50);
 BENCHMARK_CAPTURE(track_profile, robust, "robust")->ArgName("N")->Arg(2)->Arg(10)->Arg(50);
 
@@ -143,7 +190,17 @@ void register_groups() {
   }
 }
 
-const bool registered = (register_groups(), true);
+void register_recording() {
+  if (recording_stream() == nullptr) return;
+  for (const std::string profile : {"paper", "robust"})
+    for (const int n : {2, 10, 50})
+      benchmark::RegisterBenchmark(
+          ("TrackRecording/" + profile + "/N:" + std::to_string(n)).c_str(), track_recording,
+          profile, n)
+          ->Unit(benchmark::kMillisecond);
+}
+
+const bool registered = (register_groups(), register_recording(), true);
 
 }  // namespace
 }  // namespace uavtrack

@@ -23,7 +23,10 @@ $(BUILD)/CMakeCache.txt: | deps
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
-test: build
+# Builds what ctest runs (the CLI, the test and corpus-replay binaries), not the benchmarks:
+# `make bench` and `make perf` build those, and CI's perf smoke compiles them with -Werror.
+test: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS) --target uavtrack_tests
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 # The same tests under AddressSanitizer + UndefinedBehaviorSanitizer (clang, -O1, line tables

@@ -2,10 +2,11 @@
 //   filter_step/<kf|ekf|cv|imm>  one predict + update step
 //   TrackGroup/<backend>/N:<n>/configs:<c>  c configurations over ONE shared window stream
 //   TrackSeparate/<backend>/N:<n>/configs:<c>  the same c configurations as c track() calls
-//   TrackProfile/<paper|robust>/N:<n>  one configuration of that profile (KF, brute force)
-//   TrackRecording/<paper|robust>/N:<n>  the same over the whole default recording
+//   track_profile/<paper|robust|robust_octomap>/N:<n>  one profile (KF, brute force)
+//   TrackRecording/<paper|robust|robust_octomap>/N:<n>  the same over the default recording
 //     (datasets/generated/open-field-paper, 90 s, returns only, as `uavtrack run` tracks it;
-//     not registered when the recording is missing: `make perf` simulates it first)
+//     not registered when the recording is missing: `make perf` simulates it first);
+//     robust_octomap: robust with the octomap scene store (free-space rays)
 // Group vs separate shows what sharing the window saves the sweep (the build is paid once).
 // Counter sensor_s_per_s: seconds of sensor data tracked per second of wall time (the robust
 // profile's goal: a 90 s recording in under 1 s on one core, i.e. >= 90).
@@ -22,6 +23,8 @@
 #include <filesystem>
 #include <optional>
 #include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "uavtrack/engine/plan.hpp"
@@ -115,9 +118,11 @@ void track_group_bench(benchmark::State& state, const std::string& backend, bool
 }
 
 // One profile's tracking of the stream: every option of `robust` on, against `paper`.
-void track_profile(benchmark::State& state, const std::string& profile) {
+void track_profile(benchmark::State& state, const std::string& profile,
+                   SceneStore store = SceneStore::voxels) {
   const auto scans = views();
   TrackerConfig config = tracker_profile(profile, sim::default_datasets_dir());
+  config.background.store = store;
   config.integration.scans_per_frame = static_cast<int>(state.range(0));
   TrackStart start{0.0, target_at(0)};
   start.target_radius_m = 0.35;
@@ -151,9 +156,11 @@ const RecordingStream* recording_stream() {
   return s ? &*s : nullptr;
 }
 
-void track_recording(benchmark::State& state, const std::string& profile, int n) {
+void track_recording(benchmark::State& state, const std::string& profile, int n,
+                     SceneStore store) {
   const RecordingStream& s = *recording_stream();
   TrackerConfig config = tracker_profile(profile, sim::default_datasets_dir());
+  config.background.store = store;
   config.integration.scans_per_frame = n;
   const TrackStart start = track_start(s.recording.meta());
   for (auto _ : state) benchmark::DoNotOptimize(track(s.returns.scans(), start, config).size());
@@ -165,6 +172,11 @@ void track_recording(benchmark::State& state, const std::string& profile, int n)
 
 BENCHMARK_CAPTURE(track_profile, paper, "paper")->ArgName("N")->Arg(2)->Arg(10)->Arg(50);
 BENCHMARK_CAPTURE(track_profile, robust, "robust")->ArgName("N")->Arg(2)->Arg(10)->Arg(50);
+BENCHMARK_CAPTURE(track_profile, robust_octomap, "robust", SceneStore::octomap)
+    ->ArgName("N")
+    ->Arg(2)
+    ->Arg(10)
+    ->Arg(50);
 
 BENCHMARK_CAPTURE(filter_step, kf, FilterKind::kf);
 BENCHMARK_CAPTURE(filter_step, ekf, FilterKind::ekf);
@@ -192,12 +204,16 @@ void register_groups() {
 
 void register_recording() {
   if (recording_stream() == nullptr) return;
-  for (const std::string profile : {"paper", "robust"})
+  const std::pair<std::string, SceneStore> variants[] = {{"paper", SceneStore::voxels},
+                                                          {"robust", SceneStore::voxels},
+                                                          {"robust_octomap", SceneStore::octomap}};
+  for (const auto& [name, store] : variants) {
+    const std::string profile = name == "paper" ? "paper" : "robust";
     for (const int n : {2, 10, 50})
-      benchmark::RegisterBenchmark(
-          ("TrackRecording/" + profile + "/N:" + std::to_string(n)).c_str(), track_recording,
-          profile, n)
+      benchmark::RegisterBenchmark(("TrackRecording/" + name + "/N:" + std::to_string(n)).c_str(),
+                                   track_recording, profile, n, store)
           ->Unit(benchmark::kMillisecond);
+  }
 }
 
 const bool registered = (register_groups(), register_recording(), true);

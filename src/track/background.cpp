@@ -2,7 +2,9 @@
 #include "uavtrack/track/background.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace uavtrack {
 namespace {
@@ -20,6 +22,31 @@ std::size_t slot_of(std::uint64_t key, std::size_t mask) {
   key *= 0xc4ceb9fe1a85ec53ull;
   key ^= key >> 33;
   return static_cast<std::size_t>(key) & mask;
+}
+
+// Enough triples to draw three floor returns with near certainty when half the returns are floor.
+constexpr int kSupportTrials = 64;
+
+// The plane continues under the target rather than ending beside it: seen from the centre's foot
+// on the plane, the points lie all around (no gap of half a turn between their directions).
+bool extends_under(const std::vector<Eigen::Vector3d>& points, const Plane& plane,
+                   const Eigen::Vector3d& centre) {
+  const Eigen::Vector3d u = plane.normal.unitOrthogonal(), v = plane.normal.cross(u);
+  const Eigen::Vector3d foot = centre - plane.distance(centre) * plane.normal;
+  std::vector<double> angles;
+  angles.reserve(points.size());
+  for (const auto& p : points) angles.push_back(std::atan2(v.dot(p - foot), u.dot(p - foot)));
+  if (angles.empty()) return false;
+  std::sort(angles.begin(), angles.end());
+  double widest = angles.front() + 2 * M_PI - angles.back();  // across the wrap
+  for (std::size_t i = 1; i < angles.size(); ++i)
+    widest = std::max(widest, angles[i] - angles[i - 1]);
+  return widest < M_PI;
+}
+
+bool could_support(const Plane& plane, const Eigen::Vector3d& centre, double max_distance_m) {
+  const double d = plane.distance(centre);
+  return std::abs(d) <= max_distance_m && (d > 0) == (plane.distance(Eigen::Vector3d::Zero()) > 0);
 }
 
 }  // namespace
@@ -79,6 +106,35 @@ std::optional<Plane> fit_plane(const std::vector<Eigen::Vector3d>& points, std::
   Plane plane;
   plane.normal = solver.eigenvectors().col(0).normalized();
   plane.offset = plane.normal.dot(mean);
+  return plane;
+}
+
+std::optional<Plane> fit_support_plane(const std::vector<Eigen::Vector3d>& points,
+                                       const Eigen::Vector3d& centre, double max_distance_m,
+                                       std::size_t min_points, double max_rms_m) {
+  if (points.size() < std::max<std::size_t>(min_points, 3)) return std::nullopt;
+  std::mt19937 rng(1);
+  const auto pick = [&]() -> const Eigen::Vector3d& { return points[rng() % points.size()]; };
+  std::vector<Eigen::Vector3d> best, inliers;
+  for (int trial = 0; trial < kSupportTrials; ++trial) {
+    const Eigen::Vector3d& a = pick();
+    const Eigen::Vector3d& b = pick();
+    const Eigen::Vector3d& c = pick();
+    const Eigen::Vector3d normal = (b - a).cross(c - a);
+    if (normal.norm() < 1e-6) continue;  // collinear (or repeated) picks
+    Plane candidate;
+    candidate.normal = normal.normalized();
+    candidate.offset = candidate.normal.dot(a);
+    if (!could_support(candidate, centre, max_distance_m)) continue;
+    inliers.clear();
+    for (const auto& p : points)
+      if (std::abs(candidate.distance(p)) <= max_rms_m) inliers.push_back(p);
+    if (inliers.size() > best.size()) std::swap(best, inliers);
+  }
+  std::optional<Plane> plane = fit_plane(best, min_points, max_rms_m);
+  if (!plane || !could_support(*plane, centre, max_distance_m) ||
+      !extends_under(best, *plane, centre))
+    return std::nullopt;
   return plane;
 }
 
@@ -154,6 +210,8 @@ bool BackgroundModel::set_support(const std::vector<Eigen::Vector3d>& around_sta
   }
   // A surface, not clutter: the residual of a floor seen at a grazing angle is a few cm.
   support_ = fit_plane(ring, 20, 0.04);
+  // Not one surface: the one the target stands on may still be most of it.
+  if (!support_) support_ = fit_support_plane(ring, centre, target_radius + 0.1, 20, 0.04);
   support_centre_ = centre;
   support_radius_ = region_radius;
   support_thickness_ = 0.06;

@@ -57,6 +57,8 @@ class RobustLane final : public Lane {
       : c_(config), start_(start), out_(out), target_radius_(start.target_radius_m) {
     if (c_.background.enabled) {
       background_.emplace(c_.background.voxel_m, c_.background.persist_s);
+      if (c_.background.store == SceneStore::octomap)
+        background_->use_octomap(c_.background.octomap);
       for (const ScanView& scan : start.background)
         for (std::size_t i = 0; i < scan.x.size(); ++i)
           background_->mark_scene(scan.x[i], scan.y[i], scan.z[i], 0.0f);
@@ -112,6 +114,7 @@ class RobustLane final : public Lane {
       const double guard_m =
           initial && !resting_unseen() ? target_radius_ + 0.2 : c_.background.guard_m;
       const double guard2 = guard_m * guard_m;
+      if (guard) background_->free_space(scan, *guard, guard_m, static_cast<float>(t));
       for (std::size_t i = 0; i < scan.size(); ++i) {
         const Eigen::Vector3d p(scan.x[i], scan.y[i], scan.z[i]);
         if (guard && (p - *guard).squaredNorm() < guard2) continue;

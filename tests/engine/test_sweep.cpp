@@ -452,6 +452,23 @@ TEST_F(SweepTest, AdaptiveIntegrationIsAScansValueWithAGroupPerCombination) {
   EXPECT_THROW(spec_from_json({{"scans", {2, "fast"}}}, "sweep.json"), InputError);
 }
 
+TEST_F(SweepTest, TheOctomapSceneStoreGivesTheSameBytesForAnyThreadCount) {
+  SweepSpec s = spec();
+  s.backends = {"brute"};
+  s.filters = {FilterKind::kf};
+  s.trackers = load_profiles({"robust"});
+  s.trackers.front().name = "robust-octomap";
+  s.trackers.front().config.background.store = SceneStore::octomap;
+  run_sweep(s, options("octomap1", 1));
+  run_sweep(s, options("octomap2", 2));
+  const auto one = result_files(*root_ / "octomap1");
+  EXPECT_EQ(one, result_files(*root_ / "octomap2"));
+  bool recorded = false;  // the runs say which store they used
+  for (const auto& [path, bytes] : one)
+    recorded = recorded || bytes.find(R"("store":"octomap")") != std::string::npos;
+  EXPECT_TRUE(recorded);
+}
+
 TEST_F(SweepTest, BadSpecsAreUsageErrors) {
   SweepSpec s = spec();
   s.scans_per_frame = {0};

@@ -1,12 +1,15 @@
 #pragma once
 // A synthetic hall for the robust tracker's tests: a floor 1.2 m below the sensor and a wall
 // ahead, a 0.5 m target that sits on the floor, takes off and flies; the target hides what is
-// behind it (a ray is stopped by the first thing it meets), and a scene of any density. The
-// flight is a function of time so a test can ask where the target was.
+// behind it (a ray is stopped by the first thing it meets), optionally a box that is taken away
+// after a while, and a scene of any density. The flight is a function of time so a test can ask
+// where the target was.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -34,6 +37,9 @@ struct FloorScene {
   };
   /// Scans in [hidden_from_s, hidden_to_s) have no target returns (an occlusion).
   double hidden_from_s = -1, hidden_to_s = -1;
+  /// A box in the hall (none when empty) until box_until_s, then taken away.
+  Eigen::AlignedBox3d box;
+  double box_until_s = 1e9;
 
   double start_s() const { return static_cast<double>(start_ns) * 1e-9; }
   Eigen::Vector3d centre_at(double t) const { return path(*this, t - start_s()); }
@@ -55,6 +61,7 @@ struct FloorScene {
                                   std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
         double range = (wall_x) / dir.x();
         if (dir.z() < 0) range = std::min(range, floor_z / dir.z());
+        if (s < box_until_s) range = std::min(range, box_range(dir));
         const Eigen::Vector3d p = dir * range;
         if (!hidden && blocked(c, p)) continue;  // the target is in front: its return instead
         push(scan, p, offset);
@@ -75,6 +82,19 @@ struct FloorScene {
     const double along = c.dot(p) / p.squaredNorm();
     if (along <= 0 || along >= 1) return false;
     return (c - along * p).norm() < target_radius_m;
+  }
+
+  /// Where the ray from the sensor along `dir` enters the box (slabs); infinity if it misses.
+  double box_range(const Eigen::Vector3d& dir) const {
+    double near = 0, far = std::numeric_limits<double>::infinity();
+    if (box.isEmpty()) return far;
+    for (int a = 0; a < 3; ++a) {
+      double t0 = box.min()[a] / dir[a], t1 = box.max()[a] / dir[a];
+      if (t0 > t1) std::swap(t0, t1);
+      near = std::max(near, t0);
+      far = std::min(far, t1);
+    }
+    return near <= far ? near : std::numeric_limits<double>::infinity();
   }
 
   static void push(ScanBuffer& scan, const Eigen::Vector3d& p, std::uint32_t offset) {

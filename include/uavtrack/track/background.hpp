@@ -15,8 +15,12 @@
 // non-repetitive pattern).
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
+
+#include "uavtrack/io/scan.hpp"
 
 namespace uavtrack {
 
@@ -34,6 +38,7 @@ class VoxelTimes {
   /// Inserts the key (first seen at t) or returns the existing entry.
   Entry& touch(std::uint64_t key, float t);
   const Entry* find(std::uint64_t key) const;
+  Entry* find(std::uint64_t key) { return const_cast<Entry*>(std::as_const(*this).find(key)); }
   std::size_t size() const { return size_; }
   void clear();
 
@@ -53,6 +58,24 @@ struct Plane {
 /// with fewer than `min_points` or an RMS residual above `max_rms_m` (not a surface).
 std::optional<Plane> fit_plane(const std::vector<Eigen::Vector3d>& points, std::size_t min_points,
                                double max_rms_m);
+
+/// The plane under a resting target when the returns around it are not all one surface (an
+/// object passing above it, a wall's foot): the plane most points lie on (RANSAC over triples
+/// from a fixed seed, inliers within `max_rms_m`, then fit_plane over them) among those with the
+/// target's centre within `max_distance_m`, on the sensor's side (the origin: a surface seen
+/// from behind the target cannot be what it stands on), and inside the inliers' extent. nullopt
+/// when no plane qualifies.
+std::optional<Plane> fit_support_plane(const std::vector<Eigen::Vector3d>& points,
+                                       const Eigen::Vector3d& centre, double max_distance_m,
+                                       std::size_t min_points, double max_rms_m);
+
+// The octomap store (octomap_scene.hpp): the occupancy of the scene voxels, which free-space
+// rays lower. Its header needs OctoMap's; this one does not.
+struct OctomapSceneConfig;
+class OctomapScene;
+struct OctomapSceneDelete {
+  void operator()(OctomapScene* scene) const;
+};
 
 class BackgroundModel {
  public:
@@ -78,6 +101,18 @@ class BackgroundModel {
 
   std::size_t scene_voxels() const { return scene_voxels_; }
 
+  /// The octomap store (BackgroundConfig::store): every scene voxel gets an occupancy that
+  /// free_space() lowers, and leaves the scene once it is more likely free. Before anything is
+  /// learned.
+  void use_octomap(const OctomapSceneConfig& config);
+  /// Free-space updates from one scan (octomap store; nothing otherwise): a few of the rays from
+  /// the sensor's origin that pass within the config's focus_m of `focus` (the track), traced
+  /// through that region and short of their returns, clear the scene voxels they cross; their
+  /// returns beyond `guard_m` of the track count for the scene voxels they fall in.
+  void free_space(const ScanView& scan, const Eigen::Vector3d& focus, double guard_m, float t);
+  /// Leaves of the octomap store's tree (the voxels rays have reached); 0 for the voxel store.
+  std::size_t occupancy_leaves() const;
+
  private:
   std::uint64_t key(float x, float y, float z) const;
   std::uint64_t key(std::int64_t i, std::int64_t j, std::int64_t k) const;
@@ -93,6 +128,8 @@ class BackgroundModel {
   Eigen::Vector3d support_centre_ = Eigen::Vector3d::Zero();
   double support_radius_ = 0;
   double support_thickness_ = 0;
+  std::unique_ptr<OctomapScene, OctomapSceneDelete> octomap_;  // null: the voxel store
+  std::vector<std::uint32_t> in_focus_;                        // free_space()'s rays
 };
 
 }  // namespace uavtrack

@@ -149,6 +149,31 @@ constexpr std::span<const json_io::Name<MissPolicy>> names(MissPolicy) {
 
 // The robust tracker's parts (docs/tracking.md): each off in the `paper` profile, on in `robust`.
 
+/// Where the background model keeps the scene (background.hpp). voxels: a set of scene voxels,
+/// never forgotten. octomap: the same set with an occupancy per voxel in an OctoMap
+/// (octomap_scene.hpp) that free-space rays from the sensor lower, so that what moves away
+/// leaves the scene.
+enum class SceneStore { voxels, octomap };
+inline constexpr json_io::Name<SceneStore> kSceneStoreNames[] = {{SceneStore::voxels, "voxels"},
+                                                                 {SceneStore::octomap, "octomap"}};
+constexpr std::span<const json_io::Name<SceneStore>> names(SceneStore) {
+  return kSceneStoreNames;
+}
+
+/// The octomap store's free-space updates, bounded for cost: a ray per return would trace ~100
+/// voxels for each of 240,000 returns a second. Only rays near the track are traced, and only
+/// there: the space the target is about to enter is the space whose state matters.
+struct OctomapSceneConfig {
+  double focus_m = 1.5;       // the part of a ray within this distance of the track is traced
+  int rays_per_scan = 32;     // at most this many rays a scan, spread over those near the track
+  double margin_m = 0.5;      // a ray clears nothing this close to its return, or ...
+  double margin_ratio = 0.1;  // ... this fraction of its range if more: a floor seen from 1 m
+                              // up lies within 0.1 m of a ray for its last 0.1 x range
+  double prob_hit = 0.7;      // OctoMap's sensor model and its defaults: a return in a voxel,
+  double prob_miss = 0.4;     // a ray through it, and the clamp (where a voxel learned as scene
+  double clamp_max = 0.97;    // starts: 9 rays more than returns clear it)
+};
+
 /// A model of the static scene (background.hpp): returns in scene voxels never count as the
 /// target, so a UAV that takes off from a floor or passes a wall is not measured as the floor.
 struct BackgroundConfig {
@@ -157,6 +182,8 @@ struct BackgroundConfig {
   double persist_s = 0.3;     // a voxel is scene once it returned points this far apart in time
   double guard_m = 0.8;       // returns this close to the track are never learned (a hovering UAV)
   bool support_plane = true;  // the surface the target starts on continues under it
+  SceneStore store = SceneStore::voxels;
+  OctomapSceneConfig octomap;  // store octomap only
 };
 
 /// The search region from the filter's uncertainty instead of a fixed radius.
@@ -300,6 +327,18 @@ void fields(V& v, S& integration) {
   v("adaptive", integration.adaptive);
 }
 
+template <class V, json_io::Either<OctomapSceneConfig> S>
+void fields(V& v, S& o) {
+  // focus_m is bounded: a traced segment (2 focus_m long) must fit OctoMap's ray of 1e5 keys.
+  v("focus_m", o.focus_m, json_io::within(0.01, 100));
+  v("rays_per_scan", o.rays_per_scan, json_io::at_least(0));
+  v("margin_m", o.margin_m, json_io::at_least(0));
+  v("margin_ratio", o.margin_ratio, json_io::within(0, 1));
+  v("prob_hit", o.prob_hit, json_io::within(0.5, 0.999));
+  v("prob_miss", o.prob_miss, json_io::within(0.001, 0.5));
+  v("clamp_max", o.clamp_max, json_io::within(0.5, 0.999));
+}
+
 template <class V, json_io::Either<BackgroundConfig> S>
 void fields(V& v, S& b) {
   v("enabled", b.enabled);
@@ -307,6 +346,10 @@ void fields(V& v, S& b) {
   v("persist_s", b.persist_s, json_io::positive);
   v("guard_m", b.guard_m, json_io::positive);
   v("support_plane", b.support_plane);
+  if (!json_io::writing<V> || b.store != SceneStore::voxels) {  // the voxel store keeps its bytes
+    v("store", b.store);
+    v("octomap", b.octomap);
+  }
 }
 
 template <class V, json_io::Either<GateConfig> S>

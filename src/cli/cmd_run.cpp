@@ -91,7 +91,7 @@ std::string frames_csv(const std::vector<FrameResult>& frames, const RunEvaluati
     out += f.detected ? ",1," : ",0,";
     out += std::to_string(f.points);
     for (const double t : {f.integrate_s, f.search_s, f.filter_s}) (out += ','), append(out, t);
-    out += f.tracked ? ",tracked\n" : ",lost\n";
+    out += !f.tracked ? ",lost\n" : f.predicted ? ",predicted\n" : ",tracked\n";
   }
   return out;
 }

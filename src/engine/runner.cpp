@@ -176,7 +176,8 @@ std::span<const ScanView> prefix(std::span<const ScanView> scans, const Group& g
 
 bool same_frame(const FrameResult& a, const FrameResult& b) {
   return a.stamp_s == b.stamp_s && a.estimate == b.estimate && a.search_centre == b.search_centre &&
-         a.detected == b.detected && a.points == b.points && a.tracked == b.tracked;
+         a.detected == b.detected && a.points == b.points && a.tracked == b.tracked &&
+         a.predicted == b.predicted;
 }
 
 // The first frame where `check` (a prefix run) differs from `reference`, if any.

@@ -18,7 +18,8 @@ template <typename Part>
 Percentiles of(const std::vector<FrameResult>& frames, Part part) {
   std::vector<double> values;
   values.reserve(frames.size());
-  for (const FrameResult& f : frames) values.push_back(part(f));
+  for (const FrameResult& f : frames)
+    if (!f.predicted) values.push_back(part(f));  // a prediction between frames costs nothing
   return percentiles(std::move(values));
 }
 

@@ -41,14 +41,15 @@ std::optional<Eigen::Vector3d> position_at(const Trajectory& trajectory, double 
 TrackQuality track_quality(const std::vector<FrameResult>& frames, const Trajectory& estimate_world,
                            const Trajectory& ground_truth, const QualityOptions& options) {
   TrackQuality q;
-  std::size_t detections = 0;
+  std::size_t detections = 0, searched = 0;  // predictions between frames search nothing
   std::uint64_t points = 0;
   for (const FrameResult& f : frames) {
+    searched += f.predicted ? 0 : 1;
     detections += f.detected ? 1 : 0;
     points += f.detected ? f.points : 0;
   }
-  if (!frames.empty())
-    q.detection_rate = static_cast<double>(detections) / static_cast<double>(frames.size());
+  if (searched > 0)
+    q.detection_rate = static_cast<double>(detections) / static_cast<double>(searched);
   if (detections > 0)
     q.points_per_detection = static_cast<double>(points) / static_cast<double>(detections);
 

@@ -34,6 +34,10 @@ void validate(const TrackerConfig& c) {
   } catch (const UsageError& e) {
     throw UsageError(std::string("config: ") + e.what());
   }
+  if (c.output.every_scan && c.miss == MissPolicy::hold)
+    throw UsageError(
+        "config: output.every_scan: miss \"hold\" outputs the last position, not a prediction "
+        "between frames (use miss \"predict\")");
   if (const auto& a = c.integration.adaptive) {
     if (c.integration.sliding)
       throw UsageError("config: integration.adaptive: adaptive integration is tumbling only");

@@ -47,8 +47,8 @@ Eigen::Vector3d CovarianceOnlyEkf::predict(double stamp_s) {
   return position();
 }
 
-void CovarianceOnlyEkf::update(const Eigen::Vector3d& z) {
-  position_update(x_, P_, z, kf_.sigma_z);
+void CovarianceOnlyEkf::update_scaled(const Eigen::Vector3d& z, double noise_scale) {
+  position_update(x_, P_, z, kf_.sigma_z * noise_scale);
 }
 
 void CovarianceOnlyEkf::miss(MissPolicy) {

@@ -36,8 +36,8 @@ Eigen::Vector3d CvExtendedKalmanFilter::predict(double stamp_s) {
   return position();
 }
 
-void CvExtendedKalmanFilter::update(const Eigen::Vector3d& z) {
-  position_update(x_, P_, z, params_.sigma_z);
+void CvExtendedKalmanFilter::update_scaled(const Eigen::Vector3d& z, double noise_scale) {
+  position_update(x_, P_, z, params_.sigma_z * noise_scale);
 }
 
 void CvExtendedKalmanFilter::miss(MissPolicy policy) {

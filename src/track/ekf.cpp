@@ -122,9 +122,9 @@ Eigen::Vector3d ExtendedKalmanFilter::predict(double stamp_s) {
   return position();
 }
 
-void ExtendedKalmanFilter::update(const Eigen::Vector3d& z) {
+void ExtendedKalmanFilter::update_scaled(const Eigen::Vector3d& z, double noise_scale) {
   align_heading(z);
-  position_update(x_, P_, z, params_.sigma_z);
+  position_update(x_, P_, z, params_.sigma_z * noise_scale);
   x_[kYaw] = wrap_angle(x_[kYaw]);
 }
 

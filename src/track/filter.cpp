@@ -1,8 +1,8 @@
 // make_filter: the one place that maps FilterKind to a filter.
 #include "uavtrack/track/covariance_only_ekf.hpp"
 #include "uavtrack/track/cv.hpp"
-#include "uavtrack/track/cv_naive.hpp"
 #include "uavtrack/track/cv_ekf.hpp"
+#include "uavtrack/track/cv_naive.hpp"
 #include "uavtrack/track/ekf.hpp"
 #include "uavtrack/track/imm.hpp"
 #include "uavtrack/track/kf.hpp"
@@ -31,6 +31,22 @@ std::unique_ptr<Filter> make_cv(const CvParams& params, double stamp_s,
 
 std::unique_ptr<Filter> make_cv_naive(double stamp_s, const Eigen::Vector3d& position) {
   return std::make_unique<ConstantVelocityTracker>(stamp_s, position);
+}
+
+double measurement_sigma(const TrackerConfig& config) {
+  switch (config.filter) {
+    case FilterKind::kf:
+    case FilterKind::cv_ekf:
+      return config.kf.sigma_z;
+    case FilterKind::ekf:
+      return config.ekf.model == EkfModel::covariance_only ? config.kf.sigma_z : config.ekf.sigma_z;
+    case FilterKind::imm:
+      return config.imm.sigma_z;
+    case FilterKind::cv:
+    case FilterKind::cv_naive:
+      return 0;
+  }
+  return 0;
 }
 
 std::unique_ptr<Filter> make_filter(const TrackerConfig& config, double stamp_s,

@@ -85,12 +85,13 @@ Eigen::Vector3d InteractingMultipleModel::predict(double stamp_s) {
   return position();
 }
 
-void InteractingMultipleModel::update(const Eigen::Vector3d& z) {
+void InteractingMultipleModel::update_scaled(const Eigen::Vector3d& z, double noise_scale) {
+  const double sigma_z = params_.sigma_z * noise_scale;
   Probabilities log_weight;
   for (int m = 0; m < kModes; ++m) {
     log_weight[m] =
-        std::log(mu_[m]) + position_log_likelihood(models_[m].x, models_[m].P, z, params_.sigma_z);
-    position_update(models_[m].x, models_[m].P, z, params_.sigma_z);
+        std::log(mu_[m]) + position_log_likelihood(models_[m].x, models_[m].P, z, sigma_z);
+    position_update(models_[m].x, models_[m].P, z, sigma_z);
   }
   // Normalised in the log domain: far from a model the likelihoods underflow to 0.
   const Probabilities w = (log_weight.array() - log_weight.maxCoeff()).exp();

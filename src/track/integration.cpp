@@ -9,15 +9,11 @@
 #include "uavtrack/core/error.hpp"
 
 namespace uavtrack {
-namespace {
-
 std::int64_t scan_end_ns(const ScanView& scan) {
   if (scan.last_shot_offset_ns) return scan.start_ns + *scan.last_shot_offset_ns;
   const auto last = std::max_element(scan.offset_ns.begin(), scan.offset_ns.end());
   return scan.start_ns + (last == scan.offset_ns.end() ? 0 : static_cast<std::int64_t>(*last));
 }
-
-}  // namespace
 
 WindowStream::WindowStream(std::span<const ScanView> scans, const IntegrationConfig& config)
     : scans_(scans), config_(config) {

@@ -55,8 +55,8 @@ Eigen::Vector3d KalmanFilter::predict(double stamp_s) {
   return position();
 }
 
-void KalmanFilter::update(const Eigen::Vector3d& z) {
-  position_update(x_, P_, z, params_.sigma_z);
+void KalmanFilter::update_scaled(const Eigen::Vector3d& z, double noise_scale) {
+  position_update(x_, P_, z, params_.sigma_z * noise_scale);
 }
 
 Eigen::Vector3d KalmanFilter::extrapolate(double stamp_s) const {

@@ -42,7 +42,13 @@ class Lane {
   virtual ~Lane() = default;
   virtual void step(const NeighborSearch& search, const FrameInput& frame) = 0;
   virtual Motion motion() const = 0;
+  /// output.every_scan: appends the prediction to `stamp_s` (after the last frame's stamp) as a
+  /// predicted result, when there is a track to predict.
+  virtual void output_between(double stamp_s) = 0;
 };
+
+/// The predicted result of output_between: `filter`'s motion to `stamp_s`.
+FrameResult prediction_between(const Filter& filter, double stamp_s);
 
 /// Throws UsageError when `config` needs the points found (needs_points()) and `search` does
 /// not return them exactly.

@@ -1,6 +1,7 @@
 // The paper's Algorithm 1, one frame at a time: predict to the window's end, take the mean of
 // the points within the radius as the measurement, update (or miss). With recency_tau_s the
 // mean is weighted toward the newest points, as the authors' code does.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -81,6 +82,9 @@ class PaperLane final : public Lane {
   }
 
   Motion motion() const override { return motion_of(*filter_); }
+  void output_between(double stamp_s) override {
+    out_.push_back(prediction_between(*filter_, stamp_s));
+  }
 
  private:
   std::unique_ptr<Filter> filter_;
@@ -102,6 +106,16 @@ void require_points(const TrackerConfig& config, const NeighborSearch& search) {
         std::string(search.name()) +
         "' does not return exactly: use an exact backend (brute, pcl-kdtree, nanoflann, "
         "pcl-octree, voxel-hash)");
+}
+
+FrameResult prediction_between(const Filter& filter, double stamp_s) {
+  FrameResult r;
+  r.stamp_s = stamp_s;
+  r.predicted = true;
+  r.estimate = filter.extrapolate(std::max(stamp_s, filter.stamp()));
+  r.search_centre = r.estimate;
+  r.detected = false;
+  return r;
 }
 
 Motion motion_of(const Filter& filter) {

@@ -89,6 +89,11 @@ class RobustLane final : public Lane {
     return {last_position_, 0.0};  // lost: the last position, and a long window to find it in
   }
 
+  // Lost (no filter): nothing to output, as the lost frame itself outputs nothing.
+  void output_between(double stamp_s) override {
+    if (filter_) out_.push_back(prediction_between(*filter_, stamp_s));
+  }
+
  private:
   // --- background -----------------------------------------------------------------------
   void learn(std::span<const ScanView> arrived) {
@@ -291,7 +296,7 @@ class RobustLane final : public Lane {
     if (found.points > 0) {
       const double t = std::max(c_.measurement.point_time ? found.time_s : end, filter_->stamp());
       filter_->predict(t);
-      filter_->update(found.position);
+      filter_->update_scaled(found.position, noise_scale(found.points));
       last_detection_s_ = t;
       last_position_ = filter_->position();
       left_start_ =
@@ -317,6 +322,14 @@ class RobustLane final : public Lane {
       filter_.reset();
       r.tracked = false;
     }
+  }
+
+  // The measurement noise of a centroid of n returns over sigma_z (measurement.point_spread).
+  double noise_scale(std::size_t n) const {
+    const double sigma_z = measurement_sigma(c_);
+    if (c_.measurement.point_spread <= 0 || sigma_z <= 0 || n == 0) return 1.0;
+    const double spread = c_.measurement.point_spread * target_radius_ / sigma_z;
+    return std::sqrt(1 + spread * spread / static_cast<double>(n));
   }
 
   bool lost(double t) const {
@@ -393,8 +406,8 @@ class RobustLane final : public Lane {
   std::vector<Eigen::Vector3d> support_points_;
   bool support_done_ = false;
   std::size_t support_ring_points_ = 0;  // returns around the start beyond the target's sphere
-  bool left_start_ = false;  // the track has been away from the known start
-  bool unseen_at_start_ = false;  // a known start, and no detection since
+  bool left_start_ = false;              // the track has been away from the known start
+  bool unseen_at_start_ = false;         // a known start, and no detection since
 };
 
 }  // namespace

@@ -49,6 +49,19 @@ std::unique_ptr<detail::Lane> make_lane(const TrackerConfig& config, const Track
                          : detail::make_paper_lane(config, start, search, out);
 }
 
+// output.every_scan: the lane's prediction at the end of each scan that arrived since the
+// previous frame (stamped after `after_ns`), except the last, whose end is the frame's stamp.
+void output_between(detail::Lane& lane, std::span<const ScanView> arrived, std::int64_t after_ns,
+                    std::int64_t before_ns) {
+  std::int64_t last_ns = after_ns;
+  for (const ScanView& scan : arrived) {
+    const std::int64_t end_ns = scan_end_ns(scan);
+    if (end_ns <= last_ns || end_ns >= before_ns) continue;  // stamps strictly increasing
+    lane.output_between(static_cast<double>(end_ns) * 1e-9);
+    last_ns = end_ns;
+  }
+}
+
 // Adaptive integration: before each frame the lane's motion and the points of the last frames
 // choose the next window (adaptive_integration.hpp); an incomplete last window is dropped.
 std::vector<FrameResult> track_adaptive(std::span<const ScanView> scans, const TrackStart& start,
@@ -63,6 +76,7 @@ std::vector<FrameResult> track_adaptive(std::span<const ScanView> scans, const T
   detail::Motion motion{start.position_sensor, 0.0};  // at rest at the start
   ScanWindow window;
   bool detected = true;
+  std::int64_t stamp_ns = 0;  // the previous frame's
   for (;;) {
     if (lane) motion = lane->motion();
     const ScanWindow next = chooser.next(window, detected, motion.position.norm(), motion.speed_mps);
@@ -78,7 +92,10 @@ std::vector<FrameResult> track_adaptive(std::span<const ScanView> scans, const T
       TrackStart lane_start = start;
       lane_start.stamp_s = std::min(start.stamp_s, frame.stamp_s);
       lane = make_lane(config, lane_start, *search, results);
+    } else if (config.output.every_scan) {
+      output_between(*lane, frame.arrived, stamp_ns, cursor.stamp_ns());
     }
+    stamp_ns = cursor.stamp_ns();
     lane->step(*search, frame);
     chooser.record(next.size(), results.back().points);
     detected = results.back().detected;
@@ -126,7 +143,7 @@ std::vector<std::vector<FrameResult>> track_group(std::span<const ScanView> scan
   std::vector<std::unique_ptr<detail::Lane>> lanes;
   lanes.reserve(configs.size());
   for (std::size_t i = 0; i < configs.size(); ++i) {
-    results[i].reserve(stream.frame_count());
+    results[i].reserve(configs[i].output.every_scan ? scans.size() : stream.frame_count());
     lanes.push_back(make_lane(configs[i], lane_start, *search, results[i]));
   }
 
@@ -143,7 +160,11 @@ std::vector<std::vector<FrameResult>> track_group(std::span<const ScanView> scan
     frame.arrived =
         scans.subspan(std::max(first, arrived_until), first + n - std::max(first, arrived_until));
     arrived_until = first + n;
-    for (const auto& lane : lanes) lane->step(*search, frame);
+    for (std::size_t i = 0; i < lanes.size(); ++i) {
+      if (k > 0 && configs[i].output.every_scan)
+        output_between(*lanes[i], frame.arrived, stream.stamp_ns(k - 1), stream.stamp_ns(k));
+      lanes[i]->step(*search, frame);
+    }
   }
   return results;
 }

@@ -185,6 +185,12 @@ struct MeasurementConfig {
   /// their centroid: the measurement is moved away from the sensor, along the line of sight, by
   /// this fraction of the target's radius. 0: the centroid itself.
   double surface_offset = 0;
+  /// > 0: the measurement's noise is that of the centroid of the n returns found, spread over
+  /// the target's disc facing the sensor with this standard deviation per axis, as a fraction
+  /// of its radius (a disc hit uniformly: 0.5): sigma = sqrt(sigma_z^2 + (spread r)^2 / n), so
+  /// the filter's sigma_z is the noise of a centroid of many returns and one return counts
+  /// little. 0: sigma_z whatever n.
+  double point_spread = 0;
 };
 
 /// Declaring the track lost, outputting nothing while it is, and re-acquiring it.
@@ -200,6 +206,16 @@ struct LossConfig {
   /// in view is corrected without waiting for max_unseen_s. 0: only a lost track searches.
   /// Needs the background model (without it every target-sized patch of scene is a candidate).
   double early_search_s = 0;
+};
+
+/// What the tracker outputs besides one estimate per frame.
+struct OutputConfig {
+  /// Between two frames, an estimate at the end of every scan that arrived in between: the
+  /// filter's prediction to that time from the frames before (no search, no measurement, so
+  /// causal). A tumbling N-scan window then outputs at the scan rate, not every N scans; with
+  /// sliding windows every scan is a frame already and nothing is added. Invalid with miss
+  /// "hold" (whose output is the last position, not a prediction).
+  bool every_scan = false;
 };
 
 struct TrackerConfig {
@@ -218,12 +234,13 @@ struct TrackerConfig {
   GateConfig gate;
   MeasurementConfig measurement;
   LossConfig loss;
+  OutputConfig output;
 
   /// Any part of the robust tracker on: the loop works on the points found, not their sum.
   bool robust() const {
     return background.enabled || gate.adaptive || measurement.mode_seeking ||
            measurement.point_time || measurement.deskew || measurement.surface_offset > 0 ||
-           loss.enabled;
+           measurement.point_spread > 0 || loss.enabled;
   }
   /// The loop needs the points found, not only their sum: only exact backends give them.
   bool needs_points() const { return robust() || measurement.recency_tau_s > 0; }
@@ -325,6 +342,8 @@ void fields(V& v, S& m) {
   if (!json_io::writing<V> || m.deskew) v("deskew", m.deskew);
   if (!json_io::writing<V> || m.surface_offset > 0)
     v("surface_offset", m.surface_offset, json_io::within(0.0, 1.0));
+  if (!json_io::writing<V> || m.point_spread > 0)
+    v("point_spread", m.point_spread, json_io::within(0.0, 1.0));
 }
 
 template <class V, json_io::Either<LossConfig> S>
@@ -339,6 +358,11 @@ void fields(V& v, S& l) {
   // Written only when on: every configuration of before keeps its bytes and sweep identity.
   if (!json_io::writing<V> || l.early_search_s > 0)
     v("early_search_s", l.early_search_s, json_io::at_least(0));
+}
+
+template <class V, json_io::Either<OutputConfig> S>
+void fields(V& v, S& o) {
+  v("every_scan", o.every_scan);
 }
 
 template <class V, json_io::Either<TrackerConfig> S>
@@ -357,6 +381,8 @@ void fields(V& v, S& c) {
   v("gate", c.gate);
   v("measurement", c.measurement);
   v("loss", c.loss);
+  // Written only when on: every configuration of before keeps its bytes and sweep identity.
+  if (!json_io::writing<V> || c.output.every_scan) v("output", c.output);
 }
 
 /// Throws UsageError naming the first bad field (N < 1, radius <= 0, a sigma <= 0, NaN ...,

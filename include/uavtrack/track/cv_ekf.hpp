@@ -17,7 +17,8 @@ class CvExtendedKalmanFilter final : public Filter {
   CvExtendedKalmanFilter(const KfParams& params, double stamp_s, const Eigen::Vector3d& position);
 
   Eigen::Vector3d predict(double stamp_s) override;
-  void update(const Eigen::Vector3d& measurement) override;
+  void update(const Eigen::Vector3d& measurement) override { update_scaled(measurement, 1.0); }
+  void update_scaled(const Eigen::Vector3d& measurement, double noise_scale) override;
   void miss(MissPolicy policy) override;
   Eigen::Vector3d position() const override { return x_.head<3>(); }
   double stamp() const override { return stamp_s_; }

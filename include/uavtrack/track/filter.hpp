@@ -1,8 +1,8 @@
 #pragma once
 // The filters behind the tracking loop, one per file (kf.cpp, ekf.cpp, cv.cpp, cv_ekf.cpp,
-// imm.cpp, cv_naive.cpp, covariance_only_ekf.cpp). Per frame the loop calls predict(stamp) for the search centre, then
-// update(measurement) when points were found or miss(policy) when none were; position() is the
-// frame's estimate.
+// imm.cpp, cv_naive.cpp, covariance_only_ekf.cpp). Per frame the loop calls predict(stamp) for the
+// search centre, then update(measurement) when points were found or miss(policy) when none were;
+// position() is the frame's estimate.
 #include <Eigen/Core>
 #include <memory>
 
@@ -17,6 +17,12 @@ class Filter {
   virtual Eigen::Vector3d predict(double stamp_s) = 0;
   /// Corrects the prediction of the current stamp with a measured position.
   virtual void update(const Eigen::Vector3d& measurement) = 0;
+  /// As update(), with the measurement noise's standard deviation (sigma_z) multiplied by
+  /// `noise_scale` > 0: a measurement known to be better or worse than the configured one.
+  /// Filters without a noise model (cv, cv-naive) ignore the scale.
+  virtual void update_scaled(const Eigen::Vector3d& measurement, double /*noise_scale*/) {
+    update(measurement);
+  }
   /// No measurement at the current stamp. predict: the prediction stands (KF/EKF) or the
   /// extrapolation does (CV); hold: the position of the previous stamp is kept.
   virtual void miss(MissPolicy policy) = 0;
@@ -34,6 +40,10 @@ class Filter {
   /// time since its last detection); a Kalman filter's search region is the gate's business.
   virtual double search_radius(double /*stamp_s*/, double base_m) const { return base_m; }
 };
+
+/// The measurement noise (sigma_z, m) of the filter `config.filter`; 0 for the filters without
+/// one (cv, cv-naive).
+double measurement_sigma(const TrackerConfig& config);
 
 /// The filter `config.filter` with its parameters, at rest at `position` at `stamp_s`.
 std::unique_ptr<Filter> make_filter(const TrackerConfig& config, double stamp_s,

@@ -55,12 +55,16 @@ class WindowCursor {
   /// window goes back or past the scans.
   void load(std::size_t first, std::size_t end, NeighborSearch& search);
   double stamp_s() const { return static_cast<double>(stamp_ns_) * 1e-9; }
+  std::int64_t stamp_ns() const { return stamp_ns_; }
 
  private:
   std::span<const ScanView> scans_;
   std::size_t first_ = 0, end_ = 0;  // the window loaded
   std::int64_t newest_ns_ = 0, stamp_ns_ = 0;
 };
+
+/// When a scan ends: its last shot's time (a frame's stamp is the latest of its scans' ends).
+std::int64_t scan_end_ns(const ScanView& scan);
 
 /// The recording's mean time between scans (0.01 s for fewer than two scans).
 double mean_scan_period_s(std::span<const ScanView> scans);

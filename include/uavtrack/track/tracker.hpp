@@ -19,6 +19,9 @@ struct FrameResult {
   Eigen::Vector3d search_centre = Eigen::Vector3d::Zero();  // the prediction searched around
   bool detected = false;                                    // at least one point found
   bool tracked = true;       // false: the track is lost and the frame outputs no estimate
+  /// An output between frames (output.every_scan): the prediction to a scan's end from the
+  /// frames before; no search, no measurement (detected false, no points, no times).
+  bool predicted = false;
   std::uint64_t points = 0;  // points found (weight, for approximate backends)
   // Wall time of each part of the frame (steady clock). integrate = window update + build(); in
   // track_group() the window is shared, so every configuration reports the same integrate_s.

@@ -100,6 +100,7 @@ TEST(EveryScanOutput, SlidingAndSingleScanFramesAddNothing) {
 TEST(EveryScanOutput, IsUnwrittenWhenOffAndRejectedWithHold) {
   TrackerConfig c = profile_with("paper", 10);
   EXPECT_FALSE(to_json(c).contains("output"));
+  EXPECT_FALSE(profile_with("robust", 10).output.every_scan);  // off in both profiles
   c.output.every_scan = true;
   EXPECT_TRUE(config_from_json(to_json(c)).output.every_scan);
   EXPECT_FALSE(c.robust());  // the paper loop predicts between frames as well
@@ -147,6 +148,7 @@ TEST(PointSpread, OneReturnCountsLessThanACentroidOfMany) {
   s.scans = test::views(s.buffers);
   TrackerConfig plain = profile_with("robust", 1);
   plain.kf.sigma_z = 0.03;
+  plain.measurement.point_spread = 0;
   plain.measurement.surface_offset = 0.5;  // the hemisphere's centroid is r / 2 in front
   TrackerConfig spread = plain;
   spread.measurement.point_spread = 0.5;
@@ -162,6 +164,7 @@ TEST(PointSpread, OneReturnCountsLessThanACentroidOfMany) {
 TEST(PointSpread, IsUnwrittenWhenZeroAndAFraction) {
   TrackerConfig c = profile_with("paper", 2);
   EXPECT_FALSE(to_json(c).at("measurement").contains("point_spread"));
+  EXPECT_EQ(profile_with("robust", 2).measurement.point_spread, 0.6);  // on in robust
   c.measurement.point_spread = 0.5;
   EXPECT_EQ(config_from_json(to_json(c)).measurement.point_spread, 0.5);
   EXPECT_TRUE(c.robust());

@@ -193,6 +193,17 @@ if(UAVTRACK_TESTS)
   # What ctest runs, and nothing else (`make test` builds this target, not the benchmarks).
   add_custom_target(uavtrack_tests)
   add_dependencies(uavtrack_tests uavtrack)
+  # The tests' own code (the cases, gtest, the expected values) is built for build time: -O1
+  # compiles a test TU in 24-31 % less CPU than -O3 (docs/perf.md, "Build time"). The libraries
+  # under test keep the build type's optimisation; IEEE arithmetic is the same at every level
+  # (no fast-math, no FMA on baseline x86-64), so no result changes.
+  function(uavtrack_test_optimisation target)
+    target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
+  endfunction()
+  # The allocation counter replaces global new and delete over malloc and free: inlined into a
+  # caller's TU (a unity batch), GCC takes the pairs for mismatched (-Wmismatched-new-delete).
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/tests/engine/allocation_counter.cpp
+                              PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   foreach(layer core io sim search track eval engine plot perf report cli)
     file(GLOB test_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${layer}/*.cpp)
     if(NOT test_sources)
@@ -201,6 +212,7 @@ if(UAVTRACK_TESTS)
     set(target uavtrack_test_${layer})
     add_executable(${target} ${test_sources})
     add_dependencies(uavtrack_tests ${target})
+    uavtrack_test_optimisation(${target})
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src/${layer})
     target_compile_definitions(${target} PRIVATE ${UAVTRACK_SOURCE_DIR_DEFINE}
       UAVTRACK_CLI_PATH="$<TARGET_FILE:uavtrack>")
@@ -274,6 +286,7 @@ if(UAVTRACK_TESTS AND fuzz_sources)
   add_executable(uavtrack_fuzz_replay ${fuzz_sources}
                  ${PROJECT_SOURCE_DIR}/tests/fuzz/replay/replay_main.cpp)
   add_dependencies(uavtrack_tests uavtrack_fuzz_replay)
+  uavtrack_test_optimisation(uavtrack_fuzz_replay)
   foreach(source ${fuzz_sources})
     get_filename_component(name ${source} NAME_WE)
     uavtrack_fuzz_link(uavtrack_fuzz_replay ${name})

@@ -262,7 +262,7 @@ void bench_track(benchmark::State& state, const std::string& backend, bool slidi
   double integrate_s = 0, search_s = 0, total_s = 0;
   for (auto _ : state) {
     const double t0 = cpu_seconds();
-    const std::vector<FrameResult> result = track(scans, start, config);
+    const FrameResults result = track(scans, start, config);
     total_s += cpu_seconds() - t0;
     frames += result.size();
     for (const FrameResult& r : result) {

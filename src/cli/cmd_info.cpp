@@ -5,6 +5,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <span>
 
 #include "command.hpp"
 #include "uavtrack/io/recording.hpp"
@@ -55,7 +56,7 @@ Stats period_stats(const Recording& rec) {
 }
 
 /// Share of [begin, end] within kCoverageWindowS of a ground-truth stamp (sorted stamps).
-double coverage(const std::vector<double>& stamps, double begin, double end) {
+double coverage(std::span<const double> stamps, double begin, double end) {
   if (!(end > begin)) return 0.0;
   double covered = 0, reached = begin;
   for (double t : stamps) {

@@ -27,7 +27,7 @@ namespace uavtrack::cli {
 /// Everything callgrind counts for a replay happens inside this function: scripts/perf runs
 /// valgrind with --collect-atstart=no --toggle-collect='*measured_replay*'. Kept out of line
 /// (and out of the anonymous namespace) so its name survives optimisation.
-[[gnu::noinline]] std::vector<FrameResult> measured_replay(std::span<const ScanView> scans,
+[[gnu::noinline]] FrameResults measured_replay(std::span<const ScanView> scans,
                                                            const TrackStart& start,
                                                            const TrackerConfig& config) {
   return track(scans, start, config);
@@ -58,7 +58,7 @@ struct ReplayOptions {
 };
 
 /// FNV-1a over the estimates: a replay prints it so two runs can be seen to agree.
-std::uint64_t checksum(const std::vector<FrameResult>& frames) {
+std::uint64_t checksum(const FrameResults& frames) {
   std::uint64_t h = 1469598103934665603ULL;
   const auto mix = [&h](const void* data, std::size_t size) {
     const auto* bytes = static_cast<const unsigned char*>(data);
@@ -84,7 +84,7 @@ int run_replay(const ReplayOptions& o) {
   config.integration.sliding = o.sliding;
   make_search(config.backend);  // an unknown name fails here, before anything is measured
 
-  const std::vector<FrameResult> frames = measured_replay(scans, recording.start(), config);
+  const FrameResults frames = measured_replay(scans, recording.start(), config);
   std::size_t detected = 0;
   for (const FrameResult& f : frames) detected += f.detected ? 1 : 0;
   std::cout << "replay " << o.backend << " " << (o.sliding ? "sliding" : "tumbling")

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -65,41 +66,49 @@ void append(std::string& out, double v) {
   out.append(buffer, end);
 }
 
-// One row per frame, world frame; the ground truth interpolated at the frame's stamp (empty
-// outside the ground truth's span). A frame whose track was lost has no estimate (empty
-// estimate and error, state `lost`).
-std::string frames_csv(const std::vector<FrameResult>& frames, const RunEvaluation& e,
-                       const Trajectory& gt) {
-  std::string out =
-      "time_s,est_x,est_y,est_z,gt_x,gt_y,gt_z,error_m,detected,points,integrate_s,search_s,"
-      "filter_s,state\n";
-  std::size_t estimate = 0;  // frames without an estimate are not in estimate_world
-  for (const FrameResult& f : frames) {
-    append(out, f.stamp_s);
-    const Eigen::Vector3d* p = f.tracked ? &e.estimate_world.positions[estimate++] : nullptr;
-    for (int i = 0; i < 3; ++i) {
-      out += ',';
-      if (p) append(out, (*p)[i]);
-    }
-    if (const auto truth = position_at(gt, f.stamp_s)) {
-      for (int i = 0; i < 3; ++i) (out += ','), append(out, (*truth)[i]);
-      out += ',';
-      if (p) append(out, (*p - *truth).norm());
-    } else {
-      out += ",,,,";
-    }
-    out += f.detected ? ",1," : ",0,";
-    out += std::to_string(f.points);
-    for (const double t : {f.integrate_s, f.search_s, f.filter_s}) (out += ','), append(out, t);
-    out += f.tracked ? ",tracked\n" : ",lost\n";
+// Frame f's row, world frame; the ground truth interpolated at the frame's stamp (empty
+// outside the ground truth's span). A frame whose track was lost has no estimate (p null:
+// empty estimate and error, state `lost`).
+void append_frame_row(std::string& out, const FrameResult& f, const Eigen::Vector3d* p,
+                      const Trajectory& gt) {
+  append(out, f.stamp_s);
+  for (int i = 0; i < 3; ++i) {
+    out += ',';
+    if (p) append(out, (*p)[i]);
   }
-  return out;
+  if (const auto truth = position_at(gt, f.stamp_s)) {
+    for (int i = 0; i < 3; ++i) (out += ','), append(out, (*truth)[i]);
+    out += ',';
+    if (p) append(out, (*p - *truth).norm());
+  } else {
+    out += ",,,,";
+  }
+  out += f.detected ? ",1," : ",0,";
+  out += std::to_string(f.points);
+  for (const double t : {f.integrate_s, f.search_s, f.filter_s}) (out += ','), append(out, t);
+  out += f.tracked ? ",tracked\n" : ",lost\n";
 }
+
+// One row per frame, streamed: a long run's text is never held whole.
+void write_frames_csv(std::ostream& out, const FrameResults& frames, const RunEvaluation& e,
+                      const Trajectory& gt) {
+  out << "time_s,est_x,est_y,est_z,gt_x,gt_y,gt_z,error_m,detected,points,integrate_s,search_s,"
+         "filter_s,state\n";
+  std::size_t estimate = 0;  // frames without an estimate are not in estimate_world
+  std::string row;
+  for (const FrameResult& f : frames) {
+    row.clear();
+    append_frame_row(row, f, f.tracked ? &e.estimate_world.positions[estimate++] : nullptr, gt);
+    out << row;
+  }
+}
+
+using FileWriter = std::function<void(std::ostream&)>;
 
 // The run's files appear together or not at all: staged beside the output folder, then
 // swapped in. A folder holding anything else is not ours to replace.
 void write_outputs(const fs::path& output,
-                   const std::vector<std::pair<std::string, std::string>>& files) {
+                   const std::vector<std::pair<std::string, FileWriter>>& files) {
   fs::path dir = fs::absolute(output).lexically_normal();
   if (!dir.has_filename()) dir = dir.parent_path();  // "out/"
   if (fs::exists(dir)) {
@@ -113,7 +122,7 @@ void write_outputs(const fs::path& output,
   }
   const fs::path staged = temporary_sibling(dir);
   try {
-    for (const auto& [name, text] : files) write_text_atomically(staged / name, text);
+    for (const auto& [name, fill] : files) write_file_atomically(staged / name, fill);
     replace_directory(staged, dir);
   } catch (...) {
     std::error_code ignored;
@@ -150,7 +159,7 @@ int run(const RunOptions& o) {
   ApeOptions ape_options;
   ape_options.t_max_diff = o.t_max_diff;
   TrackedRun run = std::move(tracked.run(std::span(&config, 1), ape_options).front());
-  const std::vector<FrameResult>& frames = run.frames;
+  const FrameResults& frames = run.frames;
   const RunEvaluation& e = run.evaluation;
 
   nlohmann::json summary = to_json(e);
@@ -158,9 +167,11 @@ int run(const RunOptions& o) {
   summary["tracker"] = o.tracker;
   summary["config"] = to_json(config);
 
-  write_outputs(o.output, {{"estimate.tum", format_tum(e.estimate_world)},
-                           {"frames.csv", frames_csv(frames, e, rec.ground_truth())},
-                           {"summary.json", summary.dump(2) + "\n"}});
+  write_outputs(o.output,
+                {{"estimate.tum", [&](std::ostream& out) { write_tum(out, e.estimate_world); }},
+                 {"frames.csv",
+                  [&](std::ostream& out) { write_frames_csv(out, frames, e, rec.ground_truth()); }},
+                 {"summary.json", [&](std::ostream& out) { out << summary.dump(2) << "\n"; }}});
   std::cout << o.output << ": " << frames.size() << " frames, APE mean " << e.ape.mean
             << " m (rmse " << e.ape.rmse << ", " << e.ape.matched << " matched), coverage "
             << e.quality.coverage << " (in view " << e.quality.observable.coverage

@@ -3,6 +3,12 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "streamed_json.hpp"
 
 namespace uavtrack::engine {
 namespace {
@@ -15,33 +21,68 @@ nlohmann::json percentiles(const Percentiles& p) {
   return {{"p50", p.p50}, {"p95", p.p95}, {"p99", p.p99}, {"max", p.max}};
 }
 
-}  // namespace
-
-nlohmann::json run_record(const Combination& c, const RecordingInfo& recording,
-                          const std::vector<FrameResult>& frames, const RunEvaluation& ev,
-                          const std::string& code, const FrameSource& source) {
-  // The error of each frame from the association (frames without a ground-truth match: null).
-  std::vector<double> error(ev.estimate_world.size(), std::numeric_limits<double>::quiet_NaN());
+// The error of each estimate from the association (estimates without a ground-truth match: NaN).
+ScratchVector<double> estimate_errors(const RunEvaluation& ev) {
+  ScratchVector<double> error(ev.estimate_world.size(), std::numeric_limits<double>::quiet_NaN());
   for (std::size_t k = 0; k < ev.ape.association.est_index.size() && k < ev.ape.errors.size(); ++k)
     if (ev.ape.association.est_index[k] < error.size())
       error[ev.ape.association.est_index[k]] = ev.ape.errors[k];
-  nlohmann::json t = nlohmann::json::array(), x = t, y = t, z = t, e = t, detected = t, points = t;
-  for (std::size_t k = 0; k < ev.estimate_world.size(); ++k) {
-    const Eigen::Vector3d& p = ev.estimate_world.positions[k];
-    t.push_back(rounded(ev.estimate_world.stamps[k], 1e6));
-    x.push_back(rounded(p.x(), 1e5));
-    y.push_back(rounded(p.y(), 1e5));
-    z.push_back(rounded(p.z(), 1e5));
-    if (std::isfinite(error[k]))
-      e.push_back(rounded(error[k], 1e5));
-    else
-      e.push_back(nullptr);
-  }
-  for (const FrameResult& f : frames) {
-    if (!f.tracked) continue;  // per estimate, as t, x, y, z
-    detected.push_back(f.detected ? 1 : 0);
-    points.push_back(f.points);
-  }
+  return error;
+}
+
+// The tracked frames (one per estimate, as t, x, y, z), for their detected and points arrays.
+ScratchVector<const FrameResult*> tracked_frames(const FrameResults& frames) {
+  ScratchVector<const FrameResult*> tracked;
+  for (const FrameResult& f : frames)
+    if (f.tracked) tracked.push_back(&f);
+  return tracked;
+}
+
+// A trajectory's t, x, y, z arrays, rounded (1 us, 10 um).
+std::vector<std::pair<std::string, JsonWriter>> trajectory_arrays(const Trajectory& trajectory) {
+  const std::size_t n = trajectory.size();
+  const auto coordinate = [&trajectory, n](int axis) -> JsonWriter {
+    return [&trajectory, n, axis](std::ostream& out) {
+      write_array(out, n, [&](std::size_t k) { return rounded(trajectory.positions[k][axis], 1e5); });
+    };
+  };
+  return {{"t",
+           [&trajectory, n](std::ostream& out) {
+             write_array(out, n, [&](std::size_t k) { return rounded(trajectory.stamps[k], 1e6); });
+           }},
+          {"x", coordinate(0)},
+          {"y", coordinate(1)},
+          {"z", coordinate(2)}};
+}
+
+// The record's "frames" member: counts, then the per-estimate arrays streamed.
+void write_frames_member(std::ostream& out, const FrameResults& frames, const RunEvaluation& ev,
+                         const FrameSource& source) {
+  const ScratchVector<double> error = estimate_errors(ev);
+  const ScratchVector<const FrameResult*> tracked = tracked_frames(frames);
+  auto arrays = trajectory_arrays(ev.estimate_world);
+  arrays.emplace_back("error", [&](std::ostream& o) {
+    write_array(o, error.size(), [&](std::size_t k) -> nlohmann::json {
+      if (std::isfinite(error[k])) return rounded(error[k], 1e5);
+      return nullptr;
+    });
+  });
+  arrays.emplace_back("detected", [&](std::ostream& o) {
+    write_array(o, tracked.size(), [&](std::size_t k) { return tracked[k]->detected ? 1 : 0; });
+  });
+  arrays.emplace_back("points", [&](std::ostream& o) {
+    write_array(o, tracked.size(), [&](std::size_t k) { return tracked[k]->points; });
+  });
+  write_object(out,
+               {{"count", frames.size()},
+                {"computed_by_backend", source.computed},
+                {"compared_with_brute", source.compared}},
+               std::move(arrays));
+}
+
+// Everything of a run's record but its "frames" member.
+nlohmann::json run_summary(const Combination& c, const RecordingInfo& recording,
+                           const RunEvaluation& ev, const std::string& code) {
   const ApeStats& a = ev.ape;
   const TrackQuality& q = ev.quality;
   nlohmann::json record = {{"hash", c.hash},
@@ -68,33 +109,24 @@ nlohmann::json run_record(const Combination& c, const RecordingInfo& recording,
                              {"time_to_first_loss_s", q.time_to_first_loss_s},
                              {"detection_rate", q.detection_rate},
                              {"points_per_detection", q.points_per_detection},
-                             {"observable", to_json(q.observable)}}},
-                           {"frames",
-                            {{"count", frames.size()},
-                             {"computed_by_backend", source.computed},
-                             {"compared_with_brute", source.compared},
-                             {"t", t},
-                             {"x", x},
-                             {"y", y},
-                             {"z", z},
-                             {"error", e},
-                             {"detected", detected},
-                             {"points", points}}}};
+                             {"observable", to_json(q.observable)}}}};
   if (!c.tracker.empty()) record["tracker"] = c.tracker;
   return record;
 }
 
-nlohmann::json recording_record(const RecordingInfo& info, const Recording& recording) {
-  const Trajectory& gt = recording.ground_truth();
-  nlohmann::json t = nlohmann::json::array(), x = t, y = t, z = t;
-  for (std::size_t k = 0; k < gt.size(); ++k) {
-    t.push_back(rounded(gt.stamps[k], 1e6));
-    x.push_back(rounded(gt.positions[k].x(), 1e5));
-    y.push_back(rounded(gt.positions[k].y(), 1e5));
-    z.push_back(rounded(gt.positions[k].z(), 1e5));
-  }
+}  // namespace
+
+void write_run_record(std::ostream& out, const Combination& c, const RecordingInfo& recording,
+                      const FrameResults& frames, const RunEvaluation& ev, const std::string& code,
+                      const FrameSource& source) {
+  write_object(out, run_summary(c, recording, ev, code),
+               {{"frames", [&](std::ostream& o) { write_frames_member(o, frames, ev, source); }}});
+}
+
+void write_recording_record(std::ostream& out, const RecordingInfo& info,
+                            const Recording& recording) {
   const RecordingMeta& meta = recording.meta();
-  return {{"id", info.id},
+  const nlohmann::json summary = {{"id", info.id},
           {"name", info.name},
           {"scans", info.scan_count},
           {"points", info.points},
@@ -102,8 +134,12 @@ nlohmann::json recording_record(const RecordingInfo& info, const Recording& reco
           {"scan_period_s", meta.scan_period_s},
           {"sensor", meta.sensor.model},
           {"target", meta.target.name},
-          {"provenance", meta.provenance},
-          {"ground_truth", {{"t", t}, {"x", x}, {"y", y}, {"z", z}}}};
+          {"provenance", meta.provenance}};
+  const Trajectory& gt = recording.ground_truth();
+  write_object(out, summary,
+               {{"ground_truth", [&](std::ostream& o) {
+                   write_object(o, nlohmann::json::object(), trajectory_arrays(gt));
+                 }}});
 }
 
 nlohmann::json timing_record(const Group& g, const RecordingInfo& recording,

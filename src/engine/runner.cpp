@@ -100,8 +100,9 @@ void prepare_store(const Sweep& s) {
   s.store.remove_partials();
   ResultStore::write_json(s.store.manifest_path(), manifest(s.spec, s.plan));
   for (const Loaded& r : s.recordings)
-    ResultStore::write_json(s.store.recording_path(r.info.id),
-                            recording_record(r.info, r.tracked.recording()), false);
+    ResultStore::write_streamed(s.store.recording_path(r.info.id), [&](std::ostream& out) {
+      write_recording_record(out, r.info, r.tracked.recording());
+    });
 }
 
 // 3. What is left to do, per group of this shard.
@@ -180,7 +181,7 @@ bool same_frame(const FrameResult& a, const FrameResult& b) {
 }
 
 // The first frame where `check` (a prefix run) differs from `reference`, if any.
-std::optional<std::size_t> first_difference(const std::vector<std::vector<FrameResult>>& check,
+std::optional<std::size_t> first_difference(const std::vector<FrameResults>& check,
                                             const std::vector<TrackedRun>& reference) {
   for (std::size_t k = 0; k < check.size(); ++k)
     for (std::size_t i = 0; i < check[k].size(); ++i)
@@ -297,9 +298,10 @@ class AccuracyPass {
   void store_run(std::size_t c, const Loaded& rec, const TrackedRun& run,
                  const FrameSource& source) {
     const Combination& combination = s_.plan.combinations[c];
-    ResultStore::write_json(
-        s_.store.run_path(combination.hash),
-        run_record(combination, rec.info, run.frames, run.evaluation, s_.plan.code, source), false);
+    ResultStore::write_streamed(s_.store.run_path(combination.hash), [&](std::ostream& out) {
+      write_run_record(out, combination, rec.info, run.frames, run.evaluation, s_.plan.code,
+                       source);
+    });
     ++ran_;
     if (s_.options.on_run_stored) s_.options.on_run_stored(combination);
     progress_.advance();

@@ -1,6 +1,7 @@
 #include "uavtrack/engine/store.hpp"
 
 #include <optional>
+#include <ostream>
 
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/io/atomic_file.hpp"
@@ -56,6 +57,15 @@ void ResultStore::write_json(const fs::path& path, const nlohmann::json& j, bool
   const std::string text = j.dump(pretty ? 1 : -1) + "\n";
   std::lock_guard lock(write_mutex());
   write_text_atomically(path, text);
+}
+
+void ResultStore::write_streamed(const fs::path& path,
+                                 const std::function<void(std::ostream&)>& write) {
+  std::lock_guard lock(write_mutex());
+  write_file_atomically(path, [&](std::ostream& out) {
+    write(out);
+    out << '\n';
+  });
 }
 
 nlohmann::json ResultStore::read_json(const fs::path& path) {

@@ -15,7 +15,7 @@ namespace uavtrack {
 namespace {
 
 void fill_statistics(ApeStats& s) {
-  const std::vector<double>& e = s.errors;
+  const ScratchVector<double>& e = s.errors;
   const auto n = static_cast<double>(e.size());
   s.matched = e.size();
   s.sse = std::accumulate(e.begin(), e.end(), 0.0, [](double a, double v) { return a + v * v; });
@@ -27,7 +27,8 @@ void fill_statistics(ApeStats& s) {
   const auto [min, max] = std::minmax_element(e.begin(), e.end());
   s.min = *min;
   s.max = *max;
-  s.median = median(e);
+  ScratchVector<double> reordered = e;  // median_in_place reorders
+  s.median = median_in_place(reordered);
 }
 
 }  // namespace
@@ -41,7 +42,7 @@ ApeStats ape(const Trajectory& ref, const Trajectory& est, const ApeOptions& opt
                                 std::to_string(est.size()) + " poses) with max. time diff " +
                                 std::to_string(options.t_max_diff) + " s");
   const std::size_t n = s.association.ref_index.size();
-  std::vector<Eigen::Vector3d> r(n), e(n);
+  ScratchVector<Eigen::Vector3d> r(n), e(n);
   for (std::size_t i = 0; i < n; ++i) {
     r[i] = ref.positions[s.association.ref_index[i]];
     e[i] = est.positions[s.association.est_index[i]];

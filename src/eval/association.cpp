@@ -4,6 +4,7 @@
 // that difference is at most max_diff. A pose of the longer trajectory can be used twice.
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "uavtrack/eval/ape.hpp"
 
@@ -13,7 +14,7 @@ namespace {
 // np.argmin(np.abs(stamps - s)) over sorted stamps in O(log n). fl(t - s) is monotone in t, so
 // |t - s| falls up to the first stamp >= s and rises from there; only the two sides' first
 // minima can win, and the left side's plateau (equal differences) starts further left.
-std::size_t nearest(const std::vector<double>& stamps, double s, double& diff) {
+std::size_t nearest(std::span<const double> stamps, double s, double& diff) {
   const auto k =
       static_cast<std::size_t>(std::lower_bound(stamps.begin(), stamps.end(), s) - stamps.begin());
   auto distance = [&](std::size_t j) { return std::abs(stamps[j] - s); };

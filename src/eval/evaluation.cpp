@@ -7,7 +7,7 @@
 
 namespace uavtrack {
 
-Trajectory estimate_in_world(const std::vector<FrameResult>& frames, const RecordingMeta& meta) {
+Trajectory estimate_in_world(const FrameResults& frames, const RecordingMeta& meta) {
   const Eigen::Affine3d sensor_to_world(meta.sensor_to_world);
   Trajectory out;
   out.stamps.reserve(frames.size());
@@ -18,7 +18,7 @@ Trajectory estimate_in_world(const std::vector<FrameResult>& frames, const Recor
   return out;
 }
 
-RunEvaluation evaluate_run(const std::vector<FrameResult>& frames, const RecordingMeta& meta,
+RunEvaluation evaluate_run(const FrameResults& frames, const RecordingMeta& meta,
                            const Trajectory& ground_truth, const ApeOptions& ape_options,
                            const QualityOptions& quality_options,
                            const TargetSightings* sightings) {

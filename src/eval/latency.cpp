@@ -7,7 +7,7 @@
 namespace uavtrack {
 namespace {
 
-Percentiles percentiles(std::vector<double> values) {
+Percentiles percentiles(ScratchVector<double> values) {
   if (values.empty()) return {};
   std::sort(values.begin(), values.end());
   return {quantile_sorted(values, 0.50), quantile_sorted(values, 0.95),
@@ -15,8 +15,8 @@ Percentiles percentiles(std::vector<double> values) {
 }
 
 template <typename Part>
-Percentiles of(const std::vector<FrameResult>& frames, Part part) {
-  std::vector<double> values;
+Percentiles of(const FrameResults& frames, Part part) {
+  ScratchVector<double> values;
   values.reserve(frames.size());
   for (const FrameResult& f : frames) values.push_back(part(f));
   return percentiles(std::move(values));
@@ -24,7 +24,7 @@ Percentiles of(const std::vector<FrameResult>& frames, Part part) {
 
 }  // namespace
 
-LatencyStats latency_stats(const std::vector<FrameResult>& frames) {
+LatencyStats latency_stats(const FrameResults& frames) {
   return {of(frames, [](const FrameResult& f) { return f.integrate_s; }),
           of(frames, [](const FrameResult& f) { return f.search_s; }),
           of(frames, [](const FrameResult& f) { return f.filter_s; }),

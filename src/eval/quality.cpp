@@ -7,9 +7,9 @@
 namespace uavtrack {
 namespace {
 
-std::vector<double> errors_at_ground_truth(const Trajectory& estimate, const Trajectory& gt,
-                                           std::size_t& first) {
-  std::vector<double> errors;
+ScratchVector<double> errors_at_ground_truth(const Trajectory& estimate, const Trajectory& gt,
+                                             std::size_t& first) {
+  ScratchVector<double> errors;
   first = gt.size();
   if (estimate.empty()) return errors;
   first = static_cast<std::size_t>(
@@ -38,7 +38,7 @@ std::optional<Eigen::Vector3d> position_at(const Trajectory& trajectory, double 
   return (1 - a) * trajectory.positions[j - 1] + a * trajectory.positions[j];
 }
 
-TrackQuality track_quality(const std::vector<FrameResult>& frames, const Trajectory& estimate_world,
+TrackQuality track_quality(const FrameResults& frames, const Trajectory& estimate_world,
                            const Trajectory& ground_truth, const QualityOptions& options) {
   TrackQuality q;
   std::size_t detections = 0;
@@ -53,9 +53,9 @@ TrackQuality track_quality(const std::vector<FrameResult>& frames, const Traject
     q.points_per_detection = static_cast<double>(points) / static_cast<double>(detections);
 
   std::size_t first = 0;
-  const std::vector<double> errors = errors_at_ground_truth(estimate_world, ground_truth, first);
+  const ScratchVector<double> errors = errors_at_ground_truth(estimate_world, ground_truth, first);
   if (errors.empty()) return q;
-  const std::vector<double>& t = ground_truth.stamps;
+  const ScratchVector<double>& t = ground_truth.stamps;
   // Sample i stands for the time until the next ground-truth stamp (the last for the one before).
   auto weight = [&](std::size_t i) {
     if (i + 1 < t.size()) return t[i + 1] - t[i];

@@ -8,8 +8,8 @@
 namespace uavtrack {
 namespace {
 
-std::vector<ScanView> first_scans(const Recording& recording, std::size_t max_scans) {
-  std::vector<ScanView> scans = recording.scans();
+ScratchVector<ScanView> first_scans(const Recording& recording, std::size_t max_scans) {
+  ScratchVector<ScanView> scans = recording.scans();
   if (max_scans > 0) scans.resize(std::min(max_scans, scans.size()));
   return scans;
 }

@@ -8,7 +8,7 @@
 
 namespace uavtrack {
 
-Alignment umeyama(const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to,
+Alignment umeyama(std::span<const Eigen::Vector3d> from, std::span<const Eigen::Vector3d> to,
                   bool with_scale) {
   if (from.size() != to.size() || from.empty())
     throw std::invalid_argument("umeyama: need two equally long, non-empty point sets");

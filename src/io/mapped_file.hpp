@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <span>
+#include <string_view>
 
 namespace uavtrack {
 
@@ -18,6 +19,9 @@ class MappedFile {
 
   std::span<const std::byte> bytes() const { return {data_, size_}; }
   std::size_t size() const { return size_; }
+  /// The bytes as text: for files as long as a recording (its ground truth), parsed in place
+  /// instead of being read into the heap.
+  std::string_view text() const { return {reinterpret_cast<const char*>(data_), size_}; }
 
   /// Hints the kernel that the range will be read from start to end (read-ahead).
   void advise_sequential() const;

@@ -14,12 +14,13 @@ namespace fs = std::filesystem;
 namespace {
 
 std::optional<std::vector<TargetHitScan>> read_target_hits(
-    const fs::path& path, const std::vector<utr::ScanBlock>& blocks, const RecordingMeta& meta) {
+    const fs::path& path, std::span<const utr::ScanBlock> blocks, const RecordingMeta& meta) {
   if (!fs::exists(path)) return std::nullopt;
-  std::vector<std::uint32_t> points;
+  ScratchVector<std::uint32_t> points;
   points.reserve(blocks.size());
   for (const auto& block : blocks) points.push_back(block.points);
-  return parse_target_hits(read_text(path), path, points,
+  const MappedFile file(path);
+  return parse_target_hits(file.text(), path, points,
                            scan_limits(meta.scan_period_s, meta.sensor.lasers).max_offset_ns);
 }
 
@@ -31,7 +32,7 @@ struct Recording::Impl {
   Trajectory ground_truth;
   std::optional<std::vector<TargetHitScan>> target_hits;
   MappedFile scans;
-  std::vector<utr::ScanBlock> blocks;
+  ScratchVector<utr::ScanBlock> blocks;  // the index: one entry per scan
   std::uint64_t points = 0;
 };
 
@@ -94,8 +95,8 @@ std::uint64_t Recording::scans_checksum() const {
   return utr::content_checksum(impl_->scans.bytes(), impl_->blocks);
 }
 
-std::vector<ScanView> Recording::scans() const {
-  std::vector<ScanView> all;
+ScratchVector<ScanView> Recording::scans() const {
+  ScratchVector<ScanView> all;
   all.reserve(impl_->blocks.size());
   for (const auto& block : impl_->blocks) all.push_back(utr::view_of(impl_->scans.bytes(), block));
   return all;

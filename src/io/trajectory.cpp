@@ -1,10 +1,12 @@
 // TUM trajectories with evo's rules (docs/recording-format.md, "Ground truth").
 #include <charconv>
 #include <cmath>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
 
+#include "mapped_file.hpp"
 #include "text_file.hpp"
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/io/atomic_file.hpp"
@@ -99,40 +101,62 @@ Trajectory parse_tum(std::string_view text, const std::filesystem::path& source)
 }
 
 Trajectory read_tum(const std::filesystem::path& path) {
-  return parse_tum(read_text(path), path);
+  const MappedFile file(path);
+  return parse_tum(file.text(), path);
 }
 
-std::string format_tum(const Trajectory& trajectory) {
+namespace {
+
+void check_tum_lengths(const Trajectory& trajectory) {
   if (trajectory.positions.size() != trajectory.size() ||
       trajectory.orientations.size() != trajectory.size())
     throw std::invalid_argument("format_tum: stamps, positions and orientations differ in length");
+}
+
+// Pose i's row, checked (finite, after the previous stamp, unit quaternion).
+void append_tum_row(std::string& out, const Trajectory& trajectory, std::size_t i) {
+  const double t = trajectory.stamps[i];
+  const Eigen::Vector3d& p = trajectory.positions[i];
+  const Eigen::Quaterniond& q = trajectory.orientations[i];
+  const double values[kFields] = {t, p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()};
+  for (double value : values)
+    if (!std::isfinite(value))
+      throw std::invalid_argument("format_tum: pose " + std::to_string(i) + " is not finite");
+  if (i > 0 && !(t > trajectory.stamps[i - 1]))
+    throw std::invalid_argument("format_tum: timestamps must increase strictly (pose " +
+                                std::to_string(i) + ")");
+  if (std::abs(q.norm() - 1.0) > kUnitTolerance)
+    throw std::invalid_argument("format_tum: pose " + std::to_string(i) +
+                                " has a non-unit quaternion");
+  for (int k = 0; k < kFields; ++k) {
+    if (k > 0) out.push_back(' ');
+    append_number(out, values[k]);
+  }
+  out.push_back('\n');
+}
+
+}  // namespace
+
+std::string format_tum(const Trajectory& trajectory) {
+  check_tum_lengths(trajectory);
   std::string out;
   out.reserve(trajectory.size() * 160);
-  for (std::size_t i = 0; i < trajectory.size(); ++i) {
-    const double t = trajectory.stamps[i];
-    const Eigen::Vector3d& p = trajectory.positions[i];
-    const Eigen::Quaterniond& q = trajectory.orientations[i];
-    const double values[kFields] = {t, p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()};
-    for (double value : values)
-      if (!std::isfinite(value))
-        throw std::invalid_argument("format_tum: pose " + std::to_string(i) + " is not finite");
-    if (i > 0 && !(t > trajectory.stamps[i - 1]))
-      throw std::invalid_argument("format_tum: timestamps must increase strictly (pose " +
-                                  std::to_string(i) + ")");
-    if (std::abs(q.norm() - 1.0) > kUnitTolerance)
-      throw std::invalid_argument("format_tum: pose " + std::to_string(i) +
-                                  " has a non-unit quaternion");
-    for (int k = 0; k < kFields; ++k) {
-      if (k > 0) out.push_back(' ');
-      append_number(out, values[k]);
-    }
-    out.push_back('\n');
-  }
+  for (std::size_t i = 0; i < trajectory.size(); ++i) append_tum_row(out, trajectory, i);
   return out;
 }
 
+void write_tum(std::ostream& out, const Trajectory& trajectory) {
+  check_tum_lengths(trajectory);
+  std::string row;
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    row.clear();
+    append_tum_row(row, trajectory, i);
+    out << row;
+  }
+}
+
 void write_tum(const std::filesystem::path& path, const Trajectory& trajectory) {
-  write_text_atomically(path, format_tum(trajectory));
+  write_file_atomically(path, [&](std::ostream& out) { write_tum(out, trajectory); });
 }
 
 }  // namespace uavtrack

@@ -20,7 +20,7 @@ struct ScanBlock {
 /// Checks the structure (header, footer, index, every block header against its index entry,
 /// sizes, time order) and, with Verify::all, every payload checksum and point value.
 /// Throws InputError(path, "byte N", what).
-std::vector<ScanBlock> read_blocks(std::span<const std::byte> file,
+ScratchVector<ScanBlock> read_blocks(std::span<const std::byte> file,
                                    const std::filesystem::path& path, Verify verify,
                                    const ScanLimits& limits);
 
@@ -30,6 +30,6 @@ ScanView view_of(std::span<const std::byte> file, const ScanBlock& block);
 /// XXH3-64 over every block's stored payload checksum, start stamp and point count: a hash of
 /// the scans' content without reading the payloads again.
 std::uint64_t content_checksum(std::span<const std::byte> file,
-                               const std::vector<ScanBlock>& blocks);
+                               std::span<const ScanBlock> blocks);
 
 }  // namespace uavtrack::utr

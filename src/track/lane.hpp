@@ -51,8 +51,8 @@ void require_points(const TrackerConfig& config, const NeighborSearch& search);
 /// Results go to `out` (reserved by the caller: one FrameResult per frame). Both throw as
 /// require_points does.
 std::unique_ptr<Lane> make_paper_lane(const TrackerConfig& config, const TrackStart& start,
-                                      const NeighborSearch& search, std::vector<FrameResult>& out);
+                                      const NeighborSearch& search, FrameResults& out);
 std::unique_ptr<Lane> make_robust_lane(const TrackerConfig& config, const TrackStart& start,
-                                       const NeighborSearch& search, std::vector<FrameResult>& out);
+                                       const NeighborSearch& search, FrameResults& out);
 
 }  // namespace uavtrack::detail

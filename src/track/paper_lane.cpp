@@ -44,7 +44,7 @@ Measured plain_mean(const NeighborSearch& search, const Eigen::Vector3f& centre,
 
 class PaperLane final : public Lane {
  public:
-  PaperLane(const TrackerConfig& config, const TrackStart& start, std::vector<FrameResult>& out)
+  PaperLane(const TrackerConfig& config, const TrackStart& start, FrameResults& out)
       : filter_(make_filter(config, start.stamp_s, start.position_sensor)),
         radius_m_(config.radius_m),
         radius_(static_cast<float>(config.radius_m)),
@@ -89,7 +89,7 @@ class PaperLane final : public Lane {
   double recency_tau_s_;
   bool widens_;  // the paper's CV: the radius grows with the time since the last detection
   MissPolicy miss_;
-  std::vector<FrameResult>& out_;
+  FrameResults& out_;
 };
 
 }  // namespace
@@ -111,7 +111,7 @@ Motion motion_of(const Filter& filter) {
 }
 
 std::unique_ptr<Lane> make_paper_lane(const TrackerConfig& config, const TrackStart& start,
-                                      const NeighborSearch& search, std::vector<FrameResult>& out) {
+                                      const NeighborSearch& search, FrameResults& out) {
   require_points(config, search);
   return std::make_unique<PaperLane>(config, start, out);
 }

@@ -53,7 +53,7 @@ constexpr double kAcquireAfterS = 1.0;
 
 class RobustLane final : public Lane {
  public:
-  RobustLane(const TrackerConfig& config, const TrackStart& start, std::vector<FrameResult>& out)
+  RobustLane(const TrackerConfig& config, const TrackStart& start, FrameResults& out)
       : c_(config), start_(start), out_(out), target_radius_(start.target_radius_m) {
     if (c_.background.enabled) {
       background_.emplace(c_.background.voxel_m, c_.background.persist_s);
@@ -383,7 +383,7 @@ class RobustLane final : public Lane {
 
   TrackerConfig c_;
   TrackStart start_;
-  std::vector<FrameResult>& out_;
+  FrameResults& out_;
   double target_radius_;
   std::unique_ptr<Filter> filter_;  // null while there is no track
   std::optional<BackgroundModel> background_;
@@ -401,7 +401,7 @@ class RobustLane final : public Lane {
 
 std::unique_ptr<Lane> make_robust_lane(const TrackerConfig& config, const TrackStart& start,
                                        const NeighborSearch& search,
-                                       std::vector<FrameResult>& out) {
+                                       FrameResults& out) {
   require_points(config, search);
   return std::make_unique<RobustLane>(config, start, out);
 }

@@ -44,20 +44,20 @@ void check_group(std::span<const TrackerConfig> configs) {
 
 std::unique_ptr<detail::Lane> make_lane(const TrackerConfig& config, const TrackStart& start,
                                         const NeighborSearch& search,
-                                        std::vector<FrameResult>& out) {
+                                        FrameResults& out) {
   return config.robust() ? detail::make_robust_lane(config, start, search, out)
                          : detail::make_paper_lane(config, start, search, out);
 }
 
 // Adaptive integration: before each frame the lane's motion and the points of the last frames
 // choose the next window (adaptive_integration.hpp); an incomplete last window is dropped.
-std::vector<FrameResult> track_adaptive(std::span<const ScanView> scans, const TrackStart& start,
+FrameResults track_adaptive(std::span<const ScanView> scans, const TrackStart& start,
                                         const TrackerConfig& config, SearchPath path) {
   const std::unique_ptr<NeighborSearch> search = make_search(config.backend, config.search, path);
   const AdaptiveIntegration& params = *config.integration.adaptive;
   AdaptiveScans chooser(params, mean_scan_period_s(scans));
   WindowCursor cursor(scans);
-  std::vector<FrameResult> results;
+  FrameResults results;
   results.reserve(scans.size() / static_cast<std::size_t>(params.min_scans) + 1);
   std::unique_ptr<detail::Lane> lane;
   detail::Motion motion{start.position_sensor, 0.0};  // at rest at the start
@@ -98,7 +98,7 @@ TrackStart track_start(const RecordingMeta& meta) {
   return start;
 }
 
-std::vector<std::vector<FrameResult>> track_group(std::span<const ScanView> scans,
+std::vector<FrameResults> track_group(std::span<const ScanView> scans,
                                                   const TrackStart& start,
                                                   std::span<const TrackerConfig> configs,
                                                   SearchPath path) {
@@ -122,7 +122,7 @@ std::vector<std::vector<FrameResult>> track_group(std::span<const ScanView> scan
       stream.frame_count() == 0 ? start.stamp_s : std::min(start.stamp_s, stream.stamp_s(0));
   TrackStart lane_start = start;
   lane_start.stamp_s = start_s;
-  std::vector<std::vector<FrameResult>> results(configs.size());
+  std::vector<FrameResults> results(configs.size());
   std::vector<std::unique_ptr<detail::Lane>> lanes;
   lanes.reserve(configs.size());
   for (std::size_t i = 0; i < configs.size(); ++i) {
@@ -148,7 +148,7 @@ std::vector<std::vector<FrameResult>> track_group(std::span<const ScanView> scan
   return results;
 }
 
-std::vector<FrameResult> track(std::span<const ScanView> scans, const TrackStart& start,
+FrameResults track(std::span<const ScanView> scans, const TrackStart& start,
                                const TrackerConfig& config) {
   auto results = track_group(scans, start, std::span<const TrackerConfig>(&config, 1));
   return std::move(results.front());

@@ -13,9 +13,9 @@ namespace uavtrack::engine {
 namespace {
 namespace fs = std::filesystem;
 
-std::size_t allocations_of(const std::vector<ScanView>& scans, std::size_t count,
+std::size_t allocations_of(std::span<const ScanView> scans, std::size_t count,
                            const TrackStart& start, const TrackerConfig& config) {
-  const std::span<const ScanView> some(scans.data(), count);
+  const std::span<const ScanView> some = scans.first(count);
   testing_support::count_allocations(true);
   const auto frames = track(some, start, config);
   testing_support::count_allocations(false);
@@ -41,7 +41,7 @@ fs::path* HotLoopTest::dir_ = nullptr;
 
 TEST_P(HotLoopTest, TrackingMoreFramesAllocatesNothingMore) {
   const Recording rec = Recording::open(*dir_);
-  const std::vector<ScanView> scans = rec.scans();
+  const ScratchVector<ScanView> scans = rec.scans();
   ASSERT_EQ(scans.size(), 200u);
   const TrackStart start = track_start(rec.meta());
   for (const bool sliding : {false, true}) {

@@ -20,8 +20,8 @@ TEST(Associate, IteratesTheEstimateWhenNotLonger) {
   const Trajectory ref = line({0.0, 0.1, 0.2});
   const Trajectory est = line({0.004, 0.104, 0.5});
   const Association a = associate(ref, est, 0.01);
-  EXPECT_EQ(a.est_index, (std::vector<std::size_t>{0, 1}));
-  EXPECT_EQ(a.ref_index, (std::vector<std::size_t>{0, 1}));
+  EXPECT_EQ(a.est_index, (ScratchVector<std::size_t>{0, 1}));
+  EXPECT_EQ(a.ref_index, (ScratchVector<std::size_t>{0, 1}));
 }
 
 TEST(Associate, IteratesTheReferenceWhenTheEstimateIsLonger) {
@@ -29,8 +29,8 @@ TEST(Associate, IteratesTheReferenceWhenTheEstimateIsLonger) {
   const Trajectory ref = line({0.0, 0.003});
   const Trajectory est = line({0.001, 0.1, 0.2});
   const Association a = associate(ref, est, 0.01);
-  EXPECT_EQ(a.ref_index, (std::vector<std::size_t>{0, 1}));
-  EXPECT_EQ(a.est_index, (std::vector<std::size_t>{0, 0}));
+  EXPECT_EQ(a.ref_index, (ScratchVector<std::size_t>{0, 1}));
+  EXPECT_EQ(a.est_index, (ScratchVector<std::size_t>{0, 0}));
 }
 
 TEST(Associate, TiesGoToTheEarlierStamp) {
@@ -38,8 +38,8 @@ TEST(Associate, TiesGoToTheEarlierStamp) {
   const Trajectory ref = line({0.0, 0.5, 1.0});
   const Trajectory est = line({0.25, 0.75});
   const Association a = associate(ref, est, 0.25);
-  EXPECT_EQ(a.ref_index, (std::vector<std::size_t>{0, 1}));
-  EXPECT_EQ(a.est_index, (std::vector<std::size_t>{0, 1}));
+  EXPECT_EQ(a.ref_index, (ScratchVector<std::size_t>{0, 1}));
+  EXPECT_EQ(a.est_index, (ScratchVector<std::size_t>{0, 1}));
 }
 
 TEST(Associate, ToleranceIsInclusive) {

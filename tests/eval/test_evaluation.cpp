@@ -16,8 +16,8 @@ Trajectory ground_truth() {
   return gt;
 }
 
-std::vector<FrameResult> frames_with_error(const std::function<double(double)>& error) {
-  std::vector<FrameResult> frames;
+FrameResults frames_with_error(const std::function<double(double)>& error) {
+  FrameResults frames;
   for (int k = 0; k < 100; ++k) {
     FrameResult f;
     f.stamp_s = 0.1 * k + 0.05;
@@ -98,7 +98,7 @@ TEST(Evaluation, NoGroundTruthIsAnError) {
 }
 
 TEST(Latency, PercentilesInterpolateLikeNumpy) {
-  std::vector<FrameResult> frames(101);
+  FrameResults frames(101);
   for (std::size_t i = 0; i < frames.size(); ++i) {
     frames[i].search_s = static_cast<double>(100 - i);  // 0 .. 100, in any order
     frames[i].filter_s = 1;
@@ -110,7 +110,7 @@ TEST(Latency, PercentilesInterpolateLikeNumpy) {
   EXPECT_DOUBLE_EQ(l.search.max, 100);
   EXPECT_DOUBLE_EQ(l.total.p50, 51);
   EXPECT_DOUBLE_EQ(l.integrate.max, 0);
-  std::vector<FrameResult> two(2);
+  FrameResults two(2);
   two[1].search_s = 1;
   EXPECT_DOUBLE_EQ(latency_stats(two).search.p95, 0.95);
 }

@@ -99,7 +99,7 @@ struct Stream {
 };
 
 // Frame k's N from the stamps: each frame ends about N scan periods after the previous one.
-std::vector<int> frame_lengths(const std::vector<FrameResult>& frames) {
+std::vector<int> frame_lengths(const FrameResults& frames) {
   std::vector<int> n;
   for (std::size_t k = 1; k < frames.size(); ++k)
     n.push_back(static_cast<int>(std::lround((frames[k].stamp_s - frames[k - 1].stamp_s) / kPeriod)));

@@ -40,7 +40,7 @@ struct FloorRun {
   double error(const FrameResult& f) const {
     return (f.estimate - scene.centre_at(f.stamp_s)).norm();
   }
-  double max_error_after(const std::vector<FrameResult>& frames, double from_s) const {
+  double max_error_after(const FrameResults& frames, double from_s) const {
     double worst = 0;
     for (const FrameResult& f : frames)
       if (f.tracked && f.stamp_s - scene.start_s() >= from_s) worst = std::max(worst, error(f));
@@ -271,13 +271,13 @@ TEST(RobustTracker, DeskewGathersASmearedWindow) {
   const auto a = track(run.scans, run.start(), plain);
   const auto b = track(run.scans, run.start(), deskewed);
   ASSERT_EQ(a.size(), b.size());
-  auto mean_points = [](const std::vector<FrameResult>& frames) {
+  auto mean_points = [](const FrameResults& frames) {
     double sum = 0, n = 0;
     for (const FrameResult& f : frames)
       if (f.detected) sum += static_cast<double>(f.points), ++n;
     return n > 0 ? sum / n : 0.0;
   };
-  auto mean_error = [&](const std::vector<FrameResult>& frames) {
+  auto mean_error = [&](const FrameResults& frames) {
     double sum = 0, n = 0;
     for (const FrameResult& f : frames)
       if (f.tracked) sum += (f.estimate - run.target.centre(f.stamp_s)).norm(), ++n;
@@ -339,7 +339,7 @@ FloorScene side_step_scene() {
 }
 
 // Seconds from the target's reappearance to the first frame within 0.3 m of it.
-double time_to_reacquire(const FloorRun& run, const std::vector<FrameResult>& frames) {
+double time_to_reacquire(const FloorRun& run, const FrameResults& frames) {
   const double back = run.scene.start_s() + run.scene.hidden_to_s;
   for (const FrameResult& f : frames)
     if (f.stamp_s >= back && f.tracked && run.error(f) < 0.3) return f.stamp_s - back;
@@ -397,7 +397,7 @@ namespace {
 
 // The mean error along the line of sight (the sensor is the origin): negative is in front of
 // the target's centre, toward the sensor.
-double mean_error_along_sight(const FloorRun& run, const std::vector<FrameResult>& frames) {
+double mean_error_along_sight(const FloorRun& run, const FrameResults& frames) {
   double sum = 0, n = 0;
   for (const FrameResult& f : frames) {
     if (!f.tracked) continue;

@@ -21,7 +21,7 @@ struct Scenario {
 };
 
 // Error against the true centre at the frame stamp: mean and maximum over the frames.
-std::pair<double, double> errors(const std::vector<FrameResult>& frames, const SyntheticTarget& t) {
+std::pair<double, double> errors(const FrameResults& frames, const SyntheticTarget& t) {
   double sum = 0, max = 0;
   for (const FrameResult& f : frames) {
     const double e = (f.estimate - t.centre(f.stamp_s)).norm();

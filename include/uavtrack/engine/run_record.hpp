@@ -2,6 +2,7 @@
 // The JSON of one finished combination (runs/<hash>.json) and of a recording
 // (recordings/<id>.json). Per-frame arrays are rounded (1 us, 10 um) to keep files small; the
 // summary statistics keep full precision. No wall times: they would break byte-identity.
+#include <iosfwd>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -18,12 +19,17 @@ struct FrameSource {
   std::size_t compared = 0;  // of those, checked frame by frame against brute force
 };
 
+/// runs/<hash>.json's JSON, compact (nlohmann's dump(), byte for byte); its per-frame arrays are
+/// streamed value by value, so a long run is never held as a JSON tree or text.
 /// `code`: the code id that computed it (see code_id.hpp).
-nlohmann::json run_record(const Combination& combination, const RecordingInfo& recording,
-                          const std::vector<FrameResult>& frames, const RunEvaluation& evaluation,
-                          const std::string& code, const FrameSource& source);
+void write_run_record(std::ostream& out, const Combination& combination,
+                      const RecordingInfo& recording, const FrameResults& frames,
+                      const RunEvaluation& evaluation, const std::string& code,
+                      const FrameSource& source);
 
-nlohmann::json recording_record(const RecordingInfo& info, const Recording& recording);
+/// recordings/<id>.json's JSON, compact, the ground truth's arrays streamed.
+void write_recording_record(std::ostream& out, const RecordingInfo& info,
+                            const Recording& recording);
 
 /// The timing file of a group: latency percentiles of the timing pass. An adaptive group is
 /// one combination (its windows follow its own state), so its file also names that run.

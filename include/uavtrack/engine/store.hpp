@@ -10,6 +10,8 @@
 // every run and group hash, see code_id.hpp); timing/ holds measurements and is excluded from
 // that guarantee. Every file is written atomically.
 #include <filesystem>
+#include <functional>
+#include <iosfwd>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -38,6 +40,9 @@ class ResultStore {
   /// Pretty (one-space indent) or compact, newline-terminated.
   static void write_json(const std::filesystem::path& path, const nlohmann::json& j,
                          bool pretty = true);
+  /// The JSON `write` streams (a record too long to hold as a tree), newline-terminated.
+  static void write_streamed(const std::filesystem::path& path,
+                             const std::function<void(std::ostream&)>& write);
   /// Throws InputError naming the file when it is missing or not JSON.
   static nlohmann::json read_json(const std::filesystem::path& path);
 

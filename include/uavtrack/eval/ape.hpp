@@ -3,7 +3,7 @@
 // PoseTrajectory3D.align (Umeyama), metrics.APE(translation_part)).
 #include <Eigen/Core>
 #include <cstddef>
-#include <vector>
+#include <span>
 
 #include "uavtrack/io/trajectory.hpp"
 
@@ -16,8 +16,9 @@ struct ApeOptions {
 };
 
 struct Association {
-  std::vector<std::size_t> ref_index;  // matched pairs in evo's order
-  std::vector<std::size_t> est_index;
+  // File-backed (io/scratch_vector.hpp), as the trajectories: one entry per matched pose.
+  ScratchVector<std::size_t> ref_index;  // matched pairs in evo's order
+  ScratchVector<std::size_t> est_index;
 };
 
 /// evo's associate_trajectories: iterate the shorter trajectory, nearest stamp of the longer.
@@ -30,13 +31,13 @@ struct Alignment {
 };
 
 /// Umeyama (1991), as evo's geometry.umeyama_alignment; `from` mapped onto `to`.
-Alignment umeyama(const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to,
+Alignment umeyama(std::span<const Eigen::Vector3d> from, std::span<const Eigen::Vector3d> to,
                   bool with_scale);
 
 struct ApeStats {
   double rmse = 0, mean = 0, median = 0, std = 0, min = 0, max = 0, sse = 0;
   std::size_t matched = 0;
-  std::vector<double> errors;  // per matched pose, association order
+  ScratchVector<double> errors;  // per matched pose, association order
   Association association;
   Alignment alignment;
 };

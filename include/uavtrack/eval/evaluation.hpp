@@ -35,8 +35,8 @@ class TargetSightings {
   bool hit_between(double from, double to) const;
 
  private:
-  std::vector<double> first_;     // ascending
-  std::vector<double> last_max_;  // the latest `last` of the spans up to each
+  ScratchVector<double> first_;     // ascending
+  ScratchVector<double> last_max_;  // the latest `last` of the spans up to each
 };
 
 enum class Observability {
@@ -88,13 +88,13 @@ struct LatencyStats {
   Percentiles integrate, search, filter, total;
 };
 
-LatencyStats latency_stats(const std::vector<FrameResult>& frames);
+LatencyStats latency_stats(const FrameResults& frames);
 
 /// Estimates as a TUM trajectory in the world frame (through meta.sensor_to_world); identity
 /// orientations (the tracker estimates positions only).
-Trajectory estimate_in_world(const std::vector<FrameResult>& frames, const RecordingMeta& meta);
+Trajectory estimate_in_world(const FrameResults& frames, const RecordingMeta& meta);
 
-TrackQuality track_quality(const std::vector<FrameResult>& frames, const Trajectory& estimate_world,
+TrackQuality track_quality(const FrameResults& frames, const Trajectory& estimate_world,
                            const Trajectory& ground_truth, const QualityOptions& options = {});
 
 /// Inside the field of view of the recording's sensor (a point in the world frame).
@@ -118,7 +118,7 @@ struct RunEvaluation {
 
 /// APE is ape(ground_truth, estimate_world, ape_options). Throws std::invalid_argument when the
 /// ground truth or the frames are empty, or when no frame can be associated.
-RunEvaluation evaluate_run(const std::vector<FrameResult>& frames, const RecordingMeta& meta,
+RunEvaluation evaluate_run(const FrameResults& frames, const RecordingMeta& meta,
                            const Trajectory& ground_truth, const ApeOptions& ape_options = {},
                            const QualityOptions& quality_options = {},
                            const TargetSightings* sightings = nullptr);

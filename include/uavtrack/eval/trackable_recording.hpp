@@ -14,7 +14,7 @@
 namespace uavtrack {
 
 struct TrackedRun {
-  std::vector<FrameResult> frames;
+  FrameResults frames;
   RunEvaluation evaluation;
 };
 

@@ -114,7 +114,7 @@ class Recording {
   std::size_t scan_count() const;
   std::uint64_t point_count() const;
   ScanView scan(std::size_t k) const;   // random access through the index
-  std::vector<ScanView> scans() const;  // all, in time order
+  ScratchVector<ScanView> scans() const;  // all, in time order (file-backed when long)
   /// A hash of every scan's content, from the blocks' stored XXH3 payload checksums (which
   /// Verify::all checks against the payloads on open).
   std::uint64_t scans_checksum() const;

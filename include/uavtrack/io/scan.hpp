@@ -9,6 +9,8 @@
 #include <span>
 #include <vector>
 
+#include "uavtrack/io/scratch_vector.hpp"
+
 namespace uavtrack {
 
 /// Readers and writers reject coordinates that are not finite or beyond this (a corrupt file:
@@ -115,7 +117,7 @@ class ReturnScans {
 
  private:
   std::shared_ptr<std::byte> storage_;  // every scan's returns, column by column
-  std::vector<ScanView> views_;
+  ScratchVector<ScanView> views_;  // one per scan: file-backed too
   std::size_t dropped_ = 0;
 };
 

@@ -3,16 +3,20 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <iosfwd>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "uavtrack/io/scratch_vector.hpp"
+
 namespace uavtrack {
 
 struct Trajectory {
-  std::vector<double> stamps;  // seconds, strictly increasing
-  std::vector<Eigen::Vector3d> positions;
-  std::vector<Eigen::Quaterniond> orientations;  // unit; identity where unknown
+  // File-backed (io/scratch_vector.hpp): a ground truth or an estimate is as long as its recording.
+  ScratchVector<double> stamps;  // seconds, strictly increasing
+  ScratchVector<Eigen::Vector3d> positions;
+  ScratchVector<Eigen::Quaterniond> orientations;  // unit; identity where unknown
 
   std::size_t size() const { return stamps.size(); }
   bool empty() const { return stamps.empty(); }
@@ -33,5 +37,8 @@ Trajectory read_tum(const std::filesystem::path& path);
 /// Full precision (shortest round-trip form), so evo reads back the very same doubles.
 std::string format_tum(const Trajectory& trajectory);
 void write_tum(const std::filesystem::path& path, const Trajectory& trajectory);  // atomically
+/// The same rows, streamed row by row (a long estimate's text is never held whole); a pose
+/// format_tum rejects throws after the rows before it were written.
+void write_tum(std::ostream& out, const Trajectory& trajectory);
 
 }  // namespace uavtrack

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "uavtrack/io/scan.hpp"
+#include "uavtrack/io/scratch_vector.hpp"
 #include "uavtrack/search/neighbor_search.hpp"
 #include "uavtrack/track/config.hpp"
 
@@ -40,7 +41,7 @@ class WindowStream {
  private:
   std::span<const ScanView> scans_;
   IntegrationConfig config_;
-  std::vector<std::int64_t> stamps_ns_;
+  ScratchVector<std::int64_t> stamps_ns_;  // one per frame: file-backed when long
 };
 
 /// Windows chosen one at a time (adaptive integration): each window's first and end scans are

@@ -8,6 +8,7 @@
 
 #include "uavtrack/io/recording.hpp"
 #include "uavtrack/io/scan.hpp"
+#include "uavtrack/io/scratch_vector.hpp"
 #include "uavtrack/search/neighbor_search.hpp"
 #include "uavtrack/track/config.hpp"
 
@@ -24,6 +25,10 @@ struct FrameResult {
   // track_group() the window is shared, so every configuration reports the same integrate_s.
   double integrate_s = 0, search_s = 0, filter_s = 0;
 };
+
+/// A run's frames, one per frame of the recording: file-backed (io/scratch_vector.hpp), so a
+/// long recording's frames do not grow the process's anonymous memory.
+using FrameResults = ScratchVector<FrameResult>;
 
 struct TrackStart {
   double stamp_s = 0;
@@ -43,7 +48,7 @@ TrackStart track_start(const RecordingMeta& meta);
 /// (N < 1, unknown backend, see validate()) and std::invalid_argument on no scans.
 /// Tumbling: floor(scans / N) frames (an incomplete last group is dropped); sliding: a frame at
 /// every scan from the N-th on (scans - N + 1 frames; none when there are fewer than N scans).
-std::vector<FrameResult> track(std::span<const ScanView> scans, const TrackStart& start,
+FrameResults track(std::span<const ScanView> scans, const TrackStart& start,
                                const TrackerConfig& config);
 
 /// Several configurations over ONE window stream in lockstep: the window is updated and built
@@ -53,7 +58,7 @@ std::vector<FrameResult> track(std::span<const ScanView> scans, const TrackStart
 /// (integration.adaptive) chooses its own frames from its state, so it shares no window: it
 /// must be the group's only configuration (else UsageError). SearchPath::fast: the backend's
 /// fast path when it has one (the same results, not its latency: see make_search).
-std::vector<std::vector<FrameResult>> track_group(std::span<const ScanView> scans,
+std::vector<FrameResults> track_group(std::span<const ScanView> scans,
                                                   const TrackStart& start,
                                                   std::span<const TrackerConfig> configs,
                                                   SearchPath path = SearchPath::backend);

@@ -28,8 +28,8 @@ namespace uavtrack::cli {
 /// valgrind with --collect-atstart=no --toggle-collect='*measured_replay*'. Kept out of line
 /// (and out of the anonymous namespace) so its name survives optimisation.
 [[gnu::noinline]] FrameResults measured_replay(std::span<const ScanView> scans,
-                                                           const TrackStart& start,
-                                                           const TrackerConfig& config) {
+                                               const TrackStart& start,
+                                               const TrackerConfig& config) {
   return track(scans, start, config);
 }
 

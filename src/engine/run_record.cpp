@@ -43,7 +43,8 @@ std::vector<std::pair<std::string, JsonWriter>> trajectory_arrays(const Trajecto
   const std::size_t n = trajectory.size();
   const auto coordinate = [&trajectory, n](int axis) -> JsonWriter {
     return [&trajectory, n, axis](std::ostream& out) {
-      write_array(out, n, [&](std::size_t k) { return rounded(trajectory.positions[k][axis], 1e5); });
+      write_array(out, n,
+                  [&](std::size_t k) { return rounded(trajectory.positions[k][axis], 1e5); });
     };
   };
   return {{"t",
@@ -127,19 +128,18 @@ void write_recording_record(std::ostream& out, const RecordingInfo& info,
                             const Recording& recording) {
   const RecordingMeta& meta = recording.meta();
   const nlohmann::json summary = {{"id", info.id},
-          {"name", info.name},
-          {"scans", info.scan_count},
-          {"points", info.points},
-          {"duration_s", info.duration_s},
-          {"scan_period_s", meta.scan_period_s},
-          {"sensor", meta.sensor.model},
-          {"target", meta.target.name},
-          {"provenance", meta.provenance}};
+                                  {"name", info.name},
+                                  {"scans", info.scan_count},
+                                  {"points", info.points},
+                                  {"duration_s", info.duration_s},
+                                  {"scan_period_s", meta.scan_period_s},
+                                  {"sensor", meta.sensor.model},
+                                  {"target", meta.target.name},
+                                  {"provenance", meta.provenance}};
   const Trajectory& gt = recording.ground_truth();
-  write_object(out, summary,
-               {{"ground_truth", [&](std::ostream& o) {
-                   write_object(o, nlohmann::json::object(), trajectory_arrays(gt));
-                 }}});
+  write_object(out, summary, {{"ground_truth", [&](std::ostream& o) {
+                                 write_object(o, nlohmann::json::object(), trajectory_arrays(gt));
+                               }}});
 }
 
 nlohmann::json timing_record(const Group& g, const RecordingInfo& recording,

@@ -13,8 +13,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::optional<std::vector<TargetHitScan>> read_target_hits(
-    const fs::path& path, std::span<const utr::ScanBlock> blocks, const RecordingMeta& meta) {
+std::optional<std::vector<TargetHitScan>> read_target_hits(const fs::path& path,
+                                                           std::span<const utr::ScanBlock> blocks,
+                                                           const RecordingMeta& meta) {
   if (!fs::exists(path)) return std::nullopt;
   ScratchVector<std::uint32_t> points;
   points.reserve(blocks.size());

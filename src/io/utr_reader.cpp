@@ -124,13 +124,13 @@ class Reader {
 }  // namespace
 
 ScratchVector<ScanBlock> read_blocks(std::span<const std::byte> file,
-                                   const std::filesystem::path& path, Verify verify,
-                                   const ScanLimits& limits) {
+                                     const std::filesystem::path& path, Verify verify,
+                                     const ScanLimits& limits) {
   const Reader reader(file, path);
   reader.check_header();
   const Footer footer = reader.check_footer();
 
-  ScratchVector<ScanBlock> blocks;  // one entry per scan: file-backed when long
+  ScratchVector<ScanBlock> blocks;    // one entry per scan: file-backed when long
   blocks.reserve(footer.scan_count);  // bounded by the file size in check_footer
   std::uint64_t offset = sizeof(FileHeader);
   for (std::uint64_t k = 0; k < footer.scan_count; ++k) {
@@ -176,8 +176,7 @@ ScanView view_of(std::span<const std::byte> file, const ScanBlock& block) {
           std::nullopt};
 }
 
-std::uint64_t content_checksum(std::span<const std::byte> file,
-                               std::span<const ScanBlock> blocks) {
+std::uint64_t content_checksum(std::span<const std::byte> file, std::span<const ScanBlock> blocks) {
   Hasher hasher;
   for (const ScanBlock& block : blocks) {
     BlockHeader header;

@@ -21,15 +21,14 @@ struct ScanBlock {
 /// sizes, time order) and, with Verify::all, every payload checksum and point value.
 /// Throws InputError(path, "byte N", what).
 ScratchVector<ScanBlock> read_blocks(std::span<const std::byte> file,
-                                   const std::filesystem::path& path, Verify verify,
-                                   const ScanLimits& limits);
+                                     const std::filesystem::path& path, Verify verify,
+                                     const ScanLimits& limits);
 
 /// The scan's columns inside `file` (no copies).
 ScanView view_of(std::span<const std::byte> file, const ScanBlock& block);
 
 /// XXH3-64 over every block's stored payload checksum, start stamp and point count: a hash of
 /// the scans' content without reading the payloads again.
-std::uint64_t content_checksum(std::span<const std::byte> file,
-                               std::span<const ScanBlock> blocks);
+std::uint64_t content_checksum(std::span<const std::byte> file, std::span<const ScanBlock> blocks);
 
 }  // namespace uavtrack::utr

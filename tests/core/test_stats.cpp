@@ -1,6 +1,7 @@
 // The order statistics every layer shares, against numpy's values.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -16,6 +17,15 @@ TEST(Median, MiddleValueOrMeanOfTheTwoMiddleValues) {
   EXPECT_TRUE(std::isnan(median({})));
 }
 
+TEST(Median, InPlaceGivesTheSameValueReorderingItsInput) {
+  std::vector<double> values{5, 3, 9, 1, 7, 2};
+  EXPECT_DOUBLE_EQ(median_in_place(values), 4);
+  std::vector<double> sorted = values;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(sorted, (std::vector<double>{1, 2, 3, 5, 7, 9}));  // the same values, reordered
+  EXPECT_TRUE(std::isnan(median_in_place({})));
+}
+
 // numpy.quantile([1, 2, 4, 8], q): linear interpolation between the ranks around q * (n - 1).
 TEST(Quantile, InterpolatesLinearlyBetweenRanks) {
   const std::vector<double> sorted{1, 2, 4, 8};
@@ -24,8 +34,8 @@ TEST(Quantile, InterpolatesLinearlyBetweenRanks) {
   EXPECT_DOUBLE_EQ(quantile_sorted(sorted, 0.5), 3);
   EXPECT_DOUBLE_EQ(quantile_sorted(sorted, 0.95), 7.4);
   EXPECT_DOUBLE_EQ(quantile_sorted(sorted, 1.0), 8);
-  EXPECT_DOUBLE_EQ(quantile_sorted({5}, 0.99), 5);
-  EXPECT_DOUBLE_EQ(quantile_sorted({}, 0.5), 0);
+  EXPECT_DOUBLE_EQ(quantile_sorted(std::vector<double>{5}, 0.99), 5);
+  EXPECT_DOUBLE_EQ(quantile_sorted(std::vector<double>{}, 0.5), 0);
 }
 
 }  // namespace

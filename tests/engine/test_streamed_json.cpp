@@ -21,8 +21,9 @@ std::string written(const json& object, std::vector<std::pair<std::string, JsonW
 }
 
 TEST(StreamedJson, MergesStreamedMembersInNlohmannsKeyOrder) {
-  const json whole = {{"b", 1},           {"d", {{"x", 0.1}}}, {"a", "t\"ext"}, {"frames", nullptr},
-                      {"z", json::array()}, {"count", 3},       {"Upper", true}};
+  const json whole = {
+      {"b", 1},     {"d", {{"x", 0.1}}}, {"a", "t\"ext"}, {"frames", nullptr}, {"z", json::array()},
+      {"count", 3}, {"Upper", true}};
   json kept = whole;
   std::vector<std::pair<std::string, JsonWriter>> streamed;
   for (const char* key : {"z", "frames", "a", "Upper"}) {  // first, last, middle; unsorted

@@ -116,7 +116,8 @@ TEST(ScratchVector, AFullDiskFallsBackToAnonymousMemory) {
 
 TEST(ScratchVector, NoTemporaryDirectoryFallsBackToAnonymousMemory) {
   const char* saved = std::getenv("TMPDIR");
-  const std::optional<std::string> previous = saved ? std::optional<std::string>(saved) : std::nullopt;
+  const std::optional<std::string> previous =
+      saved ? std::optional<std::string>(saved) : std::nullopt;
   setenv("TMPDIR", "/nonexistent/uavtrack-scratch-test", 1);
   ScratchVector<std::uint64_t> v(kLarge, 3);
   if (previous)

@@ -113,7 +113,7 @@ class Recording {
   const std::optional<std::vector<TargetHitScan>>& target_hits() const;
   std::size_t scan_count() const;
   std::uint64_t point_count() const;
-  ScanView scan(std::size_t k) const;   // random access through the index
+  ScanView scan(std::size_t k) const;     // random access through the index
   ScratchVector<ScanView> scans() const;  // all, in time order (file-backed when long)
   /// A hash of every scan's content, from the blocks' stored XXH3 payload checksums (which
   /// Verify::all checks against the payloads on open).

@@ -117,7 +117,7 @@ class ReturnScans {
 
  private:
   std::shared_ptr<std::byte> storage_;  // every scan's returns, column by column
-  ScratchVector<ScanView> views_;  // one per scan: file-backed too
+  ScratchVector<ScanView> views_;       // one per scan: file-backed too
   std::size_t dropped_ = 0;
 };
 

@@ -49,7 +49,7 @@ TrackStart track_start(const RecordingMeta& meta);
 /// Tumbling: floor(scans / N) frames (an incomplete last group is dropped); sliding: a frame at
 /// every scan from the N-th on (scans - N + 1 frames; none when there are fewer than N scans).
 FrameResults track(std::span<const ScanView> scans, const TrackStart& start,
-                               const TrackerConfig& config);
+                   const TrackerConfig& config);
 
 /// Several configurations over ONE window stream in lockstep: the window is updated and built
 /// once per frame and every configuration queries it. All configurations must share
@@ -58,9 +58,8 @@ FrameResults track(std::span<const ScanView> scans, const TrackStart& start,
 /// (integration.adaptive) chooses its own frames from its state, so it shares no window: it
 /// must be the group's only configuration (else UsageError). SearchPath::fast: the backend's
 /// fast path when it has one (the same results, not its latency: see make_search).
-std::vector<FrameResults> track_group(std::span<const ScanView> scans,
-                                                  const TrackStart& start,
-                                                  std::span<const TrackerConfig> configs,
-                                                  SearchPath path = SearchPath::backend);
+std::vector<FrameResults> track_group(std::span<const ScanView> scans, const TrackStart& start,
+                                      std::span<const TrackerConfig> configs,
+                                      SearchPath path = SearchPath::backend);
 
 }  // namespace uavtrack

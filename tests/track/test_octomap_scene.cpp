@@ -94,7 +94,7 @@ FloorScene box_scene() {
   return s;
 }
 
-std::vector<FrameResult> frames_of(const FloorScene& scene, const TrackerConfig& c) {
+FrameResults frames_of(const FloorScene& scene, const TrackerConfig& c) {
   const std::vector<ScanBuffer> buffers = scene.make();
   TrackStart start{scene.start_s(), scene.centre_at(scene.start_s())};
   start.target_radius_m = scene.target_radius_m;

@@ -36,7 +36,7 @@ TEST(EveryScanQuality, HeldOutputIsStalerThanThePrediction) {
   QualityOptions strict;
   strict.distance_m = 0.08;  // the target moves 0.15 m in a frame's 0.1 s
   const RecordingMeta meta;  // sensor frame = world frame
-  auto coverage = [&](const std::vector<FrameResult>& f) {
+  auto coverage = [&](const FrameResults& f) {
     return track_quality(f, estimate_in_world(f, meta), truth, strict).coverage;
   };
   EXPECT_GT(coverage(predicted), coverage(held) + 0.2);

@@ -33,12 +33,12 @@ struct Stream {
   }
 };
 
-std::vector<FrameResult> without_predictions(std::vector<FrameResult> frames) {
+FrameResults without_predictions(FrameResults frames) {
   std::erase_if(frames, [](const FrameResult& f) { return f.predicted; });
   return frames;
 }
 
-void expect_same_frames(const std::vector<FrameResult>& a, const std::vector<FrameResult>& b) {
+void expect_same_frames(const FrameResults& a, const FrameResults& b) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t k = 0; k < a.size(); ++k) {
     EXPECT_EQ(a[k].stamp_s, b[k].stamp_s) << k;

@@ -60,14 +60,33 @@ std::size_t BeamCulling::cell(double azimuth_deg, double elevation_deg) const {
   return static_cast<std::size_t>(e) * kAzimuthCells + static_cast<std::size_t>(a);
 }
 
+std::size_t BeamCulling::cell_around(double azimuth_deg, double elevation_deg,
+                                     double margin_deg) const {
+  // cell()'s arithmetic is monotonic, so angles between two of one cell are in it too. On the
+  // grid floor() is a truncation: cheaper, as this runs for every shot.
+  const double a_low = (azimuth_deg - margin_deg - kAzimuthMinDeg) / kCellDeg;
+  const double a_high = (azimuth_deg + margin_deg - kAzimuthMinDeg) / kCellDeg;
+  const double e_low = (elevation_deg - margin_deg - kElevationMinDeg) / kCellDeg;
+  const double e_high = (elevation_deg + margin_deg - kElevationMinDeg) / kCellDeg;
+  if (!(a_low >= 0 && a_high < kAzimuthCells && e_low >= 0 && e_high < kElevationCells))
+    return kOffGrid;
+  const auto a = static_cast<std::size_t>(a_low), e = static_cast<std::size_t>(e_low);
+  if (a != static_cast<std::size_t>(a_high) || e != static_cast<std::size_t>(e_high))
+    return kOffGrid;
+  return e * kAzimuthCells + a;
+}
+
 std::span<const std::uint32_t> BeamCulling::cell_candidates(std::size_t cell) const {
   return std::span(lists_).subspan(starts_[cell], starts_[cell + 1] - starts_[cell]);
 }
 
 std::span<const std::uint32_t> BeamCulling::candidates(double azimuth_deg,
                                                        double elevation_deg) const {
-  const std::size_t c = cell(azimuth_deg, elevation_deg);
-  return c == kOffGrid ? std::span<const std::uint32_t>(all_) : cell_candidates(c);
+  return candidates_in(cell(azimuth_deg, elevation_deg));
+}
+
+std::span<const std::uint32_t> BeamCulling::candidates_in(std::size_t cell) const {
+  return cell == kOffGrid ? std::span<const std::uint32_t>(all_) : cell_candidates(cell);
 }
 
 Eigen::Vector3d BeamCulling::cell_axis(std::size_t cell) const {

@@ -160,6 +160,19 @@ std::optional<Hit> nearest_hit(std::span<const Primitive> primitives, const Ray&
   return best;
 }
 
+std::optional<Hit> nearest_hit(std::span<const Primitive> primitives,
+                               std::span<const std::uint32_t> candidates, const Ray& ray,
+                               double max_range) {
+  std::optional<Hit> best;
+  for (const std::uint32_t k : candidates) {
+    if (auto hit = intersect(primitives[k], ray, max_range)) {
+      max_range = hit->range;
+      best = hit;
+    }
+  }
+  return best;
+}
+
 Eigen::Matrix3d rotation_from_z(const Eigen::Vector3d& axis) {
   return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis.normalized())
       .toRotationMatrix();

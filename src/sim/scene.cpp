@@ -111,12 +111,7 @@ std::optional<Hit> Scene::cast(const Ray& ray, double max_range,
     if (best) limit = best->range;
   }
   // In scene order, as nearest_hit: the first of equally near surfaces wins either way.
-  for (const std::uint32_t k : candidates) {
-    if (auto hit = intersect(primitives[k], ray, limit)) {
-      limit = hit->range;
-      best = hit;
-    }
-  }
+  if (auto hit = nearest_hit(primitives, candidates, ray, limit)) best = hit;
   return best;
 }
 

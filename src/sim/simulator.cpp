@@ -5,10 +5,12 @@
 
 #include <array>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
 
+#include "uavtrack/sim/pattern_sweep.hpp"
 #include "uavtrack/sim/random.hpp"
 #include "uavtrack/core/units.hpp"
 
@@ -19,6 +21,7 @@ namespace {
 constexpr double kFarthestM = 300.0;
 constexpr std::size_t kMaxFootprintSamples =
     32;  // beyond the Horizon's reach even at 100 % reflectivity
+constexpr std::size_t kMaxCulledParts = 64;  // UAVs with more parts test them all per sub-ray
 
 // Draw numbers of a point's PointRandom.
 enum Draw : std::uint32_t {
@@ -35,6 +38,13 @@ bool no_return(PointRecord& point, bool& on_target) {
   on_target = false;
   return false;
 }
+
+/// Room for a shot's sub-ray hits, left uninitialised: zeroing 32 of them (768 bytes) for every
+/// shot, most of which have one sub-ray, cost about 1 % of the simulator's CPU.
+union HitBuffer {
+  HitBuffer() {}  // NOLINT: no member initialised on purpose
+  SubHit hits[kMaxFootprintSamples];
+};
 
 struct SurfaceHit {
   double range;
@@ -64,6 +74,16 @@ Simulator::Simulator(World world, SimulationConfig config)
   if (config_.returns.footprint_samples < 1 ||
       config_.returns.footprint_samples > static_cast<int>(kMaxFootprintSamples))
     throw std::invalid_argument("simulator: 1 to 32 footprint samples");
+  lasers_ = config_.pattern.lasers;
+  // A sub-ray turns from its beam by at most half the divergence on each axis (see cast_point).
+  sub_ray_spread_rad_ = 0.5 *
+                            (config.returns.divergence_vertical_deg +
+                             config.returns.divergence_horizontal_deg) *
+                            kDegToRad +
+                        1e-9;
+  if (world_.uav)
+    for (std::uint32_t k = 0; k < world_.uav->parts.size(); ++k) all_parts_.push_back(k);
+  for (std::size_t j = 0; j < points_per_scan_; ++j) offsets_ns_.push_back(offset_ns(j));
   const Eigen::Matrix3d& r_sw = world_.sensor_to_world.linear();
   for (std::size_t c = 0; c < culling_.cell_count(); ++c) {
     cell_axes_.push_back(r_sw * culling_.cell_axis(c));
@@ -73,6 +93,11 @@ Simulator::Simulator(World world, SimulationConfig config)
     const bool rising = !world_.scene.ground || lowest_z > 0.0;
     sky_cells_.push_back(rising && culling_.cell_candidates(c).empty());
   }
+}
+
+std::uint32_t Simulator::offset_ns(std::size_t j) const {
+  return static_cast<std::uint32_t>(
+      std::llround(static_cast<double>(j) * pattern_.point_period_s() * 1e9));
 }
 
 std::size_t Simulator::scan_count() const {
@@ -121,23 +146,29 @@ Simulator::UavCone Simulator::uav_cone(double first_s, double last_s) const {
   return cone;
 }
 
-bool Simulator::surely_sky(const Beam& beam, const UavCone& cone) const {
-  const std::size_t c = culling_.cell(beam.azimuth_deg, beam.elevation_deg);
-  return c != BeamCulling::kOffGrid && sky_cells_[c] &&
-         (!world_.uav || cone.excludes_cell(cell_axes_[c]));
+bool Simulator::surely_sky(std::size_t cell, const UavCone& cone) const {
+  return cell != BeamCulling::kOffGrid && sky_cells_[cell] &&
+         (!world_.uav || cone.excludes_cell(cell_axes_[cell]));
 }
 
-bool Simulator::cast_point(std::uint64_t index, const UavCone& cone, PointRecord& point,
-                           bool& on_target) const {
+bool Simulator::cast_point(std::uint64_t index, std::size_t rough_cell, const UavCone& cone,
+                           PointRecord& point, bool& on_target) const {
   const ReturnModelConfig& rc = config_.returns;
   const PointRandom random(config_.seed, index);
-  const double t = pattern_.time_s(index);
-  const Beam beam = pattern_.beam(index);
   // Every draw is a pure function of its number, so a shot that returns nothing (half of them:
   // the sky) can stop early without changing any other shot's noise; one surely in the sky
-  // needs not even its direction: its point is (0, 0, 0) whatever the angles.
+  // needs not even its direction: its point is (0, 0, 0) whatever the angles. Nor its exact
+  // angles, when the sweep's put it in a sky cell with room to spare (`rough_cell`).
   const bool false_alarm = random.uniform(kFalseAlarm) < rc.false_alarm_rate;
-  if (!false_alarm && surely_sky(beam, cone)) {
+  if (!false_alarm && surely_sky(rough_cell, cone)) {
+    point.line = static_cast<std::uint8_t>(index % static_cast<std::uint64_t>(lasers_));
+    point.tag = 0;
+    return no_return(point, on_target);
+  }
+  const double t = pattern_.time_s(index);
+  const Beam beam = pattern_.beam(index);
+  const std::size_t cell = culling_.cell(beam.azimuth_deg, beam.elevation_deg);
+  if (!false_alarm && surely_sky(cell, cone)) {
     point.line = static_cast<std::uint8_t>(beam.laser);
     point.tag = 0;
     return no_return(point, on_target);
@@ -159,16 +190,25 @@ bool Simulator::cast_point(std::uint64_t index, const UavCone& cone, PointRecord
       samples = rc.footprint_samples;
     }
   }
+  // The parts any sub-ray of this shot may meet, found once rather than per sub-ray and pass.
+  std::array<std::uint32_t, kMaxCulledParts> part_buffer;
+  std::span<const std::uint32_t> parts;
+  if (uav && world_.uav->parts.size() <= kMaxCulledParts) {
+    const Ray body{uav->rotation.transpose() * (primary.origin - uav->position),
+                   uav->rotation.transpose() * primary.direction};
+    parts = std::span(part_buffer).first(world_.uav->parts_near(body, sub_ray_spread_rad_, part_buffer));
+  } else if (uav) {
+    parts = all_parts_;
+  }
 
-  const std::span<const std::uint32_t> candidates =
-      culling_.candidates(beam.azimuth_deg, beam.elevation_deg);
+  const std::span<const std::uint32_t> candidates = culling_.candidates_in(cell);
   auto nearest = [&](const Ray& ray, double limit) -> std::optional<SurfaceHit> {
     std::optional<Hit> hit = world_.scene.cast(ray, limit, candidates);
     bool target = false;
     if (uav) {
       const Ray body{uav->rotation.transpose() * (ray.origin - uav->position),
                      uav->rotation.transpose() * ray.direction};
-      if (auto h = world_.uav->cast_body(body, hit ? hit->range : limit)) {
+      if (auto h = world_.uav->cast_body(body, hit ? hit->range : limit, parts)) {
         h->normal = uav->rotation * h->normal;
         hit = h;
         target = true;
@@ -179,7 +219,8 @@ bool Simulator::cast_point(std::uint64_t index, const UavCone& cone, PointRecord
     return SurfaceHit{hit->range, hit->reflectivity * cosine, hit->fill, target};
   };
 
-  std::array<SubHit, kMaxFootprintSamples> hits;
+  HitBuffer buffer;
+  std::span<SubHit, kMaxFootprintSamples> hits(buffer.hits);
   std::size_t hit_count = 0;
   for (int s = 0; s < samples; ++s) {
     Ray ray = primary;
@@ -196,7 +237,8 @@ bool Simulator::cast_point(std::uint64_t index, const UavCone& cone, PointRecord
       if (!hit) break;
       const std::uint32_t draw = kFillBase + 4 * static_cast<std::uint32_t>(s) + pass;
       if (hit->fill >= 1.0 || random.uniform(draw) < hit->fill) {
-        hits[hit_count++] = {travelled + hit->range, hit->apparent_reflectivity, hit->target};
+        std::construct_at(&hits[hit_count++],
+                          SubHit{travelled + hit->range, hit->apparent_reflectivity, hit->target});
         break;
       }
       constexpr double kStep = 1e-4;  // past the surface just crossed
@@ -206,7 +248,7 @@ bool Simulator::cast_point(std::uint64_t index, const UavCone& cone, PointRecord
   }
 
   Echo echo;
-  bool returned = strongest_echo(std::span(hits.data(), hit_count), samples, rc, echo);
+  bool returned = strongest_echo(hits.first(hit_count), samples, rc, echo);
   on_target = returned && echo.target;
   point.line = static_cast<std::uint8_t>(beam.laser);
   point.tag = 0;
@@ -245,13 +287,17 @@ void Simulator::points(std::uint64_t first, std::size_t count, ScanBuffer& out,
   out.start_ns = std::llround((config_.clock_start_s + start_s) * 1e9);
   const UavCone cone =
       count > 0 ? uav_cone(pattern_.time_s(first), pattern_.time_s(first + count - 1)) : UavCone{};
+  PatternSweep sweep(pattern_, first, count);
   for (std::size_t j = 0; j < count; ++j) {
+    double azimuth_deg = 0.0, elevation_deg = 0.0;
+    sweep.next(azimuth_deg, elevation_deg);
+    const std::size_t rough_cell =
+        culling_.cell_around(azimuth_deg, elevation_deg, sweep.error_deg());
     PointRecord point;
     bool target = false;
-    const bool returned = cast_point(first + j, cone, point, target);
+    const bool returned = cast_point(first + j, rough_cell, cone, point, target);
     if (!returned && config_.no_return == NoReturnPolicy::dropped) continue;
-    point.offset_ns = static_cast<std::uint32_t>(
-        std::llround(static_cast<double>(j) * pattern_.point_period_s() * 1e9));
+    point.offset_ns = j < offsets_ns_.size() ? offsets_ns_[j] : offset_ns(j);
     out.push_back(point);
     if (on_target) on_target->push_back(target ? 1 : 0);
   }

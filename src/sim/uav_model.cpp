@@ -12,6 +12,30 @@ std::optional<Hit> UavModel::cast_body(const Ray& body_ray, double max_range) co
   return nearest_hit(parts, body_ray, max_range);
 }
 
+std::optional<Hit> UavModel::cast_body(const Ray& body_ray, double max_range,
+                                       std::span<const std::uint32_t> candidates) const {
+  return nearest_hit(parts, candidates, body_ray, max_range);
+}
+
+std::size_t UavModel::parts_near(const Ray& body_ray, double spread_rad,
+                                 std::span<std::uint32_t> out) const {
+  std::size_t count = 0;
+  for (std::uint32_t k = 0; k < parts.size(); ++k) {
+    const Eigen::Vector3d oc = parts[k].centre - body_ray.origin;
+    const double c2 = oc.squaredNorm();
+    const double along = oc.dot(body_ray.direction);
+    // A line within spread_rad of this one, through the same origin, passes at least
+    // |oc| sin(spread) nearer the centre than this line (at any point of it). 1 um and a
+    // relative 1e-9 cover passes_near()'s rounding and that of moved origins.
+    const double oc_norm = std::sqrt(c2);
+    const double slack = 1e-6 + 1e-9 * oc_norm;
+    const double reach = parts[k].bounding_radius + oc_norm * spread_rad + slack;
+    const double inside = parts[k].bounding_radius + slack;
+    if (c2 <= inside * inside || c2 - along * along <= reach * reach) out[count++] = k;
+  }
+  return count;
+}
+
 namespace {
 
 struct UavFile {

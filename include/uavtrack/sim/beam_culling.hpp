@@ -23,10 +23,15 @@ class BeamCulling {
 
   /// Indices into the primitives, ascending; every one of them when the beam is off the grid.
   std::span<const std::uint32_t> candidates(double azimuth_deg, double elevation_deg) const;
+  /// The same for a cell from cell() (kOffGrid: every primitive).
+  std::span<const std::uint32_t> candidates_in(std::size_t cell) const;
 
   static constexpr std::size_t kOffGrid = SIZE_MAX;
   /// The cell holding a beam's angles, or kOffGrid.
   std::size_t cell(double azimuth_deg, double elevation_deg) const;
+  /// The cell holding every angle within `margin_deg` of these (each axis), or kOffGrid when
+  /// they straddle a border or leave the grid: what cell() says of angles known only that well.
+  std::size_t cell_around(double azimuth_deg, double elevation_deg, double margin_deg) const;
   std::size_t cell_count() const { return starts_.size() - 1; }
   std::span<const std::uint32_t> cell_candidates(std::size_t cell) const;
   /// The unit direction (sensor frame) of a cell's centre: every beam of the cell is within

@@ -3,6 +3,7 @@
 // first, so a scene of a few dozen primitives costs little more than a few dot products a ray.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
@@ -45,6 +46,12 @@ std::optional<Hit> intersect(const Primitive& p, const Ray& ray, double max_rang
 
 /// The closest intersection with any of `primitives` before max_range.
 std::optional<Hit> nearest_hit(std::span<const Primitive> primitives, const Ray& ray,
+                               double max_range);
+
+/// The same over some of them (indices, ascending): in their order, the first of equally near
+/// surfaces wins, as above.
+std::optional<Hit> nearest_hit(std::span<const Primitive> primitives,
+                               std::span<const std::uint32_t> candidates, const Ray& ray,
                                double max_range);
 
 /// True when the ray passes within `radius` of `centre` before max_range.

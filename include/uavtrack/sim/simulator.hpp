@@ -89,10 +89,12 @@ class Simulator {
   Trajectory ground_truth(double rate_hz = 100.0) const;
 
  private:
-  bool cast_point(std::uint64_t index, const UavCone& cone, PointRecord& point,
-                  bool& on_target) const;
+  // `rough_cell`: the culling cell the shot's approximate angles surely fall in, or kOffGrid.
+  bool cast_point(std::uint64_t index, std::size_t rough_cell, const UavCone& cone,
+                  PointRecord& point, bool& on_target) const;
   // A beam in a sky cell, outside the UAV's cone, returns nothing: no direction is needed.
-  bool surely_sky(const Beam& beam, const UavCone& cone) const;
+  bool surely_sky(std::size_t cell, const UavCone& cone) const;
+  std::uint32_t offset_ns(std::size_t j) const;  // of a run's shot j from the run's first
 
   World world_;
   SimulationConfig config_;
@@ -104,6 +106,10 @@ class Simulator {
   std::vector<std::uint8_t> sky_cells_;
   std::vector<Eigen::Vector3d> cell_axes_;
   std::size_t points_per_scan_;
+  int lasers_ = 1;
+  double sub_ray_spread_rad_ = 0.0;     // the largest angle of a sub-ray to its beam
+  std::vector<std::uint32_t> all_parts_;  // of the UAV
+  std::vector<std::uint32_t> offsets_ns_;  // offset_ns(j) for a scan's shots, computed once
 };
 
 /// Writes the whole simulation as a recording at `dir` (atomically, through RecordingWriter),

@@ -5,7 +5,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,16 @@ struct UavModel {
 
   /// The nearest part hit by a ray given in the body frame.
   std::optional<Hit> cast_body(const Ray& body_ray, double max_range) const;
+  /// The same over some of the parts (indices, ascending): the answer of cast_body() when the
+  /// others cannot be hit.
+  std::optional<Hit> cast_body(const Ray& body_ray, double max_range,
+                               std::span<const std::uint32_t> candidates) const;
+  /// The parts whose bounding sphere a ray from `body_ray.origin` whose direction is within
+  /// `spread_rad` of `body_ray.direction` may pass within (any origin further along such a
+  /// ray too): indices ascending into `out`, which holds parts.size(); returns how many. The
+  /// others fail intersect()'s bounding-sphere test for every such ray.
+  std::size_t parts_near(const Ray& body_ray, double spread_rad,
+                         std::span<std::uint32_t> out) const;
 };
 
 UavModel load_uav_model(const std::filesystem::path& path);

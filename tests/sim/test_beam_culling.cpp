@@ -98,5 +98,32 @@ TEST(BeamCulling, EveryBeamIsWithinTheSpreadOfItsCellsAxis) {
   EXPECT_GT(widest, 0.5 * BeamCulling::cell_spread_rad());  // the bound is not a loose one
 }
 
+// The simulator skips a shot's exact angles when approximate ones, known within a margin, put
+// it surely in a cell: cell_around() must then be what cell() says of every angle that near.
+TEST(BeamCulling, CellAroundHoldsForEveryAngleWithinTheMargin) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> azimuth(-50, 50), elevation(-22, 22), unit(-1, 1);
+  const std::vector<Primitive> primitives = random_primitives(rng);
+  const BeamCulling culling(primitives, Eigen::Isometry3d::Identity(), 0.2);
+  std::size_t decided = 0, undecided_on_grid = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double margin = i % 2 == 0 ? 1e-3 : 0.2;
+    const double a = azimuth(rng), e = elevation(rng);
+    const std::size_t around = culling.cell_around(a, e, margin);
+    if (around == BeamCulling::kOffGrid) {
+      undecided_on_grid += culling.cell(a, e) != BeamCulling::kOffGrid;
+      continue;
+    }
+    ++decided;
+    ASSERT_EQ(culling.cell(a, e), around);
+    for (const double fa : {-1.0, 1.0, unit(rng)})
+      for (const double fe : {-1.0, 1.0, unit(rng)})
+        ASSERT_EQ(culling.cell(a + fa * margin, e + fe * margin), around) << a << " " << e;
+  }
+  EXPECT_GT(decided, 100000u);
+  // Near a border it gives up: about 2 x 0.2 of the cells' width on each axis for the wide margin.
+  EXPECT_GT(undecided_on_grid, 20000u);
+}
+
 }  // namespace
 }  // namespace uavtrack::sim

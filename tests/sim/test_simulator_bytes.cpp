@@ -1,0 +1,54 @@
+// The default recording's bytes are part of the simulator's contract: the shipped recordings
+// and every table of the docs were measured on them, so a change of the cast that moves any
+// point must come with a new kSimulatorVersion (and new hashes here). Scans of
+// open-field-paper (seed 1) as "uavtrack-sim 2" writes them: the UAV near (sub-rays across
+// the footprint), far, and the last scan.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <utility>
+
+#include "uavtrack/sim/preset.hpp"
+
+namespace uavtrack::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+template <class T>
+void append(std::string& out, const std::vector<T>& values) {
+  out.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+}
+
+std::string scan_hash(const Simulator& sim, std::size_t k) {
+  ScanBuffer scan;
+  std::vector<std::uint8_t> on_target;
+  sim.scan(k, scan, &on_target);
+  std::string bytes(reinterpret_cast<const char*>(&scan.start_ns), sizeof scan.start_ns);
+  append(bytes, scan.x);
+  append(bytes, scan.y);
+  append(bytes, scan.z);
+  append(bytes, scan.offset_ns);
+  append(bytes, scan.reflectivity);
+  append(bytes, scan.tag);
+  append(bytes, scan.line);
+  append(bytes, on_target);
+  return content_hash(bytes);
+}
+
+TEST(SimulatorBytes, DefaultPresetScansAreThoseOfVersion2) {
+  EXPECT_STREQ(kSimulatorVersion, "uavtrack-sim 2");
+  const PreparedSimulation p = prepare_simulation(
+      find_preset("open-field-paper", fs::path(UAVTRACK_SOURCE_DIR) / "datasets"));
+  const std::pair<std::size_t, const char*> expected[] = {
+      {0, "38e7b9dca726cbec"},
+      {150, "a98eef4b1d1aad51"},
+      {2500, "9c4491dddf611708"},
+      {6000, "e1fad2b21d54da08"},
+      {8999, "a6283666767d228b"}};
+  for (const auto& [k, hash] : expected) EXPECT_EQ(scan_hash(p.simulator, k), hash) << "scan " << k;
+}
+
+}  // namespace
+}  // namespace uavtrack::sim

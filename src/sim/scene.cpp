@@ -2,6 +2,7 @@
 #include "uavtrack/core/units.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <vector>
@@ -37,19 +38,33 @@ double Ground::max_relief() const {
   return sum;
 }
 
+Eigen::Vector2d Ground::max_slope() const {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (const ReliefTerm& r : relief) sum += std::abs(r.amplitude_m) * r.wavevector.cwiseAbs();
+  return sum;
+}
+
+double Ground::nearest_possible(const Ray& ray, double max_range) const {
+  const Eigen::Vector3d& o = ray.origin;
+  const Eigen::Vector3d& d = ray.direction;
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  const double top = height_m + max_relief();
+  if (d.z() >= 0.0 && o.z() > top) return kNever;
+  if (d.z() > -1e-9) return kNever;  // level or rising rays from above never come down
+  const double lo = std::max(0.0, (o.z() - top) / -d.z());  // where the ray passes the top
+  return lo >= max_range ? kNever : lo;
+}
+
 std::optional<Hit> Ground::intersect(const Ray& ray, double max_range) const {
   const Eigen::Vector3d& o = ray.origin;
   const Eigen::Vector3d& d = ray.direction;
-  const double top = height_m + max_relief();
-  const double bottom = height_m - max_relief();
-  if (d.z() >= 0.0 && o.z() > top) return std::nullopt;
-  if (d.z() > -1e-9) return std::nullopt;  // level or rising rays from above never come down
   // The crossing lies between the relief's top and bottom. Newton from the flat plane's
   // crossing converges in two or three steps on gentle relief; a step leaving the bracket
   // falls back to bisection, so grazing rays stay safe.
-  double lo = std::max(0.0, (o.z() - top) / -d.z());
+  double lo = nearest_possible(ray, max_range);
+  if (lo == std::numeric_limits<double>::infinity()) return std::nullopt;
+  const double bottom = height_m - max_relief();
   double hi = (o.z() - bottom) / -d.z();
-  if (lo >= max_range) return std::nullopt;
   if (lo == 0.0 && o.z() - height_at(o.x(), o.y()) < 0.0) return std::nullopt;  // underground
   double t = std::clamp((o.z() - height_m) / -d.z(), lo, hi);
   Eigen::Vector2d gradient = Eigen::Vector2d::Zero();  // of the relief at o + t d, once converged
@@ -113,6 +128,21 @@ std::optional<Hit> Scene::cast(const Ray& ray, double max_range,
   // In scene order, as nearest_hit: the first of equally near surfaces wins either way.
   if (auto hit = nearest_hit(primitives, candidates, ray, limit)) best = hit;
   return best;
+}
+
+std::optional<Hit> Scene::cast(const Ray& ray, double max_range,
+                               std::span<const std::uint32_t> candidates,
+                               double unseen_ground_from) const {
+  if (!ground) return cast(ray, max_range, candidates);
+  const double lo = ground->nearest_possible(ray, max_range);
+  if (lo < unseen_ground_from) return cast(ray, max_range, candidates);
+  // Every ground hit is at lo or beyond: a primitive nearer than lo wins as in cast(); none
+  // leaves at most an unseen ground hit; one beyond lo needs the ground to tell which is nearer
+  // (the ground first on a tie, as cast() has it).
+  std::optional<Hit> hit = nearest_hit(primitives, candidates, ray, max_range);
+  if (!hit || hit->range < lo) return hit;
+  std::optional<Hit> g = ground->intersect(ray, max_range);
+  return g && g->range <= hit->range ? g : hit;
 }
 
 namespace {

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -19,6 +20,7 @@ namespace uavtrack::sim {
 namespace {
 
 constexpr double kFarthestM = 300.0;
+constexpr double kNowhere = std::numeric_limits<double>::infinity();
 constexpr std::size_t kMaxFootprintSamples =
     32;  // beyond the Horizon's reach even at 100 % reflectivity
 constexpr std::size_t kMaxCulledParts = 64;  // UAVs with more parts test them all per sub-ray
@@ -75,6 +77,7 @@ Simulator::Simulator(World world, SimulationConfig config)
       config_.returns.footprint_samples > static_cast<int>(kMaxFootprintSamples))
     throw std::invalid_argument("simulator: 1 to 32 footprint samples");
   lasers_ = config_.pattern.lasers;
+  if (world_.scene.ground) ground_slope_ = world_.scene.ground->max_slope();
   // A sub-ray turns from its beam by at most half the divergence on each axis (see cast_point).
   sub_ray_spread_rad_ = 0.5 *
                             (config.returns.divergence_vertical_deg +
@@ -93,6 +96,19 @@ Simulator::Simulator(World world, SimulationConfig config)
     const bool rising = !world_.scene.ground || lowest_z > 0.0;
     sky_cells_.push_back(rising && culling_.cell_candidates(c).empty());
   }
+}
+
+double Simulator::undetectable_ground_range(const Eigen::Vector3d& direction) const {
+  if (!world_.scene.ground || direction.z() > -1e-9) return kNowhere;  // it never comes down
+  // |normal . direction| over every slope of the relief, a little over for rounding; the
+  // strongest echo's range limit grows with reflectivity, so none at this range is detected.
+  const double cosine = std::min(1.0, ground_slope_.x() * std::abs(direction.x()) +
+                                          ground_slope_.y() * std::abs(direction.y()) +
+                                          std::abs(direction.z())) *
+                            (1.0 + 1e-9) +
+                        1e-12;
+  return max_range_for_reflectivity(world_.scene.ground->reflectivity * cosine) * (1.0 + 1e-9) +
+         1e-6;
 }
 
 std::uint32_t Simulator::offset_ns(std::size_t j) const {
@@ -202,8 +218,13 @@ bool Simulator::cast_point(std::uint64_t index, std::size_t rough_cell, const Ua
   }
 
   const std::span<const std::uint32_t> candidates = culling_.candidates_in(cell);
-  auto nearest = [&](const Ray& ray, double limit) -> std::optional<SurfaceHit> {
-    std::optional<Hit> hit = world_.scene.cast(ray, limit, candidates);
+  // One ray and no UAV: a ground hit too dim to be detected at its range leaves the shot
+  // without an echo, as no hit does, so beyond that range it need not be found.
+  const double unseen_ground =
+      samples == 1 && !uav ? undetectable_ground_range(primary.direction) : kNowhere;
+  auto nearest = [&](const Ray& ray, double limit,
+                     double travelled) -> std::optional<SurfaceHit> {
+    std::optional<Hit> hit = world_.scene.cast(ray, limit, candidates, unseen_ground - travelled);
     bool target = false;
     if (uav) {
       const Ray body{uav->rotation.transpose() * (ray.origin - uav->position),
@@ -233,7 +254,7 @@ bool Simulator::cast_point(std::uint64_t index, std::size_t rough_cell, const Ua
     // Partly reflecting surfaces (spinning propellers, foliage) let some sub-rays through.
     double travelled = 0.0;
     for (std::uint32_t pass = 0; pass < 4; ++pass) {
-      const auto hit = nearest(ray, kFarthestM - travelled);
+      const auto hit = nearest(ray, kFarthestM - travelled, travelled);
       if (!hit) break;
       const std::uint32_t draw = kFillBase + 4 * static_cast<std::uint32_t>(s) + pass;
       if (hit->fill >= 1.0 || random.uniform(draw) < hit->fill) {

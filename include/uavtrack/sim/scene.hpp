@@ -32,7 +32,11 @@ struct Ground {
 
   double height_at(double x, double y) const;
   double max_relief() const;  // sum of amplitudes
+  /// Bounds of the relief's slope along x and y (sums of amplitude x wavenumber).
+  Eigen::Vector2d max_slope() const;
   std::optional<Hit> intersect(const Ray& ray, double max_range) const;
+  /// No intersect() hit is nearer than this; infinity when intersect() surely finds none.
+  double nearest_possible(const Ray& ray, double max_range) const;
 };
 
 struct Scene {
@@ -46,6 +50,12 @@ struct Scene {
   /// equal to cast() whenever the others cannot be hit (see beam_culling.hpp).
   std::optional<Hit> cast(const Ray& ray, double max_range,
                           std::span<const std::uint32_t> candidates) const;
+  /// The same, except that a ground hit at `unseen_ground_from` or beyond that would be the
+  /// nearest surface may be left out (nothing returned): for a caller to whom such a hit is
+  /// as good as none, this skips the ground's root finding.
+  std::optional<Hit> cast(const Ray& ray, double max_range,
+                          std::span<const std::uint32_t> candidates,
+                          double unseen_ground_from) const;
 };
 
 /// Throws InputError naming the file and the offending key.

@@ -95,6 +95,8 @@ class Simulator {
   // A beam in a sky cell, outside the UAV's cone, returns nothing: no direction is needed.
   bool surely_sky(std::size_t cell, const UavCone& cone) const;
   std::uint32_t offset_ns(std::size_t j) const;  // of a run's shot j from the run's first
+  // Beyond this range no ground hit of a single ray in this direction can be detected.
+  double undetectable_ground_range(const Eigen::Vector3d& direction) const;
 
   World world_;
   SimulationConfig config_;
@@ -107,6 +109,7 @@ class Simulator {
   std::vector<Eigen::Vector3d> cell_axes_;
   std::size_t points_per_scan_;
   int lasers_ = 1;
+  Eigen::Vector2d ground_slope_ = Eigen::Vector2d::Zero();  // Ground::max_slope()
   double sub_ray_spread_rad_ = 0.0;     // the largest angle of a sub-ray to its beam
   std::vector<std::uint32_t> all_parts_;  // of the UAV
   std::vector<std::uint32_t> offsets_ns_;  // offset_ns(j) for a scan's shots, computed once

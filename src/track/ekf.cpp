@@ -124,8 +124,34 @@ Eigen::Vector3d ExtendedKalmanFilter::predict(double stamp_s) {
 
 void ExtendedKalmanFilter::update_scaled(const Eigen::Vector3d& z, double noise_scale) {
   align_heading(z);
+  const State prior = x_;
   position_update(x_, P_, z, params_.sigma_z * noise_scale);
-  x_[kYaw] = wrap_angle(x_[kYaw]);
+  x_ = velocity_as_vector(prior, x_);
+}
+
+ExtendedKalmanFilter::State ExtendedKalmanFilter::velocity_as_vector(const State& prior,
+                                                                      const State& linear) {
+  // The linear update corrects (v, yaw) along the prior's Jacobian d(vx, vy)/d(v, yaw), which
+  // holds for small corrections only: a heading correction of dyaw at speed v stands for a
+  // velocity change of v dyaw across the heading, but added to yaw it turns the whole velocity,
+  // new speed included. After a long prediction at low speed (N = 50: 0.5 s) the correction is
+  // radians, and the filter would fly off in a direction no measurement showed. So the
+  // correction is applied as the velocity change it stands for; (v, yaw) are recovered from the
+  // vector, the heading on the axis nearer the prior's (v keeps its sign convention).
+  const double v = prior[kV], c = std::cos(prior[kYaw]), s = std::sin(prior[kYaw]);
+  const double dv = linear[kV] - v, dyaw = linear[kYaw] - prior[kYaw];
+  const Eigen::Vector2d velocity(v * c + c * dv - v * s * dyaw, v * s + s * dv + v * c * dyaw);
+  State out = linear;
+  out[kYaw] = prior[kYaw];
+  out[kV] = velocity.norm();
+  if (out[kV] > 0) {
+    const double heading = std::atan2(velocity.y(), velocity.x());
+    const bool backwards = std::cos(heading - prior[kYaw]) < 0;
+    out[kYaw] = backwards ? heading + std::numbers::pi : heading;
+    if (backwards) out[kV] = -out[kV];
+  }
+  out[kYaw] = wrap_angle(out[kYaw]);
+  return out;
 }
 
 void ExtendedKalmanFilter::align_heading(const Eigen::Vector3d& z) {

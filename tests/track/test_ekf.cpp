@@ -185,6 +185,71 @@ TEST(Ekf, LeavesAHoverSideways) {
   EXPECT_NEAR(std::abs(std::cos(ekf.state()[Ekf::kYaw])), 0.0, 0.1);
 }
 
+Eigen::Vector2d horizontal_velocity(const Ekf::State& x) {
+  return x[Ekf::kV] * Eigen::Vector2d(std::cos(x[Ekf::kYaw]), std::sin(x[Ekf::kYaw]));
+}
+
+TEST(Ekf, TheVelocityCorrectionIsAVelocityChange) {
+  Ekf::State prior;
+  prior << 1, 2, 3, 0.3, 0.0, 0.2, 0.1;  // slowly along +x
+  // A linear update that asks for 1.6 m/s more speed and -1.5 rad of heading: at 0.3 m/s the
+  // heading term stands for 0.45 m/s across the heading, not for turning the new 1.9 m/s by
+  // 1.5 rad (which would fly along -y at 1.9 m/s, a direction no measurement showed).
+  Ekf::State linear = prior;
+  linear[Ekf::kV] += 1.6;
+  linear[Ekf::kYaw] -= 1.5;
+  linear[Ekf::kPx] += 0.4;
+  linear[Ekf::kYawRate] = -0.3;
+  const Ekf::State out = Ekf::velocity_as_vector(prior, linear);
+  EXPECT_LT((horizontal_velocity(out) - Eigen::Vector2d(1.9, -0.45)).norm(), 1e-12);
+  EXPECT_GT(out[Ekf::kV], 0);
+  for (const int i : {Ekf::kPx, Ekf::kPy, Ekf::kPz, Ekf::kYawRate, Ekf::kVz})
+    EXPECT_EQ(out[i], linear[i]) << i;
+  // The linear update turned the velocity by ~86 deg; the vector keeps it within 14 deg of +x.
+  EXPECT_LT(horizontal_velocity(linear).x(), 0.2);
+
+  // Small corrections are the linear update's to first order.
+  Ekf::State small = prior;
+  small[Ekf::kV] += 1e-4;
+  small[Ekf::kYaw] += 1e-4;
+  const Ekf::State close = Ekf::velocity_as_vector(prior, small);
+  EXPECT_NEAR(close[Ekf::kV], small[Ekf::kV], 1e-7);
+  EXPECT_NEAR(close[Ekf::kYaw], small[Ekf::kYaw], 1e-7);
+
+  // Slowing through zero keeps the heading axis and signs the speed (a reversal, not a flip).
+  Ekf::State reverse = prior;
+  reverse[Ekf::kYaw] = 2.0;
+  Ekf::State slower = reverse;
+  slower[Ekf::kV] = -0.2;
+  const Ekf::State back = Ekf::velocity_as_vector(reverse, slower);
+  EXPECT_NEAR(back[Ekf::kV], -0.2, 1e-12);
+  EXPECT_NEAR(back[Ekf::kYaw], 2.0, 1e-12);
+}
+
+TEST(Ekf, FollowsASlowTargetThatDashesSidewaysAt2Hz) {
+  // N = 50 frames (2 Hz): creeping along +x at 0.3 m/s for 3 s, then away at 2 m/s in a
+  // direction 100-135 deg off the heading. Each 0.5 s prediction must stay within R = 0.5 m of
+  // the target's next position once the filter has seen the dash twice.
+  for (const double turn : {1.75, 2.0, 2.35, -2.0}) {
+    Ekf ekf({}, 0.0, Eigen::Vector3d(0, 0, 1));
+    std::mt19937 rng(3);
+    std::normal_distribution<double> noise(0.0, 0.03);
+    const Eigen::Vector3d dash(std::cos(turn), std::sin(turn), 0);
+    auto truth = [&](double t) {
+      const Eigen::Vector3d creep(0.3 * std::min(t, 3.0), 0, 1);
+      return t <= 3.0 ? creep : Eigen::Vector3d(creep + 2.0 * (t - 3.0) * dash);
+    };
+    double worst = 0;
+    for (int k = 1; k <= 16; ++k) {
+      const double t = 0.5 * k;
+      const Eigen::Vector3d predicted = ekf.predict(t);
+      if (t > 4.0) worst = std::max(worst, (predicted - truth(t)).norm());
+      ekf.update(truth(t) + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+    }
+    EXPECT_LT(worst, 0.5) << "turn " << turn;
+  }
+}
+
 TEST(Ekf, MissHoldKeepsThePosition) {
   Ekf ekf({}, 0.0, {0, 0, 0});
   for (int k = 1; k <= 10; ++k) {

@@ -36,6 +36,9 @@ class ExtendedKalmanFilter final : public Filter {
   static Matrix jacobian(const State& x, double dt);
   /// Longitudinal, cross-track, yaw and vertical white accelerations mapped into the state.
   static Matrix process_noise(const EkfParams& params, const State& x, double dt);
+  /// The linear update's posterior `linear` with its (v, yaw) correction applied to the prior
+  /// as the horizontal velocity change it stands for (see ekf.cpp); the rest as `linear`.
+  static State velocity_as_vector(const State& prior, const State& linear);
 
  private:
   void align_heading(const Eigen::Vector3d& measurement);

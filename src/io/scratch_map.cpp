@@ -59,13 +59,14 @@ void* allocate(std::size_t bytes, std::size_t alignment) {
   return ::operator new(bytes);
 }
 
+// The unsized deletes: clang declares the sized ones only with -fsized-deallocation.
 void deallocate(void* p, std::size_t bytes, std::size_t alignment) noexcept {
   if (bytes >= kMinFileBytes)
     ::munmap(p, bytes);
   else if (over_aligned(alignment))
-    ::operator delete(p, bytes, std::align_val_t(alignment));
+    ::operator delete(p, std::align_val_t(alignment));
   else
-    ::operator delete(p, bytes);
+    ::operator delete(p);
 }
 
 }  // namespace scratch

@@ -37,7 +37,7 @@ bool in_scratch_file(const void* p) {
 constexpr std::size_t kLarge = 4 * scratch::kMinFileBytes / sizeof(std::uint64_t);
 
 // A limit of this process (RLIMIT_FSIZE: the largest file it may write, a full disk's effect on
-// posix_fallocate; RLIMIT_AS: its address space), restored at the end of the scope.
+// posix_fallocate), restored at the end of the scope.
 class ScopedLimit {
  public:
   ScopedLimit(int resource, rlim_t soft) : resource_(resource) {
@@ -130,9 +130,10 @@ TEST(ScratchVector, NoTemporaryDirectoryFallsBackToAnonymousMemory) {
 
 TEST(ScratchVector, NeitherFileNorMemoryThrowsBadAlloc) {
   const FullDisk full;
-  const ScopedLimit address_space(RLIMIT_AS, rlim_t{1} << 36);  // 64 GiB
+  // 256 TiB: more than a process's address space (47 bits on x86-64), so the anonymous
+  // fallback fails too. Not with RLIMIT_AS: the sanitizers' shadow memory needs terabytes of it.
   ScratchVector<std::uint64_t> v;
-  EXPECT_THROW(v.reserve((std::size_t{1} << 37) / sizeof(std::uint64_t)), std::bad_alloc);
+  EXPECT_THROW(v.reserve((std::size_t{1} << 48) / sizeof(std::uint64_t)), std::bad_alloc);
   EXPECT_TRUE(v.empty());
 }
 

@@ -38,6 +38,10 @@ void validate(const TrackerConfig& c) {
     throw UsageError(
         "config: output.every_scan: miss \"hold\" outputs the last position, not a prediction "
         "between frames (use miss \"predict\")");
+  if (c.measurement.slice_scans > 0 && !c.measurement.point_time)
+    throw UsageError(
+        "config: measurement.slice_scans: each slice is measured at its points' mean time, which "
+        "needs measurement.point_time");
   if (const auto& a = c.integration.adaptive) {
     if (c.integration.sliding)
       throw UsageError("config: integration.adaptive: adaptive integration is tumbling only");

@@ -45,12 +45,12 @@ double KalmanFilter::motion_step(const KfParams& params, double from_s, double t
   return params.fixed_dt_s > 0 ? params.fixed_dt_s : to_s - from_s;
 }
 
-Eigen::Vector3d KalmanFilter::predict(double stamp_s) {
+Eigen::Vector3d KalmanFilter::predict_scaled(double stamp_s, double noise_scale) {
   const double dt = motion_step(params_, stamp_s_, stamp_s);
   x_before_predict_ = x_;
   const Matrix F = transition(dt);
   x_ = F * x_;
-  P_ = F * P_ * F.transpose() + process_noise(params_.sigma_a, dt);
+  P_ = F * P_ * F.transpose() + process_noise(params_.sigma_a * noise_scale, dt);
   stamp_s_ = stamp_s;
   return position();
 }

@@ -16,6 +16,9 @@
 //                the line of sight, by a fraction of the known target's radius.
 //   de-skew      (measurement.deskew) each point found is moved by the predicted velocity to
 //                the time the gate is centred on, so a long window's smear does not widen it.
+//   slices       (measurement.slice_scans) a long tumbling window is measured slice by slice,
+//                each slice's update at its own time: the output is extrapolated from the
+//                newest slice, and the velocity is measured within the window.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -26,6 +29,7 @@
 #include "uavtrack/track/background.hpp"
 #include "uavtrack/track/detector.hpp"
 #include "uavtrack/track/filter.hpp"
+#include "uavtrack/track/integration.hpp"
 
 namespace uavtrack::detail {
 namespace {
@@ -43,6 +47,7 @@ struct Found {
 struct TimedPoint {
   Eigen::Vector3d p;
   double t;
+  std::size_t scan = 0;  // in the window
 };
 
 // The support surface is measured from the first scans, while the target still sits on it:
@@ -212,7 +217,7 @@ class RobustLane final : public Lane {
       const ScanView& scan = frame.window[ref.scan];
       const float x = scan.x[ref.index], y = scan.y[ref.index], z = scan.z[ref.index];
       if (is_scene(x, y, z)) continue;
-      points.push_back({Eigen::Vector3d(x, y, z), point_time(scan, ref.index)});
+      points.push_back({Eigen::Vector3d(x, y, z), point_time(scan, ref.index), ref.scan});
     }
     return points;
   }
@@ -272,6 +277,13 @@ class RobustLane final : public Lane {
     return f;
   }
 
+  // The measurement of the target's returns `points`: their mean time, and its centre.
+  Found measured(const std::vector<TimedPoint>& points) const {
+    Found f = summarise(points);
+    f.position = centre_behind(f.position);
+    return f;
+  }
+
   // The target's centre from the centroid of its returns (measurement.surface_offset).
   Eigen::Vector3d centre_behind(const Eigen::Vector3d& centroid) const {
     const double offset = c_.measurement.surface_offset * target_radius_;
@@ -291,27 +303,21 @@ class RobustLane final : public Lane {
     std::vector<TimedPoint> points = foreground(search, frame, centre, radius);
     r.search_s = seconds(t0, Clock::now());
     if (c_.measurement.deskew) deskew(points, query_t);
-    if (c_.measurement.mode_seeking) points = densest_target(std::move(points), centre);
-    Found found = summarise(points);
-    found.position = centre_behind(found.position);
-    if (resting_unseen() && !first_sight(found)) found.points = 0;
     r.search_centre = centre;
-    if (found.points > 0) {
-      const double t = std::max(c_.measurement.point_time ? found.time_s : end, filter_->stamp());
-      filter_->predict(t);
-      filter_->update_scaled(found.position, noise_scale(found.points));
-      last_detection_s_ = t;
-      last_position_ = filter_->position();
-      left_start_ =
-          left_start_ || (last_position_ - start_.position_sensor).norm() >= target_radius_ / 2;
-      r.detected = true;
-      r.points = found.points;
-      unseen_at_start_ = false;
-    } else if (resting_unseen()) {
+    const std::size_t slices = resting_unseen() ? 1 : slice_count(frame.window.size());
+    if (slices > 1) {
+      update_sliced(std::move(points), frame, slices, r);
+    } else {
+      if (c_.measurement.mode_seeking) points = densest_target(std::move(points), centre);
+      Found found = measured(points);
+      if (resting_unseen() && !first_sight(found)) found.points = 0;
+      if (found.points > 0) update_with(found, end, r);
+    }
+    if (!r.detected && resting_unseen()) {
       // At rest where it is known to be: the start again, not a prediction drifting from it.
       filter_ = make_filter(c_, std::max(end, filter_->stamp()), start_.position_sensor);
       last_detection_s_ = filter_->stamp();
-    } else if (early_search_due(end)) {
+    } else if (!r.detected && early_search_due(end)) {
       // Unseen for a while: the track may have gone off while the target is in view elsewhere.
       // A target-sized candidate outside the gate is taken now, not after max_unseen_s.
       if (const auto best = detect(frame, r, /*in_flight=*/true)) {
@@ -324,6 +330,54 @@ class RobustLane final : public Lane {
     if (c_.loss.enabled && lost(end)) {
       filter_.reset();
       r.tracked = false;
+    }
+  }
+
+  // The filter updated with a measurement of `found.points` (> 0) returns, its prediction to
+  // the measurement's time with sigma_a times `process_scale`.
+  void update_with(const Found& found, double end, FrameResult& r, double process_scale = 1.0) {
+    const double t = std::max(c_.measurement.point_time ? found.time_s : end, filter_->stamp());
+    filter_->predict_scaled(t, process_scale);
+    filter_->update_scaled(found.position, noise_scale(found.points));
+    last_detection_s_ = t;
+    last_position_ = filter_->position();
+    left_start_ =
+        left_start_ || (last_position_ - start_.position_sensor).norm() >= target_radius_ / 2;
+    r.detected = true;
+    r.points += found.points;
+    unseen_at_start_ = false;
+  }
+
+  // measurement.slice_scans: how many slices a window of `scans` is measured in.
+  std::size_t slice_count(std::size_t scans) const {
+    const auto per_slice = static_cast<std::size_t>(c_.measurement.slice_scans);
+    if (per_slice == 0 || c_.integration.sliding) return 1;
+    return std::max<std::size_t>(1, scans / per_slice);
+  }
+
+  // The gate's points split into `slices` runs of consecutive scans of `window`, each measured
+  // in time order: mode seeking from the prediction to the slice's middle, then an update at
+  // its points' mean time, so the next slice is sought from a prediction that has seen it.
+  void update_sliced(std::vector<TimedPoint> points, const FrameInput& frame, std::size_t slices,
+                     FrameResult& r) {
+    const std::span<const ScanView> window = frame.window;
+    // The white-acceleration noise is per step, so s short steps would let the velocity change
+    // by far less than one step over the window does, though the target manoeuvres as much.
+    // The first update's step comes from the frame before, a long step already; the steps
+    // within the window each carry the noise of one over the window (sigma_a sqrt(s)).
+    const double inner_scale = std::sqrt(static_cast<double>(slices));
+    std::vector<std::vector<TimedPoint>> parts(slices);
+    for (const TimedPoint& q : points) parts[q.scan * slices / window.size()].push_back(q);
+    for (std::size_t k = 0; k < slices; ++k) {
+      if (parts[k].empty()) continue;
+      const std::size_t first = k * window.size() / slices;
+      const std::size_t last = (k + 1) * window.size() / slices - 1;
+      const double middle =
+          (window[first].start_s() + static_cast<double>(scan_end_ns(window[last])) * 1e-9) / 2;
+      const Eigen::Vector3d centre = filter_->extrapolate(std::max(middle, filter_->stamp()));
+      if (c_.measurement.mode_seeking) parts[k] = densest_target(std::move(parts[k]), centre);
+      const Found found = measured(parts[k]);
+      if (found.points > 0) update_with(found, frame.stamp_s, r, r.detected ? inner_scale : 1.0);
     }
   }
 

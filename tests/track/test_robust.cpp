@@ -266,6 +266,7 @@ TEST(RobustTracker, DeskewGathersASmearedWindow) {
   const FastCrossing run;
   TrackerConfig plain = profile("robust", 20);
   plain.background.enabled = false;  // the clutter is far from the target
+  plain.measurement.slice_scans = 0;  // each slice is target-sized: no smear to gather
   TrackerConfig deskewed = plain;
   deskewed.measurement.deskew = true;
   const auto a = track(run.scans, run.start(), plain);

@@ -218,6 +218,13 @@ struct MeasurementConfig {
   /// the filter's sigma_z is the noise of a centroid of many returns and one return counts
   /// little. 0: sigma_z whatever n.
   double point_spread = 0;
+  /// > 0 (with point_time): a tumbling window of at least twice this many scans is measured
+  /// slice by slice, its scans split into N / slice_scans consecutive slices, each measured in
+  /// turn (mode seeking from the prediction to the slice's middle) and the filter updated at
+  /// its points' mean time: the output is extrapolated from the newest slice, not from the
+  /// middle of a long window, and the velocity is measured within it. Sliding windows are not
+  /// sliced (their older scans were measured by the frames before). 0: one measurement.
+  int slice_scans = 0;
 };
 
 /// Declaring the track lost, outputting nothing while it is, and re-acquiring it.
@@ -387,6 +394,8 @@ void fields(V& v, S& m) {
     v("surface_offset", m.surface_offset, json_io::within(0.0, 1.0));
   if (!json_io::writing<V> || m.point_spread > 0)
     v("point_spread", m.point_spread, json_io::within(0.0, 1.0));
+  if (!json_io::writing<V> || m.slice_scans > 0)
+    v("slice_scans", m.slice_scans, json_io::at_least(0));
 }
 
 template <class V, json_io::Either<LossConfig> S>

@@ -15,6 +15,12 @@ class Filter {
   virtual ~Filter() = default;
   /// Moves the state to `stamp_s` (not before the last stamp) and returns the predicted position.
   virtual Eigen::Vector3d predict(double stamp_s) = 0;
+  /// As predict(), with the process noise's standard deviation (sigma_a) multiplied by
+  /// `noise_scale` > 0: a step known to stand for a longer one. Filters with another motion
+  /// noise (ekf, imm) or none (cv, cv-naive) ignore the scale.
+  virtual Eigen::Vector3d predict_scaled(double stamp_s, double /*noise_scale*/) {
+    return predict(stamp_s);
+  }
   /// Corrects the prediction of the current stamp with a measured position.
   virtual void update(const Eigen::Vector3d& measurement) = 0;
   /// As update(), with the measurement noise's standard deviation (sigma_z) multiplied by

@@ -1,0 +1,101 @@
+// measurement.slice_scans: a long tumbling window measured slice by slice.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "track/synthetic.hpp"
+#include "uavtrack/core/error.hpp"
+#include "uavtrack/track/profile.hpp"
+#include "uavtrack/track/tracker.hpp"
+
+namespace uavtrack {
+namespace {
+
+TrackerConfig robust_at(int scans) {
+  TrackerConfig c =
+      tracker_profile("robust", std::filesystem::path(UAVTRACK_SOURCE_DIR) / "datasets");
+  c.integration.scans_per_frame = scans;
+  c.background.enabled = false;  // the clutter is far from the target
+  return c;
+}
+
+// A target circling at 4 m/s on a 2 m radius (8 m/s^2 toward the centre), tracked with 20-scan
+// windows (0.2 s): a constant-velocity prediction over half a window falls outside the turn.
+struct Circling {
+  test::SyntheticTarget target;
+  std::vector<ScanBuffer> buffers;
+  std::vector<ScanView> scans;
+  Circling() {
+    target.scans = 600;
+    target.miss_every = 0;
+    target.path = [](double s) {
+      const double a = 2.0 * s;  // rad: 4 m/s on 2 m
+      return Eigen::Vector3d(10.0 + 2.0 * std::cos(a), 2.0 * std::sin(a), 1.0);
+    };
+    buffers = target.make();
+    scans = test::views(buffers);
+  }
+  TrackStart start() const {
+    TrackStart st{target.start_s(), target.centre(target.start_s())};
+    st.target_radius_m = target.radius_m;
+    return st;
+  }
+  // The mean error at the frames' stamps after the first second (the filter settled).
+  double mean_error(const FrameResults& frames) const {
+    double sum = 0, n = 0;
+    for (const FrameResult& f : frames) {
+      if (f.stamp_s < target.start_s() + 1.0) continue;
+      EXPECT_TRUE(f.tracked) << f.stamp_s;
+      sum += (f.estimate - target.centre(f.stamp_s)).norm(), ++n;
+    }
+    return n > 0 ? sum / n : 1e9;
+  }
+};
+
+TEST(SlicedWindow, FollowsATurnBetterThanOneMeasurementPerWindow) {
+  const Circling run;
+  TrackerConfig whole = robust_at(20);
+  whole.measurement.slice_scans = 0;
+  TrackerConfig sliced = whole;
+  sliced.measurement.slice_scans = 5;
+  const auto a = track(run.scans, run.start(), whole);
+  const auto b = track(run.scans, run.start(), sliced);
+  ASSERT_EQ(a.size(), b.size());
+  // Each slice is target-sized: the mode seeking keeps all of the window's smear.
+  std::uint64_t whole_points = 0, sliced_points = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) whole_points += a[i].points, sliced_points += b[i].points;
+  EXPECT_GT(sliced_points, whole_points * 5 / 4);
+  EXPECT_LT(run.mean_error(b), 0.7 * run.mean_error(a)) << run.mean_error(a);
+}
+
+TEST(SlicedWindow, ShortAndSlidingWindowsAreOneMeasurement) {
+  // Fewer than two slices' scans, or a sliding window: the same bytes as without slices.
+  const Circling run;
+  for (const bool sliding : {false, true}) {
+    TrackerConfig whole = robust_at(sliding ? 20 : 9);
+    whole.integration.sliding = sliding;
+    whole.measurement.slice_scans = 0;
+    TrackerConfig sliced = whole;
+    sliced.measurement.slice_scans = 5;
+    const auto a = track(run.scans, run.start(), whole);
+    const auto b = track(run.scans, run.start(), sliced);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].estimate, b[i].estimate) << i;
+  }
+}
+
+TEST(SlicedWindow, UnwrittenWhenOffAndNeedsPointTime) {
+  TrackerConfig c = robust_at(2);
+  c.measurement.slice_scans = 0;
+  EXPECT_FALSE(to_json(c).at("measurement").contains("slice_scans"));
+  c.measurement.slice_scans = 5;
+  EXPECT_EQ(config_from_json(to_json(c)).measurement.slice_scans, 5);
+  c.measurement.point_time = false;
+  EXPECT_THROW(validate(c), UsageError);
+  EXPECT_THROW(config_from_json(nlohmann::json::parse(R"({"measurement": {"slice_scans": -1}})")),
+               InputError);
+}
+
+}  // namespace
+}  // namespace uavtrack

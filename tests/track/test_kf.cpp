@@ -30,6 +30,20 @@ TEST(KalmanFilter, ProcessNoiseIsTheWhiteAccelerationModel) {
   }
 }
 
+TEST(KalmanFilter, AScaledPredictionIsOneWithSigmaATimesTheScale) {
+  KfParams p;
+  p.sigma_a = 2.0;
+  KfParams doubled = p;
+  doubled.sigma_a = 4.0;
+  KalmanFilter scaled(p, 0.0, {1, 2, 3}), plain(p, 0.0, {1, 2, 3}), wide(doubled, 0.0, {1, 2, 3});
+  scaled.predict_scaled(0.1, 2.0);
+  plain.predict(0.1);
+  wide.predict(0.1);
+  EXPECT_TRUE(scaled.covariance().isApprox(wide.covariance(), kTol));
+  EXPECT_GT(scaled.covariance()(3, 3), plain.covariance()(3, 3) + 0.1);
+  EXPECT_EQ(scaled.state(), plain.state());
+}
+
 TEST(KalmanFilter, PredictAndUpdateMatchHandComputedMatrices) {
   KfParams p;
   p.sigma_a = 2.0;

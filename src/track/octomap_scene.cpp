@@ -81,6 +81,18 @@ std::pair<float, float> within_sphere(const Eigen::Vector3f& p, const Eigen::Vec
   return {std::max(0.0f, (cp - root) / pp), std::min(1.0f, (cp + root) / pp)};
 }
 
+// Whether the segment from the sensor (the origin) to p passes within sqrt(f2) of c (c2 = |c|^2),
+// branch-free: the closest point is the origin (c.p <= 0), p (c.p >= p.p), or between, where
+// the distance^2 is c2 - (c.p)^2 / p.p. False for p at the origin (no return).
+inline bool passes_near(float x, float y, float z, const Eigen::Vector3f& c, float c2, float f2) {
+  const float pp = x * x + y * y + z * z;
+  const float cp = c.x() * x + c.y() * y + c.z() * z;
+  const bool origin = c2 <= f2;
+  const bool end = c2 - 2 * cp + pp <= f2;
+  const bool between = (c2 - f2) * pp <= cp * cp;
+  return (pp > 0) & ((cp <= 0) ? origin : (cp >= pp ? end : between));
+}
+
 }  // namespace
 
 void BackgroundModel::free_space(const ScanView& scan, const Eigen::Vector3d& focus, double guard_m,
@@ -89,16 +101,15 @@ void BackgroundModel::free_space(const ScanView& scan, const Eigen::Vector3d& fo
   const OctomapSceneConfig& c = octomap_->config();
   const Eigen::Vector3f centre = focus.cast<float>();
   const auto focus_m = static_cast<float>(c.focus_m);
-  // The rays that pass near the track: the closest point of each to the centre.
+  // The rays that pass near the track: the closest point of each to the centre. Two passes,
+  // so that the test over every return of the scan vectorises.
+  const float c2 = centre.squaredNorm(), f2 = focus_m * focus_m;
+  near_.resize(scan.size());
+  for (std::size_t i = 0; i < scan.size(); ++i)
+    near_[i] = passes_near(scan.x[i], scan.y[i], scan.z[i], centre, c2, f2) ? 1 : 0;
   in_focus_.clear();
-  for (std::size_t i = 0; i < scan.size(); ++i) {
-    const Eigen::Vector3f p(scan.x[i], scan.y[i], scan.z[i]);
-    const float pp = p.squaredNorm();
-    if (pp == 0) continue;
-    const float along = std::clamp(centre.dot(p) / pp, 0.0f, 1.0f);
-    if ((centre - along * p).squaredNorm() <= focus_m * focus_m)
-      in_focus_.push_back(static_cast<std::uint32_t>(i));
-  }
+  for (std::size_t i = 0; i < scan.size(); ++i)
+    if (near_[i] != 0) in_focus_.push_back(static_cast<std::uint32_t>(i));
   const std::size_t n = in_focus_.size();
   const std::size_t rays = std::min(n, static_cast<std::size_t>(c.rays_per_scan));
   const auto guard2 = static_cast<float>(guard_m * guard_m);

@@ -130,6 +130,7 @@ class BackgroundModel {
   double support_thickness_ = 0;
   std::unique_ptr<OctomapScene, OctomapSceneDelete> octomap_;  // null: the voxel store
   std::vector<std::uint32_t> in_focus_;                        // free_space()'s rays
+  std::vector<std::uint8_t> near_;                             // and which pass the track
 };
 
 }  // namespace uavtrack

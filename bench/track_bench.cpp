@@ -6,7 +6,9 @@
 //   TrackRecording/<paper|robust|robust_octomap>/N:<n>  the same over the default recording
 //     (datasets/generated/open-field-paper, 90 s, returns only, as `uavtrack run` tracks it;
 //     not registered when the recording is missing: `make perf` simulates it first);
-//     robust_octomap: robust with the octomap scene store (free-space rays)
+//     robust: the profile with the voxel scene store; robust_octomap: with the octomap store
+//     (free-space rays), the profile as shipped since robust4 (the names are kept for the
+//     perf records)
 // Group vs separate shows what sharing the window saves the sweep (the build is paid once).
 // Counter sensor_s_per_s: seconds of sensor data tracked per second of wall time (the robust
 // profile's goal: a 90 s recording in under 1 s on one core, i.e. >= 90).

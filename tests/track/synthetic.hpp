@@ -7,9 +7,11 @@
 #include <cstdint>
 #include <functional>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "uavtrack/io/scan.hpp"
+#include "uavtrack/track/tracker.hpp"
 
 namespace uavtrack::test {
 
@@ -74,5 +76,19 @@ inline std::vector<ScanView> views(const std::vector<ScanBuffer>& buffers) {
   for (const ScanBuffer& b : buffers) out.push_back(b.view());
   return out;
 }
+
+/// A target's scans, made once, and the tracker's start at its known position.
+struct SyntheticRun {
+  SyntheticTarget target;
+  std::vector<ScanBuffer> buffers;
+  std::vector<ScanView> scans;
+  explicit SyntheticRun(SyntheticTarget t)
+      : target(std::move(t)), buffers(target.make()), scans(views(buffers)) {}
+  TrackStart start() const {
+    TrackStart st{target.start_s(), target.centre(target.start_s())};
+    st.target_radius_m = target.radius_m;
+    return st;
+  }
+};
 
 }  // namespace uavtrack::test

@@ -243,27 +243,17 @@ TEST(RobustTracker, ASmallTargetHiddenInItsFloorRestsAtItsStart) {
 }
 
 // A target crossing at 6 m/s, integrated over 20 scans (0.2 s: 1.2 m of smear).
-struct FastCrossing {
+test::SyntheticRun fast_crossing() {
   test::SyntheticTarget target;
-  std::vector<ScanBuffer> buffers;
-  std::vector<ScanView> scans;
-  FastCrossing() {
-    target.scans = 400;
-    target.path = [](double s) { return Eigen::Vector3d(10.0, -6.0 + 6.0 * s, 1.0); };
-    buffers = target.make();
-    scans = test::views(buffers);
-  }
-  TrackStart start() const {
-    TrackStart st{target.start_s(), target.centre(target.start_s())};
-    st.target_radius_m = target.radius_m;
-    return st;
-  }
-};
+  target.scans = 400;
+  target.path = [](double s) { return Eigen::Vector3d(10.0, -6.0 + 6.0 * s, 1.0); };
+  return test::SyntheticRun(std::move(target));
+}
 
 TEST(RobustTracker, DeskewGathersASmearedWindow) {
   // Without de-skew the mode seeking keeps the target-sized part of the smear; moved to one
   // time by the predicted velocity, the window's target points are one target-sized cluster.
-  const FastCrossing run;
+  const test::SyntheticRun run = fast_crossing();
   TrackerConfig plain = profile("robust", 20);
   plain.background.enabled = false;  // the clutter is far from the target
   plain.measurement.slice_scans = 0;  // each slice is target-sized: no smear to gather

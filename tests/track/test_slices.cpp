@@ -22,24 +22,17 @@ TrackerConfig robust_at(int scans) {
 
 // A target circling at 4 m/s on a 2 m radius (8 m/s^2 toward the centre), tracked with 20-scan
 // windows (0.2 s): a constant-velocity prediction over half a window falls outside the turn.
-struct Circling {
-  test::SyntheticTarget target;
-  std::vector<ScanBuffer> buffers;
-  std::vector<ScanView> scans;
-  Circling() {
+struct Circling : test::SyntheticRun {
+  Circling() : SyntheticRun(circling_target()) {}
+  static test::SyntheticTarget circling_target() {
+    test::SyntheticTarget target;
     target.scans = 600;
     target.miss_every = 0;
     target.path = [](double s) {
       const double a = 2.0 * s;  // rad: 4 m/s on 2 m
       return Eigen::Vector3d(10.0 + 2.0 * std::cos(a), 2.0 * std::sin(a), 1.0);
     };
-    buffers = target.make();
-    scans = test::views(buffers);
-  }
-  TrackStart start() const {
-    TrackStart st{target.start_s(), target.centre(target.start_s())};
-    st.target_radius_m = target.radius_m;
-    return st;
+    return target;
   }
   // The mean error at the frames' stamps after the first second (the filter settled).
   double mean_error(const FrameResults& frames) const {
@@ -51,20 +44,25 @@ struct Circling {
     }
     return n > 0 ? sum / n : 1e9;
   }
+  // `config` tracked without slices and with 5 scans a slice.
+  std::pair<FrameResults, FrameResults> whole_and_sliced(TrackerConfig config) const {
+    config.measurement.slice_scans = 0;
+    FrameResults whole = track(scans, start(), config);
+    config.measurement.slice_scans = 5;
+    FrameResults sliced = track(scans, start(), config);
+    EXPECT_EQ(whole.size(), sliced.size());
+    return {std::move(whole), std::move(sliced)};
+  }
 };
 
 TEST(SlicedWindow, FollowsATurnBetterThanOneMeasurementPerWindow) {
   const Circling run;
-  TrackerConfig whole = robust_at(20);
-  whole.measurement.slice_scans = 0;
-  TrackerConfig sliced = whole;
-  sliced.measurement.slice_scans = 5;
-  const auto a = track(run.scans, run.start(), whole);
-  const auto b = track(run.scans, run.start(), sliced);
+  const auto [a, b] = run.whole_and_sliced(robust_at(20));
   ASSERT_EQ(a.size(), b.size());
   // Each slice is target-sized: the mode seeking keeps all of the window's smear.
   std::uint64_t whole_points = 0, sliced_points = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) whole_points += a[i].points, sliced_points += b[i].points;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    whole_points += a[i].points, sliced_points += b[i].points;
   EXPECT_GT(sliced_points, whole_points * 5 / 4);
   EXPECT_LT(run.mean_error(b), 0.7 * run.mean_error(a)) << run.mean_error(a);
 }
@@ -73,13 +71,9 @@ TEST(SlicedWindow, ShortAndSlidingWindowsAreOneMeasurement) {
   // Fewer than two slices' scans, or a sliding window: the same bytes as without slices.
   const Circling run;
   for (const bool sliding : {false, true}) {
-    TrackerConfig whole = robust_at(sliding ? 20 : 9);
-    whole.integration.sliding = sliding;
-    whole.measurement.slice_scans = 0;
-    TrackerConfig sliced = whole;
-    sliced.measurement.slice_scans = 5;
-    const auto a = track(run.scans, run.start(), whole);
-    const auto b = track(run.scans, run.start(), sliced);
+    TrackerConfig c = robust_at(sliding ? 20 : 9);
+    c.integration.sliding = sliding;
+    const auto [a, b] = run.whole_and_sliced(c);
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].estimate, b[i].estimate) << i;
   }

@@ -86,7 +86,7 @@ target_include_directories(uavtrack_rosbag_deps SYSTEM INTERFACE
   /usr/include/ament_index_cpp)
 target_link_libraries(uavtrack_rosbag_deps INTERFACE
   rosbag_storage roscpp_serialization rostime cpp_common console_bridge class_loader rcpputils
-  rcutils ament_index_cpp boost_filesystem)
+  rcutils ament_index_cpp boost_filesystem roslz4 bz2)
 
 # PCL's exported flags: definitions and includes only (never its compile options).
 add_library(uavtrack_pcl_deps INTERFACE)

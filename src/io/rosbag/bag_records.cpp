@@ -4,8 +4,12 @@
 // chunk infos and index records point at records by file or chunk offset.
 #include "bag_records.hpp"
 
+#include <bzlib.h>
+#include <roslz4/lz4s.h>
+
 #include <cstdint>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -20,8 +24,8 @@ namespace {
 
 constexpr std::uint64_t kVersionLineSize = 13;  // "#ROSBAG V2.0\n"
 constexpr std::uint64_t kIndexEntrySize = 12;   // time (u32 sec, u32 nsec), u32 offset
-// rosbag allocates a compressed chunk's stated size before decompressing it; chunks are
-// written at ~768 KB, so this only rejects sizes no recorder writes.
+// rosbag allocates a compressed chunk's stated size before decompressing it (so does the check);
+// chunks are written at ~768 KB, so this only rejects sizes no recorder writes.
 constexpr std::uint64_t kMaxChunkSize = std::uint64_t{1} << 30;
 const std::string kBagHeaderOp = "\x03", kChunkOp = "\x05", kChunkInfoOp = "\x06",
                   kIndexOp = "\x04", kConnectionOp = "\x07";
@@ -39,6 +43,32 @@ struct Record {
   std::uint64_t end() const { return data + data_size; }
 };
 
+/// Bytes of the bag file, or of one chunk's decompressed data.
+using ReadBytes = std::function<std::string(std::uint64_t at, std::uint64_t size)>;
+
+/// A compressed chunk's data as rosbag will see it, which must be exactly its stated size.
+std::string decompress(const std::string& compression, std::string packed, std::uint64_t size,
+                       const std::function<InputError(const std::string&)>& error) {
+  std::string data(size, '\0');
+  auto produced = static_cast<unsigned int>(size);
+  bool ok = false;
+  if (compression == "lz4") {
+    ok = roslz4_buffToBuffDecompress(packed.data(), static_cast<unsigned int>(packed.size()),
+                                     data.data(), &produced) == ROSLZ4_OK;
+  } else if (compression == "bz2") {
+    ok = BZ2_bzBuffToBuffDecompress(data.data(), &produced, packed.data(),
+                                    static_cast<unsigned int>(packed.size()), 0, 0) == BZ_OK;
+  } else {
+    throw error("unknown chunk compression '" + compression + "'");
+  }
+  if (!ok) throw error(compression + " chunk does not decompress to its stated " +
+                       std::to_string(size) + " bytes");
+  if (produced != size)
+    throw error(compression + " chunk decompresses to " + std::to_string(produced) +
+                " bytes, not its stated " + std::to_string(size));
+  return data;
+}
+
 class BagChecker {
  public:
   BagChecker(const std::filesystem::path& path) : in_(path, std::ios::binary), path_(path) {}
@@ -49,8 +79,9 @@ class BagChecker {
     if (size < kVersionLineSize) throw InputError(path_, "version line", "not a ROS bag");
     std::uint64_t index_pos = 0, last_chunk = 0;
     std::vector<std::uint64_t> chunk_positions;
+    const ReadBytes file = [this](std::uint64_t at, std::uint64_t n) { return bytes(at, n); };
     for (std::uint64_t at = kVersionLineSize; at < size;) {
-      const Record r = read_record(at, size);
+      const Record r = read_record(file, at, size, at_byte(at));
       records_.insert(at);
       const std::string op = field(r.fields, "op");
       if (op == kBagHeaderOp) index_pos = little_endian(field(r.fields, "index_pos"));
@@ -70,8 +101,8 @@ class BagChecker {
   std::ifstream in_;
   const std::filesystem::path& path_;
   std::set<std::uint64_t> records_;  // top-level record starts
-  // Chunk start -> for an uncompressed chunk, its records' offsets in its data.
-  std::map<std::uint64_t, std::optional<std::set<std::uint64_t>>> chunks_;
+  // Chunk start -> its records' offsets in its (decompressed) data.
+  std::map<std::uint64_t, std::set<std::uint64_t>> chunks_;
 
   std::string bytes(std::uint64_t at, std::uint64_t size) {
     std::string s(size, '\0');
@@ -81,37 +112,52 @@ class BagChecker {
     return s;
   }
 
-  /// The record at `at`, which must lie within [at, end) with well-framed header fields
-  /// (ros::Header::parse reads a field's length unchecked).
-  Record read_record(std::uint64_t at, std::uint64_t end) {
+  /// The record at `at` of `source`, which must lie within [at, end) with well-framed header
+  /// fields (ros::Header::parse reads a field's length unchecked). `where` names it in errors.
+  Record read_record(const ReadBytes& source, std::uint64_t at, std::uint64_t end,
+                     const std::string& where) {
     Record r;
     r.start = at;
-    if (end - at < 4) throw InputError(path_, at_byte(at), "record runs past its end");
-    const std::uint64_t header_size = little_endian(bytes(at, 4));
+    if (end - at < 4) throw InputError(path_, where, "record runs past its end");
+    const std::uint64_t header_size = little_endian(source(at, 4));
     if (header_size > end - at - 4 || end - at - 4 - header_size < 4)
-      throw InputError(path_, at_byte(at), "record header runs past its end");
-    r.fields = bytes(at + 4, header_size);
+      throw InputError(path_, where, "record header runs past its end");
+    r.fields = source(at + 4, header_size);
     r.data = at + 8 + header_size;
-    r.data_size = static_cast<std::uint32_t>(little_endian(bytes(r.data - 4, 4)));
-    if (r.data_size > end - r.data)
-      throw InputError(path_, at_byte(at), "record data runs past its end");
-    if (!framed(r.fields)) throw InputError(path_, at_byte(at), "record header is malformed");
+    r.data_size = static_cast<std::uint32_t>(little_endian(source(r.data - 4, 4)));
+    if (r.data_size > end - r.data) throw InputError(path_, where, "record data runs past its end");
+    if (!framed(r.fields)) throw InputError(path_, where, "record header is malformed");
     // A connection's data is a header too (topic, type, md5sum, definition).
-    if (field(r.fields, "op") == kConnectionOp && !framed(bytes(r.data, r.data_size)))
-      throw InputError(path_, at_byte(at), "connection record is malformed");
+    if (field(r.fields, "op") == kConnectionOp && !framed(source(r.data, r.data_size)))
+      throw InputError(path_, where, "connection record is malformed");
     return r;
   }
 
+  /// Every record inside the chunk, which rosbag reads in place (uncompressed) or from its
+  /// decompressed buffer, where it parses a header at each index entry without a bound.
   std::uint64_t check_chunk(const Record& chunk) {
-    auto& records = chunks_[chunk.start];
-    if (field(chunk.fields, "compression") != "none") {
-      if (little_endian(field(chunk.fields, "size")) > kMaxChunkSize)
-        throw InputError(path_, at_byte(chunk.start), "chunk larger than 1 GiB");
-      return chunk.start;
+    const std::string compression = field(chunk.fields, "compression");
+    std::string unpacked;
+    ReadBytes source = [this](std::uint64_t at, std::uint64_t n) { return bytes(at, n); };
+    std::uint64_t begin = chunk.data, end = chunk.end();
+    if (compression != "none") {
+      const std::uint64_t size = little_endian(field(chunk.fields, "size"));
+      const auto error = [&](const std::string& what) {
+        return InputError(path_, at_byte(chunk.start), what);
+      };
+      if (size > kMaxChunkSize) throw error("chunk larger than 1 GiB");
+      unpacked = decompress(compression, bytes(chunk.data, chunk.data_size), size, error);
+      source = [&unpacked](std::uint64_t at, std::uint64_t n) { return unpacked.substr(at, n); };
+      begin = 0;
+      end = unpacked.size();
     }
-    records.emplace();
-    for (std::uint64_t at = chunk.data; at < chunk.end(); at = read_record(at, chunk.end()).end())
-      records->insert(at - chunk.data);
+    auto& records = chunks_[chunk.start];
+    for (std::uint64_t at = begin; at < end;) {
+      records.insert(at - begin);
+      const std::string where =
+          at_byte(chunk.start) + ": chunk record at " + std::to_string(at - begin);
+      at = read_record(source, at, end, where).end();
+    }
     return chunk.start;
   }
 
@@ -121,10 +167,10 @@ class BagChecker {
     if (count > index.data_size / kIndexEntrySize || count * kIndexEntrySize != index.data_size)
       throw InputError(path_, at_byte(index.start), "index count does not match its size");
     const auto it = chunks_.find(chunk);
-    if (it == chunks_.end() || !it->second) return;  // compressed: rosbag bounds the buffer
+    if (it == chunks_.end()) return;  // before any chunk: rosbag never reads it
     const std::string entries = bytes(index.data, index.data_size);
     for (std::uint64_t k = 0; k < count; ++k)
-      if (!it->second->count(little_endian(std::string_view(entries).substr(k * 12 + 8, 4))))
+      if (!it->second.count(little_endian(std::string_view(entries).substr(k * 12 + 8, 4))))
         throw InputError(path_, at_byte(index.start), "index entry is not at a chunk record");
   }
 

@@ -6,10 +6,10 @@
 
 namespace uavtrack {
 
-/// InputError unless every top-level record of the ROS 1 bag, and every record inside an
-/// uncompressed chunk, lies within its container with a well-framed header, and every offset
-/// rosbag follows (index_pos, chunk_pos, index entries) points at such a record. Reads only
-/// headers and indexes. Records inside compressed chunks are left to rosbag.
+/// InputError unless every top-level record of the ROS 1 bag, and every record inside a chunk,
+/// lies within its container with a well-framed header, and every offset rosbag follows
+/// (index_pos, chunk_pos, index entries) points at such a record. Reads only headers and indexes
+/// of the file; a compressed chunk is decompressed (as rosbag will) to check its records.
 void check_bag_records(const std::filesystem::path& bag);
 
 }  // namespace uavtrack

@@ -2,9 +2,11 @@
 // its parts can look at them (docs/tracking.md says what each buys):
 //   background   returns in the static scene are dropped; the scene is learned from every
 //                return away from the track (background.hpp);
-//   gate         the search radius follows the filter's uncertainty and the window's smear;
+//   gate         the search radius follows the filter's uncertainty and the window's smear
+//                (per axis: the ellipsoid of its covariance's axes inside that sphere);
 //   mode seeking the measurement is the target-sized densest cluster, not the mean of all;
 //   point time   the update is at the points' mean time, the output extrapolated to the end;
+//   once         a sliding window's same returns are applied once, not at every scan;
 //   loss         no detection for too long, or too uncertain: the track is lost, the frame
 //                outputs nothing, and the detector looks for target-sized foreground clusters
 //                in a region growing from the last position until one re-acquires the track.
@@ -16,6 +18,7 @@
 //                the line of sight, by a fraction of the known target's radius.
 //   de-skew      (measurement.deskew) each point found is moved by the predicted velocity to
 //                the time the gate is centred on, so a long window's smear does not widen it.
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -195,24 +198,52 @@ class RobustLane final : public Lane {
   }
 
   // --- tracking ---------------------------------------------------------------------------
-  float gate_radius(double t, std::size_t scans) const {
-    if (!c_.gate.adaptive) return static_cast<float>(filter_->search_radius(t, c_.radius_m));
+  // The search region: a sphere, and with gate.per_axis the ellipsoid inside it.
+  struct Gate {
+    Eigen::Vector3d centre;
+    float radius = 0;         // the sphere searched (the largest semi-axis)
+    Eigen::Matrix3d to_unit;  // per_axis: maps an offset into the unit ball of the ellipsoid
+    bool per_axis = false;
+    bool admits(const Eigen::Vector3d& p) const {
+      return !per_axis || (to_unit * (p - centre)).squaredNorm() <= 1.0;
+    }
+  };
+
+  double clamp_radius(double r) const { return std::clamp(r, c_.radius_m, c_.gate.max_radius_m); }
+
+  Gate make_gate(const Eigen::Vector3d& centre, double t, std::size_t scans) const {
+    Gate g{centre, static_cast<float>(filter_->search_radius(t, c_.radius_m)),
+           Eigen::Matrix3d::Identity()};
+    if (!c_.gate.adaptive) return g;
     const Eigen::Matrix3d P = filter_->position_covariance(t);
-    const double sigma = std::sqrt(std::max({P(0, 0), P(1, 1), P(2, 2)}));
     const double speed = (filter_->extrapolate(t + 1.0) - filter_->extrapolate(t)).norm();
     const double smear = speed * static_cast<double>(scans) * 0.01 / 2;
-    const double r = target_radius_ + c_.gate.k_sigma * sigma + smear;
-    return static_cast<float>(std::clamp(r, c_.radius_m, c_.gate.max_radius_m));
+    auto radius = [&](double sigma) {
+      return clamp_radius(target_radius_ + c_.gate.k_sigma * sigma + smear);
+    };
+    g.radius = static_cast<float>(radius(std::sqrt(std::max({P(0, 0), P(1, 1), P(2, 2)}))));
+    if (!c_.gate.per_axis) return g;
+    // Each principal axis of P gets the sphere's rule with its own sigma, capped by the sphere
+    // searched (an oblique axis's eigenvalue can exceed every diagonal entry).
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(P);
+    const Eigen::Vector3d semi = eigen.eigenvalues().unaryExpr([&](double lambda) {
+      return std::min(radius(std::sqrt(std::max(lambda, 0.0))), static_cast<double>(g.radius));
+    });
+    g.to_unit = semi.cwiseInverse().asDiagonal() * eigen.eigenvectors().transpose();
+    g.per_axis = true;
+    return g;
   }
 
   std::vector<TimedPoint> foreground(const NeighborSearch& search, const FrameInput& frame,
-                                     const Eigen::Vector3d& centre, float radius) const {
+                                     const Gate& gate) const {
     std::vector<TimedPoint> points;
-    for (const PointRef& ref : search.radius_points(centre.cast<float>(), radius)) {
+    for (const PointRef& ref : search.radius_points(gate.centre.cast<float>(), gate.radius)) {
       const ScanView& scan = frame.window[ref.scan];
       const float x = scan.x[ref.index], y = scan.y[ref.index], z = scan.z[ref.index];
       if (is_scene(x, y, z)) continue;
-      points.push_back({Eigen::Vector3d(x, y, z), point_time(scan, ref.index)});
+      const Eigen::Vector3d p(x, y, z);
+      if (!gate.admits(p)) continue;
+      points.push_back({p, point_time(scan, ref.index)});
     }
     return points;
   }
@@ -286,9 +317,9 @@ class RobustLane final : public Lane {
     const double query_t =
         std::max(c_.measurement.point_time ? (window_start + end) / 2 : end, filter_->stamp());
     const Eigen::Vector3d centre = filter_->extrapolate(query_t);
-    const float radius = gate_radius(query_t, frame.window.size());
+    const Gate gate = make_gate(centre, query_t, frame.window.size());
     const auto t0 = Clock::now();
-    std::vector<TimedPoint> points = foreground(search, frame, centre, radius);
+    std::vector<TimedPoint> points = foreground(search, frame, gate);
     r.search_s = seconds(t0, Clock::now());
     if (c_.measurement.deskew) deskew(points, query_t);
     if (c_.measurement.mode_seeking) points = densest_target(std::move(points), centre);
@@ -297,9 +328,13 @@ class RobustLane final : public Lane {
     if (resting_unseen() && !first_sight(found)) found.points = 0;
     r.search_centre = centre;
     if (found.points > 0) {
-      const double t = std::max(c_.measurement.point_time ? found.time_s : end, filter_->stamp());
-      filter_->predict(t);
-      filter_->update_scaled(found.position, noise_scale(found.points));
+      const double measured_s = c_.measurement.point_time ? found.time_s : end;
+      const double t = std::max(measured_s, filter_->stamp());
+      if (!repeated(measured_s)) {
+        filter_->predict(t);
+        filter_->update_scaled(found.position, noise_scale(found.points));
+        last_update_s_ = measured_s;
+      }
       last_detection_s_ = t;
       last_position_ = filter_->position();
       left_start_ =
@@ -311,6 +346,7 @@ class RobustLane final : public Lane {
       // At rest where it is known to be: the start again, not a prediction drifting from it.
       filter_ = make_filter(c_, std::max(end, filter_->stamp()), start_.position_sensor);
       last_detection_s_ = filter_->stamp();
+      last_update_s_.reset();
     } else if (early_search_due(end)) {
       // Unseen for a while: the track may have gone off while the target is in view elsewhere.
       // A target-sized candidate outside the gate is taken now, not after max_unseen_s.
@@ -325,6 +361,14 @@ class RobustLane final : public Lane {
       filter_.reset();
       r.tracked = false;
     }
+  }
+
+  // measurement.once: a measurement not later than the last update's is not applied. With
+  // point_time its time is its points' mean: a window that slid on with no new return of the
+  // target finds the same returns at the same mean. (Windows that share only some returns keep
+  // being applied: that overlap is the sliding method's own.)
+  bool repeated(double measured_s) const {
+    return c_.measurement.once && last_update_s_ && measured_s <= *last_update_s_;
   }
 
   // The measurement noise of a centroid of n returns over sigma_z (measurement.point_spread).
@@ -388,6 +432,7 @@ class RobustLane final : public Lane {
   void start_track(const Candidate& best, const FrameInput& frame, FrameResult& r) {
     const double t = c_.measurement.point_time ? best.mean_time_s : frame.stamp_s;
     filter_ = make_filter(c_, std::min(t, frame.stamp_s), centre_behind(best.centroid));
+    last_update_s_ = t;  // the candidate's returns are the filter's first measurement
     acquired_ = true;
     last_detection_s_ = filter_->stamp();
     last_position_ = filter_->position();
@@ -405,6 +450,7 @@ class RobustLane final : public Lane {
   std::optional<BackgroundModel> background_;
   bool acquired_ = false;  // a track has existed (the start position counts)
   double last_detection_s_ = 0;
+  std::optional<double> last_update_s_;  // the measurement time of the filter's last update
   Eigen::Vector3d last_position_ = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> support_points_;
   bool support_done_ = false;
@@ -416,8 +462,7 @@ class RobustLane final : public Lane {
 }  // namespace
 
 std::unique_ptr<Lane> make_robust_lane(const TrackerConfig& config, const TrackStart& start,
-                                       const NeighborSearch& search,
-                                       FrameResults& out) {
+                                       const NeighborSearch& search, FrameResults& out) {
   require_points(config, search);
   return std::make_unique<RobustLane>(config, start, out);
 }

@@ -191,6 +191,11 @@ struct GateConfig {
   bool adaptive = false;  // radius = target radius + k sigma + the window's smear, capped
   double k_sigma = 3.0;
   double max_radius_m = 1.5;
+  /// With adaptive: the gate is the ellipsoid on the predicted position covariance's principal
+  /// axes, each semi-axis target radius + k sigma of that axis + the smear (capped as the
+  /// radius), inside the sphere of the largest. false: the sphere, k times the largest sigma in
+  /// every direction (a return far off along a well-known axis passes while one axis is loose).
+  bool per_axis = false;
 };
 
 struct MeasurementConfig {
@@ -218,6 +223,10 @@ struct MeasurementConfig {
   /// the filter's sigma_z is the noise of a centroid of many returns and one return counts
   /// little. 0: sigma_z whatever n.
   double point_spread = 0;
+  /// A measurement not later than the last one applied (its points' mean time, with point_time)
+  /// is not applied again: a sliding window keeps its returns for N scans, and the same returns
+  /// at the same stamp are one measurement, not N independent ones. false: every window's.
+  bool once = false;
 };
 
 /// Declaring the track lost, outputting nothing while it is, and re-acquiring it.
@@ -267,7 +276,7 @@ struct TrackerConfig {
   bool robust() const {
     return background.enabled || gate.adaptive || measurement.mode_seeking ||
            measurement.point_time || measurement.deskew || measurement.surface_offset > 0 ||
-           measurement.point_spread > 0 || loss.enabled;
+           measurement.point_spread > 0 || measurement.once || loss.enabled;
   }
   /// The loop needs the points found, not only their sum: only exact backends give them.
   bool needs_points() const { return robust() || measurement.recency_tau_s > 0; }
@@ -374,6 +383,7 @@ void fields(V& v, S& g) {
   v("adaptive", g.adaptive);
   v("k_sigma", g.k_sigma, json_io::positive);
   v("max_radius_m", g.max_radius_m, json_io::positive);
+  if (!json_io::writing<V> || g.per_axis) v("per_axis", g.per_axis);  // only when on (bytes kept)
 }
 
 template <class V, json_io::Either<MeasurementConfig> S>
@@ -387,6 +397,7 @@ void fields(V& v, S& m) {
     v("surface_offset", m.surface_offset, json_io::within(0.0, 1.0));
   if (!json_io::writing<V> || m.point_spread > 0)
     v("point_spread", m.point_spread, json_io::within(0.0, 1.0));
+  if (!json_io::writing<V> || m.once) v("once", m.once);
 }
 
 template <class V, json_io::Either<LossConfig> S>

@@ -2,13 +2,12 @@
 //   filter_step/<kf|ekf|cv|imm>  one predict + update step
 //   TrackGroup/<backend>/N:<n>/configs:<c>  c configurations over ONE shared window stream
 //   TrackSeparate/<backend>/N:<n>/configs:<c>  the same c configurations as c track() calls
-//   track_profile/<paper|robust|robust_octomap>/N:<n>  one profile (KF, brute force)
-//   TrackRecording/<paper|robust|robust_octomap>/N:<n>  the same over the default recording
+//   track_profile/<paper|robust|robust_voxels>/N:<n>  one profile (KF, brute force)
+//   TrackRecording/<paper|robust|robust_voxels>/N:<n>  the same over the default recording
 //     (datasets/generated/open-field-paper, 90 s, returns only, as `uavtrack run` tracks it;
 //     not registered when the recording is missing: `make perf` simulates it first);
-//     robust: the profile with the voxel scene store; robust_octomap: with the octomap store
-//     (free-space rays), the profile as shipped since robust4 (the names are kept for the
-//     perf records)
+//     robust: the profile as shipped (the octomap scene store, free-space rays clearing what
+//     moved); robust_voxels: the same with the voxel store, which never clears
 // Group vs separate shows what sharing the window saves the sweep (the build is paid once).
 // Counter sensor_s_per_s: seconds of sensor data tracked per second of wall time (the robust
 // profile's goal: a 90 s recording in under 1 s on one core, i.e. >= 90).
@@ -121,10 +120,10 @@ void track_group_bench(benchmark::State& state, const std::string& backend, bool
 
 // One profile's tracking of the stream: every option of `robust` on, against `paper`.
 void track_profile(benchmark::State& state, const std::string& profile,
-                   SceneStore store = SceneStore::voxels) {
+                   std::optional<SceneStore> store = std::nullopt) {
   const auto scans = views();
   TrackerConfig config = tracker_profile(profile, sim::default_datasets_dir());
-  config.background.store = store;
+  if (store) config.background.store = *store;
   config.integration.scans_per_frame = static_cast<int>(state.range(0));
   TrackStart start{0.0, target_at(0)};
   start.target_radius_m = 0.35;
@@ -159,10 +158,10 @@ const RecordingStream* recording_stream() {
 }
 
 void track_recording(benchmark::State& state, const std::string& profile, int n,
-                     SceneStore store) {
+                     std::optional<SceneStore> store) {
   const RecordingStream& s = *recording_stream();
   TrackerConfig config = tracker_profile(profile, sim::default_datasets_dir());
-  config.background.store = store;
+  if (store) config.background.store = *store;
   config.integration.scans_per_frame = n;
   const TrackStart start = track_start(s.recording.meta());
   for (auto _ : state) benchmark::DoNotOptimize(track(s.returns.scans(), start, config).size());
@@ -174,7 +173,7 @@ void track_recording(benchmark::State& state, const std::string& profile, int n,
 
 BENCHMARK_CAPTURE(track_profile, paper, "paper")->ArgName("N")->Arg(2)->Arg(10)->Arg(50);
 BENCHMARK_CAPTURE(track_profile, robust, "robust")->ArgName("N")->Arg(2)->Arg(10)->Arg(50);
-BENCHMARK_CAPTURE(track_profile, robust_octomap, "robust", SceneStore::octomap)
+BENCHMARK_CAPTURE(track_profile, robust_voxels, "robust", SceneStore::voxels)
     ->ArgName("N")
     ->Arg(2)
     ->Arg(10)
@@ -206,9 +205,8 @@ void register_groups() {
 
 void register_recording() {
   if (recording_stream() == nullptr) return;
-  const std::pair<std::string, SceneStore> variants[] = {{"paper", SceneStore::voxels},
-                                                          {"robust", SceneStore::voxels},
-                                                          {"robust_octomap", SceneStore::octomap}};
+  const std::pair<std::string, std::optional<SceneStore>> variants[] = {
+      {"paper", std::nullopt}, {"robust", std::nullopt}, {"robust_voxels", SceneStore::voxels}};
   for (const auto& [name, store] : variants) {
     const std::string profile = name == "paper" ? "paper" : "robust";
     for (const int n : {2, 10, 50})

@@ -185,7 +185,9 @@ if(UAVTRACK_BENCH AND bench_sources)
 endif()
 
 # ---------------------------------------------------------------------------------------------
-# Tests: one executable per layer, tests/<layer>/*.cpp, sharing tests/support/.
+# Tests: tests/<layer>/*.cpp in three executables, not one per layer (docs/perf.md, "Build time":
+# a link, gtest's main and a discovery run each, and unity batches that span layers). Each test's
+# layer (the folder of its source) is its ctest label: `ctest -L track` runs one layer's tests.
 if(UAVTRACK_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -200,40 +202,133 @@ if(UAVTRACK_TESTS)
   function(uavtrack_test_optimisation target)
     target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
   endfunction()
-  # The allocation counter replaces global new and delete over malloc and free: inlined into a
-  # caller's TU (a unity batch), GCC takes the pairs for mismatched (-Wmismatched-new-delete).
+  # gtest's main, plus the listing of each test's layer that ctest's labels come from.
+  add_library(uavtrack_test_main STATIC ${PROJECT_SOURCE_DIR}/tests/test_main.cpp)
+  target_link_libraries(uavtrack_test_main PUBLIC GTest::gtest GTest::gmock)
+  uavtrack_test_optimisation(uavtrack_test_main)
+
+  # The layers a layer's library links, itself included: what its tests may include and link.
+  function(uavtrack_layers_below layer out)
+    set(layers ${layer})
+    get_target_property(deps uavtrack_${layer} INTERFACE_LINK_LIBRARIES)
+    foreach(dep ${deps})
+      if(dep MATCHES "^uavtrack_(core|io|sim|search|track|eval|engine|plot|perf|report)$")
+        uavtrack_layers_below(${CMAKE_MATCH_1} below)
+        list(APPEND layers ${below})
+      endif()
+    endforeach()
+    list(REMOVE_DUPLICATES layers)
+    set(${out} ${layers} PARENT_SCOPE)
+  endfunction()
+  # One executable holds several layers' tests, so its link no longer stops a test from using a
+  # layer to its right: the includes are checked here instead, at configure time (the cli layer
+  # is an executable: its tests may use what it links, report and perf).
+  function(uavtrack_check_test_includes layer)
+    set(allowed ${layer})
+    set(below_of ${layer})
+    if(layer STREQUAL "cli")
+      set(below_of report perf)
+    endif()
+    foreach(below ${below_of})
+      uavtrack_layers_below(${below} layers)
+      list(APPEND allowed ${layers})
+    endforeach()
+    list(REMOVE_DUPLICATES allowed)
+    file(GLOB files ${PROJECT_SOURCE_DIR}/tests/${layer}/*.cpp ${PROJECT_SOURCE_DIR}/tests/${layer}/*.hpp)
+    foreach(file ${files})
+      file(STRINGS ${file} includes REGEX "^#include \"(uavtrack/)?[a-z]+/")
+      foreach(line ${includes})
+        string(REGEX REPLACE "^#include \"(uavtrack/)?([a-z]+)/.*" "\\2" included "${line}")
+        if(NOT included IN_LIST allowed)
+          list(JOIN allowed ", " names)
+          message(FATAL_ERROR "${file}: ${line}: the ${layer} tests may include only ${names}")
+        endif()
+      endforeach()
+    endforeach()
+  endfunction()
+
+  # The allocation counter replaces the global operator new and delete (with malloc and free), so
+  # the one test that counts allocations has an executable of its own: the other tests keep the
+  # runtime's operators (and, under ASan, its new/delete mismatch checks).
+  set(allocation_test_sources ${PROJECT_SOURCE_DIR}/tests/engine/test_hot_loop_allocations.cpp
+                              ${PROJECT_SOURCE_DIR}/tests/engine/allocation_counter.cpp)
+  # Inlined into a caller's TU (a unity batch), GCC takes its malloc/free pairs for mismatched
+  # (-Wmismatched-new-delete).
   set_source_files_properties(${PROJECT_SOURCE_DIR}/tests/engine/allocation_counter.cpp
                               PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-  foreach(layer core io sim search track eval engine plot perf report cli)
-    file(GLOB test_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${layer}/*.cpp)
-    if(NOT test_sources)
-      continue()
-    endif()
-    set(target uavtrack_test_${layer})
-    add_executable(${target} ${test_sources})
+
+  # An executable of the tests of LAYERS (or of SOURCES, in layer LAYERS), linking those layers.
+  function(uavtrack_test_executable target)
+    cmake_parse_arguments(ARG "" "" "LAYERS;SOURCES" ${ARGN})
+    set(sources ${ARG_SOURCES})
+    foreach(layer ${ARG_LAYERS})
+      uavtrack_check_test_includes(${layer})
+      if(NOT ARG_SOURCES)
+        file(GLOB layer_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${layer}/*.cpp)
+        list(REMOVE_ITEM layer_sources ${allocation_test_sources})
+        list(APPEND sources ${layer_sources})
+      endif()
+    endforeach()
+    add_executable(${target} ${sources})
+    # Batches of 16 test files: a test batch spends ~3 s on what every file includes (gtest,
+    # Eigen, nlohmann::json), whatever its size.
+    set_target_properties(${target} PROPERTIES UNITY_BUILD_BATCH_SIZE 16)
     add_dependencies(uavtrack_tests ${target})
     uavtrack_test_optimisation(${target})
-    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src/${layer})
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
     target_compile_definitions(${target} PRIVATE ${UAVTRACK_SOURCE_DIR_DEFINE}
       UAVTRACK_CLI_PATH="$<TARGET_FILE:uavtrack>")
-    if(layer STREQUAL "cli")
-      target_link_libraries(${target} PRIVATE uavtrack_report)
-      add_dependencies(${target} uavtrack)
-    else()
-      target_link_libraries(${target} PRIVATE uavtrack_${layer})
-    endif()
-    if(layer STREQUAL "io" AND TARGET uavtrack_io_rosbag)
-      target_link_libraries(${target} PRIVATE uavtrack_io_rosbag uavtrack_rosbag_deps)
-      add_dependencies(${target} uavtrack)
-    endif()
-    if(layer STREQUAL "io")  # the tests' own MCAP / SQLite writers compress and write with these
-      target_link_libraries(${target} PRIVATE uavtrack_io_rosbag2 PkgConfig::ROSBAG2_DEPS)
-      target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src/io/rosbag2)
-    endif()
-    target_link_libraries(${target} PRIVATE GTest::gtest GTest::gmock GTest::gtest_main)
+    foreach(layer ${ARG_LAYERS})
+      target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src/${layer})
+      if(layer STREQUAL "cli")
+        target_link_libraries(${target} PRIVATE uavtrack_report)
+        add_dependencies(${target} uavtrack)
+      else()
+        target_link_libraries(${target} PRIVATE uavtrack_${layer})
+      endif()
+      if(layer STREQUAL "io" AND TARGET uavtrack_io_rosbag)
+        target_link_libraries(${target} PRIVATE uavtrack_io_rosbag uavtrack_rosbag_deps)
+        add_dependencies(${target} uavtrack)
+      endif()
+      if(layer STREQUAL "io")  # the tests' own MCAP / SQLite writers compress and write with these
+        target_link_libraries(${target} PRIVATE uavtrack_io_rosbag2 PkgConfig::ROSBAG2_DEPS)
+        target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src/io/rosbag2)
+      endif()
+    endforeach()
+    target_link_libraries(${target} PRIVATE uavtrack_test_main)
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
                          PROPERTIES ENVIRONMENT "UAVTRACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-  endforeach()
+    # The labels: the executable lists its tests' layers in the order of gtest's listing, which
+    # is the order of the discovered tests (${target}_TESTS), when ctest reads its test files.
+    set(layers_file ${PROJECT_BINARY_DIR}/${target}_layers.txt)
+    add_custom_command(TARGET ${target} POST_BUILD
+                       COMMAND ${target} --uavtrack_list_layers=${layers_file} VERBATIM)
+    set(labels_script ${PROJECT_BINARY_DIR}/${target}_labels.cmake)
+    file(WRITE ${labels_script} "
+if(EXISTS [[${layers_file}]])
+  file(STRINGS [[${layers_file}]] layers)
+  list(LENGTH layers layer_count)
+  list(LENGTH ${target}_TESTS test_count)
+  if(NOT layer_count EQUAL test_count)
+    message(WARNING \"${target}: \${layer_count} layers for \${test_count} tests: no labels\")
+  else()
+    foreach(name layer IN ZIP_LISTS ${target}_TESTS layers)
+      set_tests_properties(\"\${name}\" PROPERTIES LABELS \"\${layer}\")
+    endforeach()
+  endif()
+endif()
+")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_script})
+  endfunction()
+
+  # Grouped by the shared libraries a test process loads at start (ctest starts one per test):
+  # the plot, perf and report layers link OpenCV (~140 libraries, ~0.2 s of CPU per start), io
+  # the ROS bag libraries and search PCL. One executable of them all took each of the 500 tests
+  # 0.03-0.05 s longer to start (the dynamic loader's symbol lookups), 20 CPU s per ctest.
+  uavtrack_test_executable(uavtrack_test_data LAYERS core io sim)
+  uavtrack_test_executable(uavtrack_test_tracking LAYERS search track eval engine cli)
+  uavtrack_test_executable(uavtrack_test_report LAYERS plot perf report)
+  uavtrack_test_executable(uavtrack_test_allocations LAYERS engine SOURCES ${allocation_test_sources})
 endif()
 
 # ---------------------------------------------------------------------------------------------
@@ -293,5 +388,6 @@ if(UAVTRACK_TESTS AND fuzz_sources)
     string(REGEX REPLACE "^fuzz_" "" corpus ${name})
     add_test(NAME fuzz_corpus.${corpus}
              COMMAND uavtrack_fuzz_replay ${corpus} ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/${corpus})
+    set_tests_properties(fuzz_corpus.${corpus} PROPERTIES LABELS fuzz)
   endforeach()
 endif()

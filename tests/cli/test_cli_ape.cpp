@@ -16,7 +16,7 @@ namespace uavtrack {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path reference_dir() {
+fs::path ape_reference_dir() {
   return fs::path(UAVTRACK_SOURCE_DIR) / ".." / "shared" / "data" / "evo-reference";
 }
 
@@ -51,9 +51,9 @@ std::string ape_printout(const fs::path& dir, const std::string& options) {
 }
 
 TEST(CliApe, PrintsEveryEvoReferenceCaseAsEvoDoes) {
-  if (!fs::is_directory(reference_dir())) GTEST_SKIP() << "no " << reference_dir();
+  if (!fs::is_directory(ape_reference_dir())) GTEST_SKIP() << "no " << ape_reference_dir();
   int cases = 0;
-  for (const auto& entry : fs::directory_iterator(reference_dir())) {
+  for (const auto& entry : fs::directory_iterator(ape_reference_dir())) {
     if (!fs::exists(entry.path() / "expected.json")) continue;
     SCOPED_TRACE(entry.path().filename().string());
     std::ifstream in(entry.path() / "expected.json");

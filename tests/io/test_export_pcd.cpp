@@ -13,7 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace testing_support;
 
-fs::path write_recording(std::size_t scans) {
+fs::path write_pcd_recording(std::size_t scans) {
   const fs::path dir = fresh_dir("source");
   RecordingMeta meta;
   meta.scan_period_s = 0.01;
@@ -30,7 +30,7 @@ fs::path write_recording(std::size_t scans) {
 class ExportEncoding : public ::testing::TestWithParam<PcdEncoding> {};
 
 TEST_P(ExportEncoding, ScansRoundTripThroughImportPcd) {
-  const Recording rec = Recording::open(write_recording(5));
+  const Recording rec = Recording::open(write_pcd_recording(5));
   const fs::path pcd = fresh_dir("pcd");
   PcdExportOptions options;
   options.encoding = GetParam();
@@ -50,7 +50,7 @@ INSTANTIATE_TEST_SUITE_P(Pcd, ExportEncoding,
                          });
 
 TEST(ExportPcd, WindowsIntegrateConsecutiveScansInTheWorldFrame) {
-  const Recording rec = Recording::open(write_recording(5));
+  const Recording rec = Recording::open(write_pcd_recording(5));
   const fs::path pcd = fresh_dir("pcd");
   EXPECT_EQ(export_pcd(rec, pcd, {2, PcdEncoding::binary, true}), 2u);  // the 5th scan is left over
   const fs::path first = pcd / "1.000000000.pcd";  // scan 0 starts at 1 s

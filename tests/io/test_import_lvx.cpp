@@ -23,7 +23,7 @@ struct Package {
 };
 
 template <class T>
-void put(std::vector<std::uint8_t>& out, T v) {
+void append_raw(std::vector<std::uint8_t>& out, T v) {
   const auto* p = reinterpret_cast<const std::uint8_t*>(&v);
   out.insert(out.end(), p, p + sizeof v);
 }
@@ -33,32 +33,32 @@ std::vector<std::uint8_t> lvx_file(const std::vector<std::uint8_t>& device_types
   const char signature[16] = "livox_tech";
   std::vector<std::uint8_t> out(signature, signature + 16);
   out.insert(out.end(), {1, 1, 0, 0});
-  put<std::uint32_t>(out, 0xAC0EA767);
-  put<std::uint32_t>(out, 50);  // frame duration, ms
-  put<std::uint8_t>(out, static_cast<std::uint8_t>(device_types.size()));
+  append_raw<std::uint32_t>(out, 0xAC0EA767);
+  append_raw<std::uint32_t>(out, 50);  // frame duration, ms
+  append_raw<std::uint8_t>(out, static_cast<std::uint8_t>(device_types.size()));
   for (std::size_t d = 0; d < device_types.size(); ++d) {
     char sn[16] = "0TFDFCE00502151";
     out.insert(out.end(), sn, sn + 16);
     out.insert(out.end(), 16, 0);  // hub SN
-    put<std::uint8_t>(out, static_cast<std::uint8_t>(d));
-    put<std::uint8_t>(out, device_types[d]);
-    put<std::uint8_t>(out, 0);
-    for (int k = 0; k < 6; ++k) put<float>(out, 0.0f);
+    append_raw<std::uint8_t>(out, static_cast<std::uint8_t>(d));
+    append_raw<std::uint8_t>(out, device_types[d]);
+    append_raw<std::uint8_t>(out, 0);
+    for (int k = 0; k < 6; ++k) append_raw<float>(out, 0.0f);
   }
   std::uint64_t index = 0;
   for (const auto& frame : frames) {
     const std::uint64_t current = out.size();
     std::size_t size = 24;
     for (const Package& p : frame) size += 19 + p.data.size();
-    put<std::uint64_t>(out, current);
-    put<std::uint64_t>(out, current + size);
-    put<std::uint64_t>(out, index++);
+    append_raw<std::uint64_t>(out, current);
+    append_raw<std::uint64_t>(out, current + size);
+    append_raw<std::uint64_t>(out, index++);
     for (const Package& p : frame) {
       out.insert(out.end(), {p.device, 5, 0, 1, 0});
-      put<std::uint32_t>(out, 0);  // status
-      put<std::uint8_t>(out, 0);   // timestamp type
-      put<std::uint8_t>(out, p.data_type);
-      put<std::uint64_t>(out, p.timestamp);
+      append_raw<std::uint32_t>(out, 0);  // status
+      append_raw<std::uint8_t>(out, 0);   // timestamp type
+      append_raw<std::uint8_t>(out, p.data_type);
+      append_raw<std::uint64_t>(out, p.timestamp);
       out.insert(out.end(), p.data.begin(), p.data.end());
     }
   }
@@ -81,8 +81,8 @@ Package cartesian_package(std::uint8_t type, std::uint64_t timestamp, unsigned s
     for (int r = 0; r < returns; ++r) {
       const std::int32_t x = mm(rng), y = mm(rng), z = i % 10 == 0 ? 0 : mm(rng);
       const auto refl = static_cast<std::uint8_t>(rng()), tag = static_cast<std::uint8_t>(rng());
-      put(p.data, x), put(p.data, y), put(p.data, z), put(p.data, refl);
-      if (type != 0) put(p.data, tag);
+      append_raw(p.data, x), append_raw(p.data, y), append_raw(p.data, z), append_raw(p.data, refl);
+      if (type != 0) append_raw(p.data, tag);
       PointRecord rec{static_cast<float>(x / 1000.0),
                       static_cast<float>(y / 1000.0),
                       static_cast<float>(z / 1000.0),
@@ -144,10 +144,10 @@ TEST(ImportLvx, SphericalPointsConvertToCartesian) {
   p.data_type = 1;
   p.timestamp = 0;
   for (int i = 0; i < 100; ++i) {
-    put<std::uint32_t>(p.data, 10000);                               // 10 m
-    put<std::uint16_t>(p.data, static_cast<std::uint16_t>(9000));    // theta 90 deg
-    put<std::uint16_t>(p.data, static_cast<std::uint16_t>(i * 10));  // phi 0..9.9 deg
-    put<std::uint8_t>(p.data, 7);
+    append_raw<std::uint32_t>(p.data, 10000);                               // 10 m
+    append_raw<std::uint16_t>(p.data, static_cast<std::uint16_t>(9000));    // theta 90 deg
+    append_raw<std::uint16_t>(p.data, static_cast<std::uint16_t>(i * 10));  // phi 0..9.9 deg
+    append_raw<std::uint8_t>(p.data, 7);
   }
   std::vector<ScanBuffer> frames;
   parse_lvx(lvx_file({1}, {{p}}), "s.lvx", [&](ScanBuffer&& f, std::size_t, const std::string&) {

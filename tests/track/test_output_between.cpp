@@ -22,7 +22,7 @@ TrackerConfig profile_with(const std::string& name, int scans, bool sliding = fa
   return c;
 }
 
-struct Stream {
+struct FrameStream {
   test::SyntheticTarget target;
   std::vector<ScanBuffer> buffers = target.make();
   std::vector<ScanView> scans = test::views(buffers);
@@ -51,7 +51,7 @@ void expect_same_frames(const FrameResults& a, const FrameResults& b) {
 class EveryScan : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryScan, PredictsAtEveryScanBetweenFramesAndChangesNoFrame) {
-  const Stream s;
+  const FrameStream s;
   TrackerConfig frames_only = profile_with(GetParam(), 10);
   TrackerConfig every = frames_only;
   every.output.every_scan = true;
@@ -88,7 +88,7 @@ TEST_P(EveryScan, PredictsAtEveryScanBetweenFramesAndChangesNoFrame) {
 INSTANTIATE_TEST_SUITE_P(BothLoops, EveryScan, ::testing::Values("paper", "robust"));
 
 TEST(EveryScanOutput, SlidingAndSingleScanFramesAddNothing) {
-  const Stream s;
+  const FrameStream s;
   for (const auto& [n, sliding] : {std::pair{5, true}, std::pair{1, false}}) {
     TrackerConfig c = profile_with("robust", n, sliding);
     const auto a = track(s.scans, s.start(), c);
@@ -136,7 +136,7 @@ TEST(PointSpread, OneReturnCountsLessThanACentroidOfMany) {
   t.points_per_hit = 30;
   t.miss_every = 0;
   t.clutter_per_scan = 0;
-  Stream s{t};
+  FrameStream s{t};
   for (std::size_t k = 1; k < s.buffers.size(); k += 2) {
     ScanBuffer& b = s.buffers[k];
     for (auto* v : {&b.x, &b.y, &b.z}) v->resize(1);

@@ -31,13 +31,13 @@ std::pair<double, double> errors(const FrameResults& frames, const SyntheticTarg
   return {sum / static_cast<double>(frames.size()), max};
 }
 
-struct Case {
+struct TrackerCase {
   FilterKind filter;
   int scans_per_frame;
   bool sliding;
 };
 
-class TracksTheSyntheticTarget : public testing::TestWithParam<Case> {};
+class TracksTheSyntheticTarget : public testing::TestWithParam<TrackerCase> {};
 
 TEST_P(TracksTheSyntheticTarget, WithSmallError) {
   const Scenario s;
@@ -56,13 +56,13 @@ TEST_P(TracksTheSyntheticTarget, WithSmallError) {
 
 INSTANTIATE_TEST_SUITE_P(
     FiltersAndWindows, TracksTheSyntheticTarget,
-    testing::Values(Case{FilterKind::kf, 2, false}, Case{FilterKind::ekf, 2, false},
-                    Case{FilterKind::cv, 2, false}, Case{FilterKind::kf, 5, false},
-                    Case{FilterKind::ekf, 5, false}, Case{FilterKind::cv, 5, false},
-                    Case{FilterKind::kf, 5, true}, Case{FilterKind::ekf, 5, true},
-                    Case{FilterKind::cv, 5, true}, Case{FilterKind::imm, 2, false},
-                    Case{FilterKind::imm, 5, false}, Case{FilterKind::imm, 5, true},
-                    Case{FilterKind::cv_naive, 2, false}, Case{FilterKind::cv_naive, 5, true}),
+    testing::Values(TrackerCase{FilterKind::kf, 2, false}, TrackerCase{FilterKind::ekf, 2, false},
+                    TrackerCase{FilterKind::cv, 2, false}, TrackerCase{FilterKind::kf, 5, false},
+                    TrackerCase{FilterKind::ekf, 5, false}, TrackerCase{FilterKind::cv, 5, false},
+                    TrackerCase{FilterKind::kf, 5, true}, TrackerCase{FilterKind::ekf, 5, true},
+                    TrackerCase{FilterKind::cv, 5, true}, TrackerCase{FilterKind::imm, 2, false},
+                    TrackerCase{FilterKind::imm, 5, false}, TrackerCase{FilterKind::imm, 5, true},
+                    TrackerCase{FilterKind::cv_naive, 2, false}, TrackerCase{FilterKind::cv_naive, 5, true}),
     [](const auto& info) {
       std::string name = to_string(info.param.filter);
       std::replace(name.begin(), name.end(), '-', '_');  // a test name has no '-'

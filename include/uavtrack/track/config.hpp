@@ -227,6 +227,13 @@ struct MeasurementConfig {
   /// is not applied again: a sliding window keeps its returns for N scans, and the same returns
   /// at the same stamp are one measurement, not N independent ones. false: every window's.
   bool once = false;
+  /// > 0 (with point_time): a tumbling window of at least twice this many scans is measured
+  /// slice by slice, its scans split into N / slice_scans consecutive slices, each measured in
+  /// turn (mode seeking from the prediction to the slice's middle) and the filter updated at
+  /// its points' mean time: the output is extrapolated from the newest slice, not from the
+  /// middle of a long window, and the velocity is measured within it. Sliding windows are not
+  /// sliced (their older scans were measured by the frames before). 0: one measurement.
+  int slice_scans = 0;
 };
 
 /// Declaring the track lost, outputting nothing while it is, and re-acquiring it.
@@ -398,6 +405,8 @@ void fields(V& v, S& m) {
   if (!json_io::writing<V> || m.point_spread > 0)
     v("point_spread", m.point_spread, json_io::within(0.0, 1.0));
   if (!json_io::writing<V> || m.once) v("once", m.once);
+  if (!json_io::writing<V> || m.slice_scans > 0)
+    v("slice_scans", m.slice_scans, json_io::at_least(0));
 }
 
 template <class V, json_io::Either<LossConfig> S>

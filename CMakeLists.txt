@@ -185,7 +185,7 @@ if(UAVTRACK_BENCH AND bench_sources)
 endif()
 
 # ---------------------------------------------------------------------------------------------
-# Tests: tests/<layer>/*.cpp in three executables, not one per layer (docs/perf.md, "Build time":
+# Tests: tests/<layer>/*.cpp in four executables, not one per layer (docs/perf.md, "Build time":
 # a link, gtest's main and a discovery run each, and unity batches that span layers). Each test's
 # layer (the folder of its source) is its ctest label: `ctest -L track` runs one layer's tests.
 if(UAVTRACK_TESTS)

@@ -26,11 +26,11 @@ CvExtendedKalmanFilter::Matrix CvExtendedKalmanFilter::jacobian(double dt) {
   return KalmanFilter::transition(dt);  // d motion / d x: the model is linear
 }
 
-Eigen::Vector3d CvExtendedKalmanFilter::predict(double stamp_s) {
+Eigen::Vector3d CvExtendedKalmanFilter::predict_scaled(double stamp_s, double noise_scale) {
   const double dt = KalmanFilter::motion_step(params_, stamp_s_, stamp_s);
   x_before_predict_ = x_;
   const Matrix F = jacobian(dt);
-  P_ = F * P_ * F.transpose() + KalmanFilter::process_noise(params_.sigma_a, dt);
+  P_ = F * P_ * F.transpose() + KalmanFilter::process_noise(params_.sigma_a * noise_scale, dt);
   x_ = motion(x_, dt);
   stamp_s_ = stamp_s;
   return position();

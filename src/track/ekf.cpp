@@ -110,12 +110,13 @@ ExtendedKalmanFilter::Matrix ExtendedKalmanFilter::process_noise(const EkfParams
   return G * variances.asDiagonal() * G.transpose();
 }
 
-Eigen::Vector3d ExtendedKalmanFilter::predict(double stamp_s) {
+Eigen::Vector3d ExtendedKalmanFilter::predict_scaled(double stamp_s, double noise_scale) {
   const double dt = stamp_s - stamp_s_;
   if (dt < 0) throw std::logic_error("ExtendedKalmanFilter::predict: stamp goes back in time");
   x_before_predict_ = x_;
   const Matrix F = jacobian(x_, dt);
-  P_ = F * P_ * F.transpose() + process_noise(params_, x_, dt);
+  // Every noise input's sigma times the scale: Q = G diag(sigma^2) G' times its square.
+  P_ = F * P_ * F.transpose() + noise_scale * noise_scale * process_noise(params_, x_, dt);
   x_ = motion(x_, dt);
   x_[kYaw] = wrap_angle(x_[kYaw]);
   stamp_s_ = stamp_s;

@@ -58,7 +58,8 @@ InteractingMultipleModel::Model InteractingMultipleModel::mixture(const Models& 
   return out;
 }
 
-InteractingMultipleModel::Prediction InteractingMultipleModel::predicted(double dt) const {
+InteractingMultipleModel::Prediction InteractingMultipleModel::predicted(double dt,
+                                                                      double noise_scale) const {
   const Transition T = transition(params_, dt);
   Prediction out;
   out.mu = T.transpose() * mu_;  // the modes' probabilities before the next measurement
@@ -68,17 +69,17 @@ InteractingMultipleModel::Prediction InteractingMultipleModel::predicted(double 
     Model start = models_[j];
     if (out.mu[j] > 0) start = mixture(models_, T.col(j).cwiseProduct(mu_) / out.mu[j]);
     out.models[j].x = F * start.x;
-    out.models[j].P = F * start.P * F.transpose() + KalmanFilter::process_noise(sigma_a_[j], dt);
+    out.models[j].P = F * start.P * F.transpose() + KalmanFilter::process_noise(sigma_a_[j] * noise_scale, dt);
   }
   return out;
 }
 
-Eigen::Vector3d InteractingMultipleModel::predict(double stamp_s) {
+Eigen::Vector3d InteractingMultipleModel::predict_scaled(double stamp_s, double noise_scale) {
   const double dt = stamp_s - stamp_s_;
   if (dt < 0) throw std::logic_error("InteractingMultipleModel::predict: stamp goes back in time");
   before_predict_ = models_;
   mu_before_predict_ = mu_;
-  Prediction p = predicted(dt);
+  Prediction p = predicted(dt, noise_scale);
   models_ = p.models;
   mu_ = p.mu;
   stamp_s_ = stamp_s;

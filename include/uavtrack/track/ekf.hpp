@@ -18,7 +18,8 @@ class ExtendedKalmanFilter final : public Filter {
 
   ExtendedKalmanFilter(const EkfParams& params, double stamp_s, const Eigen::Vector3d& position);
 
-  Eigen::Vector3d predict(double stamp_s) override;
+  Eigen::Vector3d predict(double stamp_s) override { return predict_scaled(stamp_s, 1.0); }
+  Eigen::Vector3d predict_scaled(double stamp_s, double noise_scale) override;
   void update(const Eigen::Vector3d& measurement) override { update_scaled(measurement, 1.0); }
   void update_scaled(const Eigen::Vector3d& measurement, double noise_scale) override;
   void miss(MissPolicy policy) override;

@@ -16,8 +16,8 @@ class Filter {
   /// Moves the state to `stamp_s` (not before the last stamp) and returns the predicted position.
   virtual Eigen::Vector3d predict(double stamp_s) = 0;
   /// As predict(), with the process noise's standard deviation (sigma_a) multiplied by
-  /// `noise_scale` > 0: a step known to stand for a longer one. Filters with another motion
-  /// noise (ekf, imm) or none (cv, cv-naive) ignore the scale.
+  /// `noise_scale` > 0 (every motion noise input's, for the EKF and each IMM model): a step known
+  /// to stand for a longer one. The filters without a motion noise (cv, cv-naive) ignore it.
   virtual Eigen::Vector3d predict_scaled(double stamp_s, double /*noise_scale*/) {
     return predict(stamp_s);
   }

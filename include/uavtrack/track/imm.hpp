@@ -31,7 +31,8 @@ class InteractingMultipleModel final : public Filter {
   InteractingMultipleModel(const ImmParams& params, double stamp_s,
                            const Eigen::Vector3d& position);
 
-  Eigen::Vector3d predict(double stamp_s) override;
+  Eigen::Vector3d predict(double stamp_s) override { return predict_scaled(stamp_s, 1.0); }
+  Eigen::Vector3d predict_scaled(double stamp_s, double noise_scale) override;
   void update(const Eigen::Vector3d& measurement) override { update_scaled(measurement, 1.0); }
   void update_scaled(const Eigen::Vector3d& measurement, double noise_scale) override;
   void miss(MissPolicy policy) override;
@@ -59,8 +60,9 @@ class InteractingMultipleModel final : public Filter {
     Models models;
     Probabilities mu;
   };
-  /// Mixing and each model's prediction over dt (the state unchanged).
-  Prediction predicted(double dt) const;
+  /// Mixing and each model's prediction over dt (the state unchanged), every model's sigma_a
+  /// times noise_scale.
+  Prediction predicted(double dt, double noise_scale = 1.0) const;
 
   ImmParams params_;
   std::array<double, kModes> sigma_a_;

@@ -130,7 +130,7 @@ const Stream& stream() {
           }
           s.target.push_back((world_to_sensor * p.homogeneous()).head<3>().cast<float>());
         }
-        s.source = engine::describe(*s.recording).id + " (returns only)";
+        s.source = engine::content_id(*s.recording) + " (returns only)";
       } catch (const std::exception& e) {
         std::fprintf(stderr, "search_bench: %s; using synthetic scans\n", e.what());
         s = Stream{};

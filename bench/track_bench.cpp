@@ -147,7 +147,7 @@ const RecordingStream* recording_stream() {
     try {
       Recording rec = Recording::open(dir, Verify::lazy);
       ReturnScans returns(rec.scans());
-      std::string id = engine::describe(rec).id + " (returns only)";
+      std::string id = engine::content_id(rec) + " (returns only)";
       return RecordingStream{std::move(rec), std::move(returns), std::move(id)};
     } catch (const std::exception& e) {
       std::fprintf(stderr, "track_bench: %s; TrackRecording not registered\n", e.what());

@@ -39,12 +39,31 @@ std::uint64_t trajectory_checksum(const Trajectory& trajectory) {
   return XXH3_64bits(values.data(), values.size() * sizeof(double));
 }
 
+/// What a recording's ids hash: its metadata and a checksum of every scan and pose.
+nlohmann::json fingerprint(const Recording& recording) {
+  nlohmann::json f = {{"meta", to_json(recording.meta())},
+                      {"scans", recording.scan_count()},
+                      {"points", recording.point_count()},
+                      {"scans_checksum", recording.scans_checksum()},
+                      {"ground_truth", trajectory_checksum(recording.ground_truth())}};
+  // Only when present, so a recording without hits keeps the id it always had.
+  if (const auto& hits = recording.target_hits()) {
+    const std::string text = format_target_hits(*hits);
+    f["target_hits"] = XXH3_64bits(text.data(), text.size());
+  }
+  return f;
+}
+
+std::string name_of(const Recording& recording) {
+  std::string name = recording.path().filename().string();
+  return name.empty() ? recording.path().parent_path().filename().string() : name;
+}
+
 }  // namespace
 
 RecordingInfo describe(const Recording& recording) {
   RecordingInfo info;
-  info.name = recording.path().filename().string();
-  if (info.name.empty()) info.name = recording.path().parent_path().filename().string();
+  info.name = name_of(recording);
   info.scan_count = recording.scan_count();
   info.points = recording.point_count();
   if (info.scan_count > 0) {
@@ -52,18 +71,14 @@ RecordingInfo describe(const Recording& recording) {
     const double end = last.start_s() + recording.meta().scan_period_s;
     info.duration_s = end - first.start_s();
   }
-  nlohmann::json fingerprint = {{"meta", to_json(recording.meta())},
-                                {"scans", info.scan_count},
-                                {"points", info.points},
-                                {"scans_checksum", recording.scans_checksum()},
-                                {"ground_truth", trajectory_checksum(recording.ground_truth())}};
-  // Only when present, so a recording without hits keeps the id it always had.
-  if (const auto& hits = recording.target_hits()) {
-    const std::string text = format_target_hits(*hits);
-    fingerprint["target_hits"] = XXH3_64bits(text.data(), text.size());
-  }
-  info.id = info.name + "-" + hash_json(fingerprint).substr(0, 8);
+  info.id = info.name + "-" + hash_json(fingerprint(recording)).substr(0, 8);
   return info;
+}
+
+std::string content_id(const Recording& recording) {
+  nlohmann::json f = fingerprint(recording);
+  f["meta"].erase("provenance");
+  return name_of(recording) + "-" + hash_json(f).substr(0, 8);
 }
 
 nlohmann::json combination_key(const RecordingInfo& recording, const TrackerConfig& config,

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <fstream>
+#include <nlohmann/json.hpp>
+
 #include "engine/synthetic_recording.hpp"
 #include "uavtrack/engine/plan.hpp"
 #include "uavtrack/io/trajectory.hpp"
@@ -55,6 +58,21 @@ TEST_F(RecordingIdTest, AnEditedGroundTruthLineChangesTheId) {
   write_tum(gt, poses);
   EXPECT_EQ(Recording::open(place("b")).ground_truth().size(), poses.size());
   EXPECT_NE(id_of(place("a")), id_of(place("b")));
+}
+
+TEST_F(RecordingIdTest, TheContentIdIgnoresTheProvenanceAndNothingElse) {
+  // A re-simulation by another build: the same bytes, another code in the provenance.
+  testing_support::write_synthetic_recording(place("a"), 0.5, 7);
+  fs::copy(place("a"), place("b"), fs::copy_options::recursive);
+  const fs::path meta = place("b") / "recording.json";
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(meta));
+  j["provenance"]["code"] = "another build";
+  std::ofstream(meta, std::ios::trunc) << j.dump(2);
+  EXPECT_NE(id_of(place("a")), id_of(place("b")));
+  EXPECT_EQ(content_id(Recording::open(place("a"))), content_id(Recording::open(place("b"))));
+  testing_support::write_synthetic_recording(place("c"), 0.5, 7, 0.001f);
+  EXPECT_NE(content_id(Recording::open(place("a"))), content_id(Recording::open(place("c"))));
+  EXPECT_EQ(content_id(Recording::open(place("a"))).rfind("rec-", 0), 0u);
 }
 
 }  // namespace

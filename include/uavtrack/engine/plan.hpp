@@ -22,6 +22,10 @@ struct RecordingInfo {
   double duration_s = 0;
 };
 RecordingInfo describe(const Recording& recording);
+/// As describe()'s id without the metadata's provenance (which names the code that wrote the
+/// recording, so every build re-simulating the same bytes gives a new id): what the data is,
+/// for comparing measurements on it across builds (the benchmarks' data labels).
+std::string content_id(const Recording& recording);
 
 std::string mode_name(bool sliding);  // "tumbling" | "sliding"
 

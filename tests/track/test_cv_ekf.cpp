@@ -18,7 +18,13 @@ TEST(CvEkf, MotionJacobianIsTheKalmanTransition) {
   EXPECT_EQ(CvExtendedKalmanFilter::jacobian(dt), KalmanFilter::transition(dt));
 }
 
-class CvEkfEqualsKf : public testing::TestWithParam<std::pair<int, bool>> {};
+struct Windows {
+  int scans;
+  bool sliding;
+  int slice_scans = 0;  // > 0: sliced windows (measurement.slice_scans, the robust lane)
+};
+
+class CvEkfEqualsKf : public testing::TestWithParam<Windows> {};
 
 TEST_P(CvEkfEqualsKf, OnEveryFrame) {
   const test::SyntheticTarget target;
@@ -26,12 +32,17 @@ TEST_P(CvEkfEqualsKf, OnEveryFrame) {
   const auto scans = test::views(buffers);
   const TrackStart start{target.start_s(), target.centre(target.start_s())};
   TrackerConfig kf;
-  kf.integration = {GetParam().first, GetParam().second};
+  kf.integration = {GetParam().scans, GetParam().sliding};
+  if (GetParam().slice_scans > 0) {  // each slice's step scales the motion noise
+    kf.measurement.point_time = true;
+    kf.measurement.slice_scans = GetParam().slice_scans;
+  }
   TrackerConfig cv_ekf = kf;
   cv_ekf.filter = FilterKind::cv_ekf;
   const auto a = track(scans, start, kf);
   const auto b = track(scans, start, cv_ekf);
   ASSERT_EQ(a.size(), b.size());
+  ASSERT_GT(a.size(), 3u);
   for (std::size_t k = 0; k < a.size(); ++k) {
     EXPECT_LT((a[k].estimate - b[k].estimate).norm(), 1e-9) << k;
     EXPECT_LT((a[k].search_centre - b[k].search_centre).norm(), 1e-9) << k;
@@ -40,8 +51,8 @@ TEST_P(CvEkfEqualsKf, OnEveryFrame) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Windows, CvEkfEqualsKf,
-                         testing::Values(std::pair{2, false}, std::pair{10, false},
-                                         std::pair{5, true}));
+                         testing::Values(Windows{2, false}, Windows{10, false},
+                                         Windows{5, true}, Windows{20, false, 5}));
 
 TEST(CvEkf, IsNamedCvEkf) {
   EXPECT_EQ(parse_filter("cv-ekf"), FilterKind::cv_ekf);

@@ -1,11 +1,10 @@
 // predict_scaled (the sliced windows' steps, measurement.slice_scans) multiplies every motion
 // noise of every filter that has one, so the filters stay comparable with slices on: cv-ekf
-// equals the KF there too, and the EKF and the IMM are not made stiffer than the KF.
+// equals the KF there too (test_cv_ekf.cpp), and the EKF and the IMM are not made stiffer than
+// the KF.
 #include <gtest/gtest.h>
 
-#include "track/synthetic.hpp"
 #include "uavtrack/track/filter.hpp"
-#include "uavtrack/track/tracker.hpp"
 
 namespace uavtrack {
 namespace {
@@ -51,27 +50,6 @@ INSTANTIATE_TEST_SUITE_P(Filters, ScaledPrediction,
                            std::erase(name, '-');
                            return name;
                          });
-
-TEST(ScaledPrediction, CvEkfEqualsTheKfOnSlicedWindows) {
-  const test::SyntheticTarget target;
-  const auto buffers = target.make();
-  const auto scans = test::views(buffers);
-  const TrackStart start{target.start_s(), target.centre(target.start_s())};
-  TrackerConfig kf;
-  kf.integration = {20, false};
-  kf.measurement.point_time = true;
-  kf.measurement.slice_scans = 5;
-  TrackerConfig cv_ekf = kf;
-  cv_ekf.filter = FilterKind::cv_ekf;
-  const auto a = track(scans, start, kf);
-  const auto b = track(scans, start, cv_ekf);
-  ASSERT_EQ(a.size(), b.size());
-  ASSERT_GT(a.size(), 3u);
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    EXPECT_LT((a[k].estimate - b[k].estimate).norm(), 1e-9) << k;
-    EXPECT_EQ(a[k].points, b[k].points) << k;
-  }
-}
 
 }  // namespace
 }  // namespace uavtrack

@@ -329,6 +329,18 @@ endif()
   uavtrack_test_executable(uavtrack_test_tracking LAYERS search track eval engine cli)
   uavtrack_test_executable(uavtrack_test_report LAYERS plot perf report)
   uavtrack_test_executable(uavtrack_test_allocations LAYERS engine SOURCES ${allocation_test_sources})
+
+  # The measurement scripts with logic of their own (tests/scripts/test_*.py, Python's unittest).
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  file(GLOB script_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/scripts/test_*.py)
+  foreach(test ${script_tests})
+    get_filename_component(name ${test} NAME_WE)
+    string(REGEX REPLACE "^test_" "" script ${name})
+    string(REPLACE "_" "-" script ${script})
+    add_test(NAME scripts.${script}
+             COMMAND Python3::Interpreter ${test} ${PROJECT_SOURCE_DIR}/scripts/${script})
+    set_tests_properties(scripts.${script} PROPERTIES LABELS scripts)
+  endforeach()
 endif()
 
 # ---------------------------------------------------------------------------------------------

@@ -1,5 +1,8 @@
 // The robust tracker: Algorithm 1 on the points found rather than their sum, so that each of
-// its parts can look at them (docs/tracking.md says what each buys):
+// its parts can look at them (docs/tracking.md says what each buys). This file is the lane's
+// state: what it learns, when it follows, updates, loses and re-acquires the track; the pieces
+// that need no state are next to it (gate.hpp: the search region; target_points.hpp: the
+// measurement from the points found), so each can be tested on its own.
 //   background   returns in the static scene are dropped; the scene is learned from every
 //                return away from the track (background.hpp);
 //   gate         the search radius follows the filter's uncertainty and the window's smear
@@ -21,37 +24,21 @@
 //   slices       (measurement.slice_scans) a long tumbling window is measured slice by slice,
 //                each slice's update at its own time: the output is extrapolated from the
 //                newest slice, and the velocity is measured within the window.
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
 
+#include "gate.hpp"
 #include "lane.hpp"
+#include "target_points.hpp"
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/track/background.hpp"
 #include "uavtrack/track/detector.hpp"
 #include "uavtrack/track/filter.hpp"
-#include "uavtrack/track/integration.hpp"
 
 namespace uavtrack::detail {
 namespace {
-
-double point_time(const ScanView& scan, std::size_t i) {
-  return scan.point_time_s(i);
-}
-
-struct Found {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  double time_s = 0;
-  std::size_t points = 0;
-};
-
-struct TimedPoint {
-  Eigen::Vector3d p;
-  double t;
-  std::size_t scan = 0;  // in the window
-};
 
 // The support surface is measured from the first scans, while the target still sits on it:
 // until it is known, the target is measured together with it.
@@ -62,7 +49,11 @@ constexpr double kAcquireAfterS = 1.0;
 class RobustLane final : public Lane {
  public:
   RobustLane(const TrackerConfig& config, const TrackStart& start, FrameResults& out)
-      : c_(config), start_(start), out_(out), target_radius_(start.target_radius_m) {
+      : c_(config),
+        start_(start),
+        out_(out),
+        target_radius_(start.target_radius_m),
+        gate_size_{config.radius_m, config.gate, start.target_radius_m} {
     if (c_.background.enabled) {
       background_.emplace(c_.background.voxel_m, c_.background.persist_s);
       if (c_.background.store == SceneStore::octomap)
@@ -203,42 +194,7 @@ class RobustLane final : public Lane {
   }
 
   // --- tracking ---------------------------------------------------------------------------
-  // The search region: a sphere, and with gate.per_axis the ellipsoid inside it.
-  struct Gate {
-    Eigen::Vector3d centre;
-    float radius = 0;         // the sphere searched (the largest semi-axis)
-    Eigen::Matrix3d to_unit;  // per_axis: maps an offset into the unit ball of the ellipsoid
-    bool per_axis = false;
-    bool admits(const Eigen::Vector3d& p) const {
-      return !per_axis || (to_unit * (p - centre)).squaredNorm() <= 1.0;
-    }
-  };
-
-  double clamp_radius(double r) const { return std::clamp(r, c_.radius_m, c_.gate.max_radius_m); }
-
-  Gate make_gate(const Eigen::Vector3d& centre, double t, std::size_t scans) const {
-    Gate g{centre, static_cast<float>(filter_->search_radius(t, c_.radius_m)),
-           Eigen::Matrix3d::Identity()};
-    if (!c_.gate.adaptive) return g;
-    const Eigen::Matrix3d P = filter_->position_covariance(t);
-    const double speed = (filter_->extrapolate(t + 1.0) - filter_->extrapolate(t)).norm();
-    const double smear = speed * static_cast<double>(scans) * 0.01 / 2;
-    auto radius = [&](double sigma) {
-      return clamp_radius(target_radius_ + c_.gate.k_sigma * sigma + smear);
-    };
-    g.radius = static_cast<float>(radius(std::sqrt(std::max({P(0, 0), P(1, 1), P(2, 2)}))));
-    if (!c_.gate.per_axis) return g;
-    // Each principal axis of P gets the sphere's rule with its own sigma, capped by the sphere
-    // searched (an oblique axis's eigenvalue can exceed every diagonal entry).
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(P);
-    const Eigen::Vector3d semi = eigen.eigenvalues().unaryExpr([&](double lambda) {
-      return std::min(radius(std::sqrt(std::max(lambda, 0.0))), static_cast<double>(g.radius));
-    });
-    g.to_unit = semi.cwiseInverse().asDiagonal() * eigen.eigenvectors().transpose();
-    g.per_axis = true;
-    return g;
-  }
-
+  // The gate's returns that are not scene: all the target can be measured from.
   std::vector<TimedPoint> foreground(const NeighborSearch& search, const FrameInput& frame,
                                      const Gate& gate) const {
     std::vector<TimedPoint> points;
@@ -248,79 +204,27 @@ class RobustLane final : public Lane {
       if (is_scene(x, y, z)) continue;
       const Eigen::Vector3d p(x, y, z);
       if (!gate.admits(p)) continue;
-      points.push_back({p, point_time(scan, ref.index), ref.scan});
+      points.push_back({p, scan.point_time_s(ref.index), ref.scan});
     }
     return points;
   }
 
-  // Mean shift with a flat kernel of the target's size, from the prediction.
-  std::vector<TimedPoint> densest_target(std::vector<TimedPoint> points,
-                                         const Eigen::Vector3d& from) const {
-    if (points.empty()) return points;
-    const double r2 = std::pow(target_radius_ + 0.1, 2);
-    auto within = [&](const Eigen::Vector3d& c) {
-      std::vector<TimedPoint> in;
-      for (const TimedPoint& q : points)
-        if ((q.p - c).squaredNorm() <= r2) in.push_back(q);
-      return in;
-    };
-    Eigen::Vector3d c = from;
-    std::vector<TimedPoint> in = within(c);
-    if (in.empty()) {
-      c = std::min_element(points.begin(), points.end(), [&](const auto& a, const auto& b) {
-            return (a.p - from).squaredNorm() < (b.p - from).squaredNorm();
-          })->p;
-      in = within(c);
-    }
-    for (int iteration = 0; iteration < 5; ++iteration) {
-      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      for (const TimedPoint& q : in) mean += q.p;
-      mean /= static_cast<double>(in.size());
-      const bool settled = (mean - c).norm() < 1e-3;
-      c = mean;
-      in = within(c);
-      if (settled || in.empty()) break;
-    }
-    return in;
-  }
-
-  // Each point moved by the predicted velocity to `t_ref`: the window's points as if all had
-  // been taken then. The measurement is then at t_ref (summarise averages the times).
-  void deskew(std::vector<TimedPoint>& points, double t_ref) const {
-    const Eigen::Vector3d v = filter_->extrapolate(t_ref + 1.0) - filter_->extrapolate(t_ref);
-    for (TimedPoint& q : points) {
-      q.p += v * (t_ref - q.t);
-      q.t = t_ref;
-    }
-  }
-
-  static Found summarise(const std::vector<TimedPoint>& points) {
-    Found f;
-    for (const TimedPoint& q : points) {
-      f.position += q.p;
-      f.time_s += q.t;
-    }
-    f.points = points.size();
-    if (f.points > 0) {
-      f.position /= static_cast<double>(f.points);
-      f.time_s /= static_cast<double>(f.points);
-    }
-    return f;
+  std::vector<TimedPoint> mode_sought(std::vector<TimedPoint> points,
+                                      const Eigen::Vector3d& from) const {
+    if (!c_.measurement.mode_seeking) return points;
+    return densest_target(std::move(points), from, target_radius_);
   }
 
   // The measurement of the target's returns `points`: their mean time, and its centre.
   Found measured(const std::vector<TimedPoint>& points) const {
     Found f = summarise(points);
-    f.position = centre_behind(f.position);
+    f.position = centre_of(f.position);
     return f;
   }
 
   // The target's centre from the centroid of its returns (measurement.surface_offset).
-  Eigen::Vector3d centre_behind(const Eigen::Vector3d& centroid) const {
-    const double offset = c_.measurement.surface_offset * target_radius_;
-    const double range = centroid.norm();  // the sensor is the origin
-    if (offset <= 0 || range <= 0) return centroid;
-    return centroid * (1 + offset / range);
+  Eigen::Vector3d centre_of(const Eigen::Vector3d& centroid) const {
+    return centre_behind(centroid, c_.measurement.surface_offset * target_radius_);
   }
 
   void follow(const NeighborSearch& search, const FrameInput& frame, FrameResult& r) {
@@ -328,19 +232,18 @@ class RobustLane final : public Lane {
     const double window_start = frame.window.front().start_s();
     const double query_t =
         std::max(c_.measurement.point_time ? (window_start + end) / 2 : end, filter_->stamp());
-    const Eigen::Vector3d centre = filter_->extrapolate(query_t);
-    const Gate gate = make_gate(centre, query_t, frame.window.size());
+    const Gate gate = make_gate(*filter_, gate_size_, query_t, frame.window.size());
+    const Eigen::Vector3d& centre = gate.centre;
     const auto t0 = Clock::now();
     std::vector<TimedPoint> points = foreground(search, frame, gate);
     r.search_s = seconds(t0, Clock::now());
-    if (c_.measurement.deskew) deskew(points, query_t);
+    if (c_.measurement.deskew) deskew(points, predicted_velocity(*filter_, query_t), query_t);
     r.search_centre = centre;
     const std::size_t slices = resting_unseen() ? 1 : slice_count(frame.window.size());
     if (slices > 1) {
       update_sliced(std::move(points), frame, slices, r);
     } else {
-      if (c_.measurement.mode_seeking) points = densest_target(std::move(points), centre);
-      Found found = measured(points);
+      Found found = measured(mode_sought(std::move(points), centre));
       if (resting_unseen() && !first_sight(found)) found.points = 0;
       if (found.points > 0) update_with(found, end, r);
     }
@@ -402,17 +305,12 @@ class RobustLane final : public Lane {
     // The first update's step comes from the frame before, a long step already; the steps
     // within the window each carry the noise of one over the window (sigma_a sqrt(s)).
     const double inner_scale = std::sqrt(static_cast<double>(slices));
-    std::vector<std::vector<TimedPoint>> parts(slices);
-    for (const TimedPoint& q : points) parts[q.scan * slices / window.size()].push_back(q);
+    std::vector<std::vector<TimedPoint>> parts = split_slices(points, window.size(), slices);
     for (std::size_t k = 0; k < slices; ++k) {
       if (parts[k].empty()) continue;
-      const std::size_t first = k * window.size() / slices;
-      const std::size_t last = (k + 1) * window.size() / slices - 1;
-      const double middle =
-          (window[first].start_s() + static_cast<double>(scan_end_ns(window[last])) * 1e-9) / 2;
+      const double middle = slice_middle_s(window, slices, k);
       const Eigen::Vector3d centre = filter_->extrapolate(std::max(middle, filter_->stamp()));
-      if (c_.measurement.mode_seeking) parts[k] = densest_target(std::move(parts[k]), centre);
-      const Found found = measured(parts[k]);
+      const Found found = measured(mode_sought(std::move(parts[k]), centre));
       if (found.points > 0) update_with(found, frame.stamp_s, r, r.detected ? inner_scale : 1.0);
     }
   }
@@ -485,7 +383,7 @@ class RobustLane final : public Lane {
 
   void start_track(const Candidate& best, const FrameInput& frame, FrameResult& r) {
     const double t = c_.measurement.point_time ? best.mean_time_s : frame.stamp_s;
-    filter_ = make_filter(c_, std::min(t, frame.stamp_s), centre_behind(best.centroid));
+    filter_ = make_filter(c_, std::min(t, frame.stamp_s), centre_of(best.centroid));
     last_update_s_ = t;  // the candidate's returns are the filter's first measurement
     acquired_ = true;
     last_detection_s_ = filter_->stamp();
@@ -500,6 +398,7 @@ class RobustLane final : public Lane {
   TrackStart start_;
   FrameResults& out_;
   double target_radius_;
+  GateSize gate_size_;
   std::unique_ptr<Filter> filter_;  // null while there is no track
   std::optional<BackgroundModel> background_;
   bool acquired_ = false;  // a track has existed (the start position counts)

@@ -1,0 +1,52 @@
+#pragma once
+// The robust lane's measurement of the target from the returns its gate found, apart from the
+// lane so that each step can be checked on hand-made points: mode seeking keeps the target-sized
+// densest cluster, de-skew undoes the window's motion smear, the surface offset moves the
+// centroid of the returns (on the side facing the sensor) to the target's centre, and a long
+// window is cut into slices of consecutive scans, each measured at its own time.
+#include <Eigen/Core>
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "uavtrack/io/scan.hpp"
+
+namespace uavtrack::detail {
+
+struct TimedPoint {
+  Eigen::Vector3d p;
+  double t;
+  std::size_t scan = 0;  // in the window
+};
+
+/// A measurement: the mean of `points` returns and their mean time.
+struct Found {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  double time_s = 0;
+  std::size_t points = 0;
+};
+
+/// The points' mean position and mean time (zeros for none).
+Found summarise(const std::vector<TimedPoint>& points);
+
+/// The points within the target's radius + 0.1 m of the densest target-sized cluster: flat-kernel
+/// mean shift from `from` (from the point nearest it when none is that close), five steps at most.
+std::vector<TimedPoint> densest_target(std::vector<TimedPoint> points, const Eigen::Vector3d& from,
+                                       double target_radius_m);
+
+/// Each point moved by the velocity `v` to `t_ref`: the window's points as if all had been taken
+/// then, so a smear of one target over the window becomes one target-sized cluster.
+void deskew(std::vector<TimedPoint>& points, const Eigen::Vector3d& v, double t_ref);
+
+/// The target's centre from the centroid of its returns: `offset_m` further from the sensor (the
+/// origin) along the line of sight; the centroid itself when either is not positive.
+Eigen::Vector3d centre_behind(const Eigen::Vector3d& centroid, double offset_m);
+
+/// `points` in `slices` runs of consecutive scans of a window of `scans` scans, oldest first.
+std::vector<std::vector<TimedPoint>> split_slices(const std::vector<TimedPoint>& points,
+                                                  std::size_t scans, std::size_t slices);
+
+/// The middle of slice `k` of split_slices: between its first scan's start and its last's end.
+double slice_middle_s(std::span<const ScanView> window, std::size_t slices, std::size_t k);
+
+}  // namespace uavtrack::detail

@@ -65,16 +65,23 @@ Eigen::Vector3d centre_behind(const Eigen::Vector3d& centroid, double offset_m) 
   return centroid * (1 + offset_m / range);
 }
 
+std::size_t slice_first_scan(std::size_t scans, std::size_t slices, std::size_t k) {
+  return k * scans / slices;
+}
+
 std::vector<std::vector<TimedPoint>> split_slices(const std::vector<TimedPoint>& points,
                                                   std::size_t scans, std::size_t slices) {
   std::vector<std::vector<TimedPoint>> parts(slices);
-  for (const TimedPoint& q : points) parts[q.scan * slices / scans].push_back(q);
+  // The slice whose scans [first(k), first(k + 1)) hold the point's: the largest k with
+  // k scans / slices <= scan. (scan slices / scans, the simpler guess, is that k only when the
+  // slices divide the window: at 13 scans in 2, scan 6 would go with slice 0, whose scans end at 5.)
+  for (const TimedPoint& q : points) parts[((q.scan + 1) * slices - 1) / scans].push_back(q);
   return parts;
 }
 
 double slice_middle_s(std::span<const ScanView> window, std::size_t slices, std::size_t k) {
-  const std::size_t first = k * window.size() / slices;
-  const std::size_t last = (k + 1) * window.size() / slices - 1;
+  const std::size_t first = slice_first_scan(window.size(), slices, k);
+  const std::size_t last = slice_first_scan(window.size(), slices, k + 1) - 1;
   return (window[first].start_s() + static_cast<double>(scan_end_ns(window[last])) * 1e-9) / 2;
 }
 

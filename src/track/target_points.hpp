@@ -42,7 +42,12 @@ void deskew(std::vector<TimedPoint>& points, const Eigen::Vector3d& v, double t_
 /// origin) along the line of sight; the centroid itself when either is not positive.
 Eigen::Vector3d centre_behind(const Eigen::Vector3d& centroid, double offset_m);
 
-/// `points` in `slices` runs of consecutive scans of a window of `scans` scans, oldest first.
+/// The first scan of slice `k` of a window of `scans` scans cut into `slices` (k = slices: the
+/// window's end). Slice k holds scans [first(k), first(k + 1)).
+std::size_t slice_first_scan(std::size_t scans, std::size_t slices, std::size_t k);
+
+/// `points` in `slices` runs of consecutive scans of a window of `scans` scans, oldest first:
+/// each point in the slice that holds its scan.
 std::vector<std::vector<TimedPoint>> split_slices(const std::vector<TimedPoint>& points,
                                                   std::size_t scans, std::size_t slices);
 

@@ -99,6 +99,32 @@ TEST(TargetPoints, SlicesAreRunsOfConsecutiveScans) {
   EXPECT_EQ(split_slices({}, 10, 4).size(), 4u);
 }
 
+// The measurement of slice k (its points) and its time (its scans' span) must be of the same
+// scans, also when the slices do not divide the window (N = 13 in 2, 17 in 3, ...).
+TEST(TargetPoints, EachPointIsInTheSliceWhoseScansHoldIt) {
+  for (const std::size_t scans : {10u, 13u, 17u, 23u, 50u}) {
+    for (const std::size_t slices : {1u, 2u, 3u, 4u, 10u}) {
+      if (slices > scans) continue;
+      std::vector<TimedPoint> points;
+      for (std::size_t scan = 0; scan < scans; ++scan) points.push_back({{0, 0, 0}, 0.0, scan});
+      const auto parts = split_slices(points, scans, slices);
+      std::size_t next = 0;  // the slices tile the window, in order
+      for (std::size_t k = 0; k < slices; ++k) {
+        const std::size_t first = slice_first_scan(scans, slices, k);
+        const std::size_t end = slice_first_scan(scans, slices, k + 1);
+        EXPECT_EQ(first, next) << scans << " in " << slices;
+        ASSERT_EQ(parts[k].size(), end - first) << scans << " in " << slices << ", slice " << k;
+        for (const TimedPoint& q : parts[k]) {
+          EXPECT_GE(q.scan, first);
+          EXPECT_LT(q.scan, end);
+        }
+        next = end;
+      }
+      EXPECT_EQ(next, scans);
+    }
+  }
+}
+
 TEST(TargetPoints, ASlicesMiddleIsBetweenItsFirstStartAndItsLastEnd) {
   std::vector<ScanBuffer> buffers(4);
   for (std::size_t k = 0; k < buffers.size(); ++k) {

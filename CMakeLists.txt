@@ -202,9 +202,10 @@ if(UAVTRACK_TESTS)
   function(uavtrack_test_optimisation target)
     target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
   endfunction()
-  # gtest's main, plus the listing of each test's layer that ctest's labels come from.
+  # gtest's main, plus the listing of each test's layer that ctest's labels come from (written
+  # atomically: io, which every test executable links).
   add_library(uavtrack_test_main STATIC ${PROJECT_SOURCE_DIR}/tests/test_main.cpp)
-  target_link_libraries(uavtrack_test_main PUBLIC GTest::gtest GTest::gmock)
+  target_link_libraries(uavtrack_test_main PUBLIC GTest::gtest GTest::gmock PRIVATE uavtrack_io)
   uavtrack_test_optimisation(uavtrack_test_main)
 
   # The layers a layer's library links, itself included: what its tests may include and link.
@@ -296,29 +297,24 @@ if(UAVTRACK_TESTS)
       endif()
     endforeach()
     target_link_libraries(${target} PRIVATE uavtrack_test_main)
+    # NO_PRETTY_VALUES: a test's name is gtest's (Inst/Suite.Test/param), not one with its
+    # printed parameter, which CMake 3.25 appends whole to names not ending in a number: for
+    # structs their bytes, padding and pointers included, so the names changed from run to run.
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+                         NO_PRETTY_VALUES
                          PROPERTIES ENVIRONMENT "UAVTRACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-    # The labels: the executable lists its tests' layers in the order of gtest's listing, which
-    # is the order of the discovered tests (${target}_TESTS), when ctest reads its test files.
     set(layers_file ${PROJECT_BINARY_DIR}/${target}_layers.txt)
-    add_custom_command(TARGET ${target} POST_BUILD
+    add_custom_command(TARGET ${target} POST_BUILD BYPRODUCTS ${layers_file}
                        COMMAND ${target} --uavtrack_list_layers=${layers_file} VERBATIM)
-    set(labels_script ${PROJECT_BINARY_DIR}/${target}_labels.cmake)
-    file(WRITE ${labels_script} "
-if(EXISTS [[${layers_file}]])
-  file(STRINGS [[${layers_file}]] layers)
-  list(LENGTH layers layer_count)
-  list(LENGTH ${target}_TESTS test_count)
-  if(NOT layer_count EQUAL test_count)
-    message(WARNING \"${target}: \${layer_count} layers for \${test_count} tests: no labels\")
-  else()
-    foreach(name layer IN ZIP_LISTS ${target}_TESTS layers)
-      set_tests_properties(\"\${name}\" PROPERTIES LABELS \"\${layer}\")
-    endforeach()
-  endif()
+    # The labels, by name (tests/labels.cmake). Unbuilt (no ${target}_TESTS), the executable is
+    # ctest's ${target}_NOT_BUILT test instead.
+    set(target_labels ${PROJECT_BINARY_DIR}/${target}_labels.cmake)
+    file(WRITE ${target_labels} "if(DEFINED ${target}_TESTS)
+  include([[${PROJECT_SOURCE_DIR}/tests/labels.cmake]])
+  uavtrack_label_tests(${target} [[${layers_file}]] \"\${${target}_TESTS}\")
 endif()
 ")
-    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_script})
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${target_labels})
   endfunction()
 
   # Grouped by the shared libraries a test process loads at start (ctest starts one per test):

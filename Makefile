@@ -31,7 +31,9 @@ test: deps $(BUILD)/CMakeCache.txt
 
 # The same tests under AddressSanitizer + UndefinedBehaviorSanitizer (clang, -O1, line tables
 # only: 40 % of the CPU time of GCC's RelWithDebInfo sanitizer build per TU, docs/perf.md), in
-# the tree the fuzzers share. Without -Werror: GCC's Release build is the warnings gate.
+# the tree the fuzzers share. Without -Werror: GCC's Release build is the warnings gate. The gtest
+# executables run whole, in shards (scripts/test-in-process): ASan's start-up per process was
+# most of a ctest of one process per test; `make test` keeps ctest's isolation.
 SAN_CONFIGURE = CC=clang CXX=clang++ cmake -S . -B $(BUILD_SAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" \
   "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" \
@@ -41,7 +43,7 @@ test-asan: deps
 	$(SAN_CONFIGURE)
 	cmake --build $(BUILD_SAN) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 UAVTRACK_SANITIZED=1 \
-	  ctest --test-dir $(BUILD_SAN) --output-on-failure -j $(JOBS)
+	  scripts/test-in-process $(BUILD_SAN) $(JOBS)
 
 # The sweep as a Slurm job array + merge job on a single-node cluster started (and stopped) here;
 # installs Debian's slurm-wlm and munge when missing.

@@ -1,7 +1,8 @@
 # ctest's labels of one test executable's tests (CMakeLists.txt, uavtrack_test_executable):
 # ctest includes this for each executable when it reads its test files. LAYERS_FILE holds
 # "NAME LAYER" a line (the executable's --uavtrack_list_layers, tests/test_main.cpp); each of the
-# executable's discovered tests gets the layer listed under its name. The listed names must be
+# executable's discovered tests gets the layer listed under its name and the label gtest (a test
+# inside a gtest executable: scripts/test-in-process runs those whole). The listed names must be
 # the discovered ones: otherwise ctest stops with an error naming one that differs, rather than
 # labelling some tests wrongly or not at all.
 function(uavtrack_label_tests target layers_file tests)
@@ -33,6 +34,6 @@ function(uavtrack_label_tests target layers_file tests)
     string(SUBSTRING "${line}" 0 ${space} name)
     math(EXPR space "${space} + 1")
     string(SUBSTRING "${line}" ${space} -1 layer)
-    set_tests_properties("${name}" PROPERTIES LABELS ${layer})
+    set_tests_properties("${name}" PROPERTIES LABELS "${layer};gtest")
   endforeach()
 endfunction()

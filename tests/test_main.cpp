@@ -1,6 +1,6 @@
 // The test executables' main: gtest's, and `--uavtrack_list_layers=FILE`, which writes each test's
 // ctest name and layer (the folder of its source under tests/), "NAME LAYER" a line, for ctest's
-// labels (`ctest -L track`): CMakeLists.txt's labels script looks each discovered test up by name.
+// labels (`ctest -L track`): tests/labels.cmake looks each discovered test up by name.
 #include <gtest/gtest.h>
 
 #include <exception>
@@ -22,35 +22,12 @@ std::string layer_of(std::string_view file) {
   return slash == std::string_view::npos ? std::string() : std::string(rest.substr(0, slash));
 }
 
-std::string_view without_disabled(std::string_view name) {
-  const std::string_view disabled = "DISABLED_";
-  return name.starts_with(disabled) ? name.substr(disabled.size()) : name;
-}
-
-// A type parameter as --gtest_list_tests prints it (gtest's PrintOnOneLine): newlines escaped,
-// cut after 250 characters.
-std::string on_one_line(std::string_view text) {
-  std::string line;
-  for (const char c : text) {
-    if (line.size() >= 250) return line + "...";
-    line += c == '\n' ? std::string("\\n") : std::string(1, c);
-  }
-  return line;
-}
-
-// The name gtest_discover_tests (NO_PRETTY_VALUES, no TEST_PREFIX) gives the test: CMake's
-// GoogleTestAddTests.cmake makes it from the --gtest_list_tests lines. It is "Suite.Test" (e.g.
-// "Inst/Suite.Test/param"), less a leading DISABLED_ of each; of a typed suite ("Suite/0",
-// "Inst/Suite/0") it keeps the text before the first '/' and appends the type: "Suite.Test<int>".
+// The name gtest_discover_tests (NO_PRETTY_VALUES, no TEST_PREFIX) gives the test, made by CMake's
+// GoogleTestAddTests.cmake from the --gtest_list_tests lines: "Suite.Test", e.g.
+// "Inst/Suite.Test/param". (Typed and DISABLED_ tests, which the project has none of, are named
+// otherwise there; tests/labels.cmake would stop ctest naming such a test.)
 std::string ctest_name(const ::testing::TestSuite& suite, const ::testing::TestInfo& test) {
-  std::string_view suite_name = suite.name();
-  const char* const type = suite.type_param();
-  if (type != nullptr) suite_name = suite_name.substr(0, suite_name.find('/'));
-  std::string name(without_disabled(suite_name));
-  name += '.';
-  name += without_disabled(test.name());
-  if (type != nullptr) name += '<' + on_one_line(type) + '>';
-  return name;
+  return std::string(suite.name()) + '.' + test.name();
 }
 
 int list_layers(const std::string& path) {

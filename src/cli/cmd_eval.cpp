@@ -34,7 +34,7 @@ void print(const TrajectoryEvaluation& e) {
   }
   std::cout << "coverage              " << e.quality.coverage << "\n"
             << "coverage in view      " << o.coverage << " (" << o.observable_s
-            << " s observable: " << to_string(o.observability) << ")\n"
+            << " s observable: " << json_io::name_of(o.observability) << ")\n"
             << "loss events           " << e.quality.loss_events << "\n"
             << "re-acquisitions       " << o.reacquisitions << " (longest " << o.max_reacquire_s
             << " s)\n"

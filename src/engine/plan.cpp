@@ -88,11 +88,8 @@ nlohmann::json combination_key(const RecordingInfo& recording, const TrackerConf
           {"code", code},
           {"recording", recording.id},
           {"tracker", to_json(config)},
-          {"ape",
-           {{"align", ape.align},
-            {"correct_scale", ape.correct_scale},
-            {"t_max_diff", ape.t_max_diff}}},
-          {"quality", {{"distance_m", quality.distance_m}, {"loss_min_s", quality.loss_min_s}}}};
+          {"ape", json_io::write(ape)},
+          {"quality", json_io::write(quality)}};
 }
 
 namespace {
@@ -218,21 +215,18 @@ nlohmann::json manifest(const SweepSpec& spec, const Plan& plan) {
                           {"duration_s", r.duration_s}});
   nlohmann::json runs = nlohmann::json::array();
   for (const Combination& c : plan.combinations) runs.push_back(c.hash);
-  nlohmann::json out = {
-      {"format", 2},
-      {"code", plan.code},
-      {"filters", filters},
-      {"scans", scans_axis},
-      {"modes", modes},
-      {"backends", spec.backends},
-      {"radii", spec.radii},
-      {"base", to_json(spec.base)},
-      {"ape", combination_key(plan.recordings.empty() ? RecordingInfo{} : plan.recordings[0],
-                              spec.base, spec.ape, spec.quality, plan.code)["ape"]},
-      {"quality",
-       {{"distance_m", spec.quality.distance_m}, {"loss_min_s", spec.quality.loss_min_s}}},
-      {"recordings", recordings},
-      {"runs", runs}};
+  nlohmann::json out = {{"format", 2},
+                        {"code", plan.code},
+                        {"filters", filters},
+                        {"scans", scans_axis},
+                        {"modes", modes},
+                        {"backends", spec.backends},
+                        {"radii", spec.radii},
+                        {"base", to_json(spec.base)},
+                        {"ape", json_io::write(spec.ape)},
+                        {"quality", json_io::write(spec.quality)},
+                        {"recordings", recordings},
+                        {"runs", runs}};
   if (!spec.trackers.empty()) {
     nlohmann::json trackers = nlohmann::json::object();
     for (const SweepSpec::Profile& p : spec.trackers) trackers[p.name] = to_json(p.config);

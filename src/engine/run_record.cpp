@@ -17,10 +17,6 @@ double rounded(double v, double scale) {
   return std::round(v * scale) / scale;
 }
 
-nlohmann::json percentiles(const Percentiles& p) {
-  return {{"p50", p.p50}, {"p95", p.p95}, {"p99", p.p99}, {"max", p.max}};
-}
-
 // The error of each estimate from the association (estimates without a ground-truth match: NaN).
 ScratchVector<double> estimate_errors(const RunEvaluation& ev) {
   ScratchVector<double> error(ev.estimate_world.size(), std::numeric_limits<double>::quiet_NaN());
@@ -84,8 +80,7 @@ void write_frames_member(std::ostream& out, const FrameResults& frames, const Ru
 // Everything of a run's record but its "frames" member.
 nlohmann::json run_summary(const Combination& c, const RecordingInfo& recording,
                            const RunEvaluation& ev, const std::string& code) {
-  const ApeStats& a = ev.ape;
-  const TrackQuality& q = ev.quality;
+  using results::Form;
   nlohmann::json record = {{"hash", c.hash},
                            {"identity", c.identity},
                            {"code", code},
@@ -96,21 +91,8 @@ nlohmann::json run_summary(const Combination& c, const RecordingInfo& recording,
                            {"backend", c.config.backend},
                            {"radius_m", c.config.radius_m},
                            {"config", to_json(c.config)},
-                           {"ape",
-                            {{"rmse", a.rmse},
-                             {"mean", a.mean},
-                             {"median", a.median},
-                             {"std", a.std},
-                             {"min", a.min},
-                             {"max", a.max},
-                             {"matched", a.matched}}},
-                           {"quality",
-                            {{"coverage", q.coverage},
-                             {"loss_events", q.loss_events},
-                             {"time_to_first_loss_s", q.time_to_first_loss_s},
-                             {"detection_rate", q.detection_rate},
-                             {"points_per_detection", q.points_per_detection},
-                             {"observable", to_json(q.observable)}}}};
+                           {"ape", results::write<ApeFigures>(ev.ape, Form::run_file)},
+                           {"quality", results::write(ev.quality, Form::run_file)}};
   if (!c.tracker.empty()) record["tracker"] = c.tracker;
   return record;
 }
@@ -159,11 +141,7 @@ nlohmann::json timing_record(const Group& g, const RecordingInfo& recording,
       {"method",
        "single-threaded timing pass after the parallel accuracy pass; steady-clock wall time "
        "per frame over a prefix of the recording"},
-      {"latency_s",
-       {{"integrate", percentiles(latency.integrate)},
-        {"search", percentiles(latency.search)},
-        {"filter", percentiles(latency.filter)},
-        {"total", percentiles(latency.total)}}}};
+      {"latency_s", json_io::write(latency)}};
   if (g.extra_scans != 0) record["extra_scans"] = g.extra_scans;
   if (g.scans_per_frame == kAdaptiveScans) record["run"] = timed.hash;
   return record;

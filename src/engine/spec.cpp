@@ -14,19 +14,6 @@
 
 namespace uavtrack {
 
-template <class V, json_io::Either<ApeOptions> S>
-void fields(V& v, S& ape) {
-  v("align", ape.align);
-  v("correct_scale", ape.correct_scale);
-  v("t_max_diff", ape.t_max_diff);
-}
-
-template <class V, json_io::Either<QualityOptions> S>
-void fields(V& v, S& quality) {
-  v("distance_m", quality.distance_m);
-  v("loss_min_s", quality.loss_min_s);
-}
-
 namespace engine {
 namespace {
 

@@ -58,61 +58,26 @@ TrajectoryEvaluation evaluate_trajectory(const Trajectory& estimate_world,
 }
 
 nlohmann::json to_json(const TrajectoryEvaluation& e) {
-  const TrackQuality& q = e.quality;
+  using results::Form;
   return {{"poses", e.ape.matched},
           {"ape", to_json(e.ape)},
           {"ape_aligned", e.ape_aligned ? to_json(*e.ape_aligned) : nlohmann::json(nullptr)},
-          {"quality",
-           {{"coverage", q.coverage},
-            {"loss_events", q.loss_events},
-            {"time_to_first_loss_s", q.time_to_first_loss_s},
-            {"observable", to_json(q.observable)}}}};
+          {"quality", results::write(e.quality, Form::trajectory)}};
 }
-
-namespace {
-
-nlohmann::json to_json(const Percentiles& p) {
-  return {{"p50", p.p50}, {"p95", p.p95}, {"p99", p.p99}, {"max", p.max}};
-}
-
-}  // namespace
 
 nlohmann::json to_json(const ApeStats& s) {
-  return {{"rmse", s.rmse}, {"mean", s.mean}, {"median", s.median}, {"std", s.std},
-          {"min", s.min},   {"max", s.max},   {"sse", s.sse},       {"matched", s.matched}};
-}
-
-nlohmann::json to_json(const ObservableCoverage& o) {
-  return {{"coverage", o.coverage},
-          {"observability", to_string(o.observability)},
-          {"observable_s", o.observable_s},
-          {"reacquisitions", o.reacquisitions},
-          {"max_reacquire_s", o.max_reacquire_s},
-          {"lost_output_s", o.lost_output_s},
-          {"false_track_s", o.false_track_s}};
-}
-
-nlohmann::json to_json(const TrackQuality& q) {
-  return {{"coverage", q.coverage},
-          {"observable", to_json(q.observable)},
-          {"loss_events", q.loss_events},
-          {"time_to_first_loss_s", q.time_to_first_loss_s},
-          {"detection_rate", q.detection_rate},
-          {"points_per_detection", q.points_per_detection}};
-}
-
-nlohmann::json to_json(const LatencyStats& l) {
-  return {{"integrate_s", to_json(l.integrate)},
-          {"search_s", to_json(l.search)},
-          {"filter_s", to_json(l.filter)},
-          {"total_s", to_json(l.total)}};
+  return results::write(static_cast<const ApeFigures&>(s), results::Form::summary);
 }
 
 nlohmann::json to_json(const RunEvaluation& e) {
+  // summary.json names the unit in each latency key; the timing files name it once (latency_s).
+  const nlohmann::json percentiles = json_io::write(e.latency);
+  nlohmann::json latency = nlohmann::json::object();
+  for (const auto& [key, value] : percentiles.items()) latency[key + "_s"] = value;
   return {{"frames", e.estimate_world.size()},
           {"ape", to_json(e.ape)},
-          {"quality", to_json(e.quality)},
-          {"latency", to_json(e.latency)}};
+          {"quality", results::write(e.quality, results::Form::summary)},
+          {"latency", std::move(latency)}};
 }
 
 }  // namespace uavtrack

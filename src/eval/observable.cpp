@@ -58,10 +58,6 @@ bool TargetSightings::hit_between(double from, double to) const {
   return n > 0 && last_max_[n - 1] >= from;
 }
 
-std::string to_string(Observability observability) {
-  return observability == Observability::field_of_view ? "fov" : "fov+hits";
-}
-
 ObservableCoverage observable_coverage(const Trajectory& est, const Trajectory& gt,
                                        const RecordingMeta& meta, const QualityOptions& o,
                                        const TargetSightings* sightings) {

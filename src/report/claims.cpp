@@ -38,7 +38,8 @@ struct Scope {
   }
   /// Coverage while observable, or the plain coverage for run files from before it existed.
   static double kept(const RunData& r) {
-    return std::isfinite(r.coverage_in_view) ? r.coverage_in_view : r.coverage;
+    return std::isfinite(r.quality.observable.coverage) ? r.quality.observable.coverage
+                                                        : r.quality.coverage;
   }
 };
 
@@ -48,16 +49,16 @@ Row lowest_error(const Scope& s) {
   const RunData* kf2 = s.run("kf", 2);
   if (!kf2) return {"KF with 2 scans has the lowest error", "not run", "KF N = 2 not swept"};
   std::string best_label = "KF N = 2";
-  double best = kf2->ape_mean;
+  double best = kf2->ape.mean;
   for (const char* f : {"kf", "ekf", "cv"})
     for (int n : s.data.scans_per_frame)
-      if (const RunData* r = s.run(f, n); r && r != kf2 && r->ape_mean < best) {
-        best = r->ape_mean;
+      if (const RunData* r = s.run(f, n); r && r != kf2 && r->ape.mean < best) {
+        best = r->ape.mean;
         best_label = f + std::string(" N = ") + std::to_string(n);
       }
   const bool holds = best_label == "KF N = 2";
   return {"KF with 2 scans has the lowest error", holds ? "yes" : "no",
-          "KF N = 2: " + num(kf2->ape_mean, 4) + " m" +
+          "KF N = 2: " + num(kf2->ape.mean, 4) + " m" +
               (holds ? "" : "; lowest: " + best_label + " " + num(best, 4) + " m")};
 }
 
@@ -69,9 +70,9 @@ Row ekf_worse(const Scope& s) {
     const RunData* ekf = s.run("ekf", n);
     if (!kf || !ekf) continue;
     ++compared;
-    if (ekf->ape_mean > kf->ape_mean) ++worse;
+    if (ekf->ape.mean > kf->ape.mean) ++worse;
     figures += (figures.empty() ? "" : "; ") + std::string("N = ") + std::to_string(n) + " " +
-               num(ekf->ape_mean, 3) + " vs " + num(kf->ape_mean, 3);
+               num(ekf->ape.mean, 3) + " vs " + num(kf->ape.mean, 3);
   }
   if (compared == 0) return {"EKF is worse than KF", "not run", "KF and EKF not both swept"};
   return {"EKF is worse than KF", worse == compared ? "yes" : "no",

@@ -164,10 +164,10 @@ Png trajectory_figure(const SweepData& data, const RunData& run, const Recording
   Figure figure(1400, 600);
   const std::string filter = run.tracker_filter().label();
   figure.suptitle(rec.name + ": " + run_label(filter, run.scans_per_frame) + ", " + run.mode +
-                  ", " + run.backend + " — mean APE " + std::to_string(run.ape_mean).substr(0, 6) +
+                  ", " + run.backend + " — mean APE " + std::to_string(run.ape.mean).substr(0, 6) +
                   " m, coverage " +
-                  std::to_string(static_cast<int>(std::lround(run.coverage * 100))) + " %");
-  const auto losses = loss_starts(run, data.loss_distance_m, data.loss_min_s);
+                  std::to_string(static_cast<int>(std::lround(run.quality.coverage * 100))) + " %");
+  const auto losses = loss_starts(run, data.quality.distance_m, data.quality.loss_min_s);
   const double t0 = rec.ground_truth.t.empty() ? (run.estimate.t.empty() ? 0 : run.estimate.t[0])
                                                : rec.ground_truth.t.front();
   auto shifted = [t0](std::vector<double> t) {
@@ -250,7 +250,7 @@ Png error_over_time_figure(const SweepData& data, const RecordingData& rec, doub
           .x_range({0, std::max(rec.duration_s, 1e-3)})
           .y_range(y, true);
       ax.draw_frame();
-      ax.hline(data.loss_distance_m, palette::kGrey, 1.0, true);
+      ax.hline(data.quality.distance_m, palette::kGrey, 1.0, true);
       std::vector<Axes::LegendEntry> legend;
       for (std::size_t k = 0; k < data.scans_per_frame.size(); ++k) {
         const RunData* r = data.find(rec.id, data.filters[f], data.scans_per_frame[k],
@@ -279,8 +279,8 @@ std::optional<Png> latency_figure(const SweepData& data, const std::string& reco
   double lo = std::numeric_limits<double>::infinity(), hi = 0;
   for (const TimingData& t : data.timings)
     if (t.recording == recording) {
-      lo = std::min(lo, t.total.p50 * 1e3);
-      hi = std::max(hi, t.total.p99 * 1e3);
+      lo = std::min(lo, t.latency.total.p50 * 1e3);
+      hi = std::max(hi, t.latency.total.p99 * 1e3);
     }
   if (!(hi > 0)) return std::nullopt;
   const Range y = log_range(std::max(lo, 1e-4), hi);
@@ -301,7 +301,7 @@ std::optional<Png> latency_figure(const SweepData& data, const std::string& reco
         for (int n : data.scans_per_frame)
           if (const TimingData* t = data.timing(recording, n, data.modes[m], data.backends[b]);
               t && n != engine::kAdaptiveScans) {
-            const LatencyData& l = t->total;
+            const Percentiles& l = t->latency.total;
             xs.push_back(n);
             ys.push_back((p == 0 ? l.p50 : p == 1 ? l.p95 : l.p99) * 1e3);
           }
@@ -331,8 +331,8 @@ std::optional<Png> backend_accuracy_figure(const SweepData& data, const std::str
       if (r.recording == recording && r.backend == b && radius_matches(r.radius_m, radius))
         if (const RunData* base =
                 data.find(recording, r.tracker_filter(), r.scans_per_frame, r.mode, ref, radius)) {
-          lo = std::min(lo, r.ape_mean - base->ape_mean);
-          hi = std::max(hi, r.ape_mean - base->ape_mean);
+          lo = std::min(lo, r.ape.mean - base->ape.mean);
+          hi = std::max(hi, r.ape.mean - base->ape.mean);
         }
   const Range y = padded(lo, hi, 0.1);
   for (int m = 0; m < rows; ++m)
@@ -356,7 +356,7 @@ std::optional<Png> backend_accuracy_figure(const SweepData& data, const std::str
               data.find(recording, data.filters[f], n, data.modes[m], ref, radius);
           if (r && base && n != engine::kAdaptiveScans) {
             xs.push_back(n);
-            ys.push_back(r->ape_mean - base->ape_mean);
+            ys.push_back(r->ape.mean - base->ape.mean);
           }
         }
         const auto it = std::find(data.backends.begin(), data.backends.end(), approximate[b]);

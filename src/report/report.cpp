@@ -10,6 +10,7 @@
 #include "claims.hpp"
 #include "document.hpp"
 #include "figures.hpp"
+#include "results_files.hpp"
 #include "sweep_data.hpp"
 #include "uavtrack/core/stats.hpp"
 #include "uavtrack/engine/machine.hpp"
@@ -20,19 +21,6 @@ namespace uavtrack::report {
 namespace fs = std::filesystem;
 
 namespace {
-
-// The paper's Table 1 (mean APE in metres); its CV (tracking by detection) has no N.
-const std::map<std::string, std::map<int, double>> kPaperMean{
-    {"kf", {{2, 0.0567}, {5, 0.7947}, {10, 1.270}, {20, 0.6874}, {50, 0.7031}}},
-    {"ekf", {{2, 1.5035}, {5, 3.3204}, {10, 3.4882}, {20, 3.5478}, {50, 3.6881}}}};
-constexpr double kPaperCv = 0.0791;
-
-std::string fixed(double v, int decimals) {
-  if (!std::isfinite(v)) return "—";
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-  return buffer;
-}
 
 std::string percent(double v) {
   if (!std::isfinite(v)) return "—";
@@ -64,15 +52,20 @@ Pooled pool(const std::vector<const RunData*>& runs, const SweepData& data) {
     double d = 1;
     for (const RecordingData& rec : data.recordings)
       if (rec.id == r->recording) d = rec.duration_s;
-    covered += r->coverage * d;
-    covered_in_view += r->coverage_in_view * d;
+    covered += r->quality.coverage * d;
+    covered_in_view += r->quality.observable.coverage * d;
     duration += d;
-    p.losses += r->loss_events;
+    p.losses += r->quality.loss_events;
   }
   if (runs.size() == 1) {
     const RunData& r = *runs.front();
-    return {r.ape_mean, r.ape_median,  r.ape_rmse,        r.coverage,
-            r.matched,  r.loss_events, r.coverage_in_view};
+    return {r.ape.mean,
+            r.ape.median,
+            r.ape.rmse,
+            r.quality.coverage,
+            r.ape.matched,
+            r.quality.loss_events,
+            r.quality.observable.coverage};
   }
   if (errors.empty()) return p;
   std::sort(errors.begin(), errors.end());
@@ -126,9 +119,9 @@ void accuracy_tables(Document& doc, const SweepData& data) {
       "CV row. The paper's numbers come from the authors' recording, not from this one: compare "
       "trends (which filter and which N are best), not digits. Coverage: share of ground-truth "
       "time with the estimate within " +
-      fixed(data.loss_distance_m, 2) +
+      fixed(data.quality.distance_m, 2) +
       " m; a loss event is a stretch beyond that distance longer than " +
-      fixed(data.loss_min_s, 2) + " s. The paper's table has no sliding mode.");
+      fixed(data.quality.loss_min_s, 2) + " s. The paper's table has no sliding mode.");
 }
 
 std::vector<std::string> approximate_backends(const SweepData& data) {
@@ -158,10 +151,11 @@ void backend_tables(Document& doc, const SweepData& data, const RecordingData& r
     for (const std::string& b : data.backends)
       for (int n : data.scans_per_frame)
         if (const TimingData* t = data.timing(rec.id, n, mode, b))
-          rows.push_back({b, mode, engine::scans_label(n), fixed(t->total.p50 * 1e3, 3),
-                          fixed(t->total.p95 * 1e3, 3), fixed(t->total.p99 * 1e3, 3),
-                          fixed(t->integrate.p50 * 1e3, 3), fixed(t->search.p50 * 1e3, 4),
-                          std::to_string(t->frames)});
+          rows.push_back({b, mode, engine::scans_label(n), fixed(t->latency.total.p50 * 1e3, 3),
+                          fixed(t->latency.total.p95 * 1e3, 3),
+                          fixed(t->latency.total.p99 * 1e3, 3),
+                          fixed(t->latency.integrate.p50 * 1e3, 3),
+                          fixed(t->latency.search.p50 * 1e3, 4), std::to_string(t->frames)});
   if (!rows.empty())
     doc.table({"backend", "mode", "N", "total p50 [ms]", "total p95 [ms]", "total p99 [ms]",
                "window+build p50 [ms]", "search p50 [ms]", "frames timed"},
@@ -182,8 +176,8 @@ void backend_tables(Document& doc, const SweepData& data, const RecordingData& r
         frames += r.frames;
         computed += r.frames_computed;
         checked += r.frames_compared;
-        worst_mean = std::max(worst_mean, std::abs(r.ape_mean - base->ape_mean));
-        worst_cov = std::max(worst_cov, std::abs(r.coverage - base->coverage));
+        worst_mean = std::max(worst_mean, std::abs(r.ape.mean - base->ape.mean));
+        worst_cov = std::max(worst_cov, std::abs(r.quality.coverage - base->quality.coverage));
         const double d = max_estimate_difference(r, *base);
         worst_pos = std::max(worst_pos, d);
         identical += d == 0;
@@ -209,91 +203,6 @@ void backend_tables(Document& doc, const SweepData& data, const RecordingData& r
                "max |Δ estimate| [m]", "max |Δ mean APE| [m]", "max |Δ coverage| [pp]"},
               rows);
   }
-}
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-void results_files(const SweepData& data, const fs::path& dir) {
-  std::ostringstream csv;
-  csv << "recording,filter,scans,mode,backend,radius_m,ape_mean_m,ape_median_m,ape_rmse_m,"
-         "ape_std_m,ape_max_m,matched,coverage,coverage_in_view,reacquisitions,max_reacquire_s,"
-         "false_track_s,loss_events,time_to_first_loss_s,detection_rate,"
-         "points_per_detection,latency_p50_ms,latency_p95_ms,latency_p99_ms,frames,"
-         "frames_computed_by_backend,frames_compared_with_brute,hash,observability\n";
-  nlohmann::json rows = nlohmann::json::array();
-  auto num = [](double v) { return fixed(v, 9); };
-  for (const RunData& r : data.runs) {
-    std::string name = r.recording;
-    for (const RecordingData& rec : data.recordings)
-      if (rec.id == r.recording) name = rec.name;
-    const TimingData* t = data.timing_of(r);
-    const double p50 = t ? t->total.p50 * 1e3 : NAN, p95 = t ? t->total.p95 * 1e3 : NAN,
-                 p99 = t ? t->total.p99 * 1e3 : NAN;
-    const std::string filter = r.tracker_filter().label();
-    csv << csv_field(name) << "," << filter << "," << engine::scans_label(r.scans_per_frame) << ","
-        << r.mode << "," << r.backend << "," << num(r.radius_m) << "," << num(r.ape_mean) << ","
-        << num(r.ape_median) << "," << num(r.ape_rmse) << "," << num(r.ape_std) << ","
-        << num(r.ape_max) << "," << r.matched << "," << num(r.coverage) << ","
-        << num(r.coverage_in_view) << "," << r.reacquisitions << "," << num(r.max_reacquire_s)
-        << "," << num(r.false_track_s) << "," << r.loss_events << "," << num(r.time_to_first_loss_s)
-        << "," << num(r.detection_rate) << "," << num(r.points_per_detection) << ","
-        << (t ? num(p50) : "") << "," << (t ? num(p95) : "") << "," << (t ? num(p99) : "") << ","
-        << r.frames << "," << r.frames_computed << "," << r.frames_compared << "," << r.hash << ","
-        << r.observability << "\n";
-    nlohmann::json row = {{"recording", name},
-                          {"recording_id", r.recording},
-                          {"filter", filter},
-                          {"scans", engine::scans_json(r.scans_per_frame)},
-                          {"mode", r.mode},
-                          {"backend", r.backend},
-                          {"radius_m", r.radius_m},
-                          {"ape_mean_m", r.ape_mean},
-                          {"ape_median_m", r.ape_median},
-                          {"ape_rmse_m", r.ape_rmse},
-                          {"ape_std_m", r.ape_std},
-                          {"ape_max_m", r.ape_max},
-                          {"matched", r.matched},
-                          {"coverage", r.coverage},
-                          {"coverage_in_view", r.coverage_in_view},
-                          {"observability", r.observability},
-                          {"reacquisitions", r.reacquisitions},
-                          {"max_reacquire_s", r.max_reacquire_s},
-                          {"false_track_s", r.false_track_s},
-                          {"loss_events", r.loss_events},
-                          {"time_to_first_loss_s", r.time_to_first_loss_s},
-                          {"detection_rate", r.detection_rate},
-                          {"points_per_detection", r.points_per_detection},
-                          {"frames", r.frames},
-                          {"frames_computed_by_backend", r.frames_computed},
-                          {"frames_compared_with_brute", r.frames_compared},
-                          {"hash", r.hash}};
-    if (t)
-      row["latency_ms"] = {{"p50", p50}, {"p95", p95}, {"p99", p99}, {"frames_timed", t->frames}};
-    rows.push_back(std::move(row));
-  }
-  write_text_atomically(dir / "results.csv", csv.str());
-  nlohmann::json paper = {
-      {"kf", nlohmann::json::object()}, {"ekf", nlohmann::json::object()}, {"cv", kPaperCv}};
-  for (const auto& [filter, values] : kPaperMean)
-    for (const auto& [n, v] : values) paper[filter][std::to_string(n)] = v;
-  nlohmann::json scans_axis = nlohmann::json::array();
-  for (int n : data.scans_per_frame) scans_axis.push_back(engine::scans_json(n));
-  const nlohmann::json results = {{"sweep",
-                                   {{"filters", data.filter_labels()},
-                                    {"scans", scans_axis},
-                                    {"modes", data.modes},
-                                    {"backends", data.backends},
-                                    {"radii", data.radii},
-                                    {"missing_runs", data.missing}}},
-                                  {"machine", data.info},
-                                  {"paper_mean_ape_m", paper},
-                                  {"runs", rows}};
-  write_text_atomically(dir / "results.json", results.dump(1) + "\n");
 }
 
 // The radii swept, or each profile's own as its runs ran ("paper 0.5, authors 0.2").

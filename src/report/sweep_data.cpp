@@ -27,18 +27,13 @@ Series series(const nlohmann::json& j) {
   return {numbers(j.at("t")), numbers(j.at("x")), numbers(j.at("y")), numbers(j.at("z"))};
 }
 
-LatencyData latency(const nlohmann::json& j) {
-  return {j.at("p50").get<double>(), j.at("p95").get<double>(), j.at("p99").get<double>(),
-          j.at("max").get<double>()};
-}
-
 // N, or "adaptive" (engine::kAdaptiveScans).
 int scans_value(const nlohmann::json& j) {
   if (j.is_string() && j.get<std::string>() == "adaptive") return engine::kAdaptiveScans;
   return j.get<int>();
 }
 
-RunData parse_run(const nlohmann::json& j) {
+RunData parse_run(const nlohmann::json& j, const fs::path& file) {
   RunData r;
   r.hash = j.at("hash");
   r.recording = j.at("recording");
@@ -48,26 +43,8 @@ RunData parse_run(const nlohmann::json& j) {
   r.backend = j.at("backend");
   r.scans_per_frame = scans_value(j.at("scans"));
   r.radius_m = j.at("radius_m");
-  const auto& a = j.at("ape");
-  r.ape_mean = a.at("mean");
-  r.ape_median = a.at("median");
-  r.ape_rmse = a.at("rmse");
-  r.ape_std = a.at("std");
-  r.ape_max = a.at("max");
-  r.matched = a.at("matched");
-  const auto& q = j.at("quality");
-  r.coverage = q.at("coverage");
-  r.loss_events = q.at("loss_events");
-  r.time_to_first_loss_s = q.at("time_to_first_loss_s");
-  r.detection_rate = q.at("detection_rate");
-  r.points_per_detection = q.at("points_per_detection");
-  if (const auto o = q.find("observable"); o != q.end()) {
-    r.coverage_in_view = o->at("coverage");
-    r.reacquisitions = o->at("reacquisitions");
-    r.max_reacquire_s = o->at("max_reacquire_s");
-    if (const auto f = o->find("false_track_s"); f != o->end()) r.false_track_s = *f;
-    r.observability = o->value("observability", r.observability);  // absent: from before hits
-  }
+  json_io::read(j.at("ape"), file, r.ape, "ape");
+  json_io::read(j.at("quality"), file, r.quality, "quality");
   const auto& f = j.at("frames");
   r.estimate = series(f);
   r.error = numbers(f.at("error"));
@@ -79,6 +56,12 @@ RunData parse_run(const nlohmann::json& j) {
 }
 
 }  // namespace
+
+TrackQuality unrecorded_quality() {
+  TrackQuality q;
+  q.observable.coverage = q.observable.max_reacquire_s = q.observable.false_track_s = NAN;
+  return q;
+}
 
 const RunData* SweepData::find(const std::string& recording, const TrackerFilter& filter, int n,
                                const std::string& mode, const std::string& backend,
@@ -152,8 +135,7 @@ SweepData load_sweep(const fs::path& dir) {
     for (const auto& n : data.manifest.at("scans")) data.scans_per_frame.push_back(scans_value(n));
     data.radii = data.manifest.at("radii").get<std::vector<double>>();
     if (data.radii.empty()) data.radii = {kOwnRadius};
-    data.loss_distance_m = data.manifest.at("quality").at("distance_m");
-    data.loss_min_s = data.manifest.at("quality").at("loss_min_s");
+    json_io::read(data.manifest.at("quality"), manifest_path, data.quality, "quality");
     for (const auto& r : data.manifest.at("recordings")) {
       RecordingData rec;
       rec.id = r.at("id");
@@ -176,7 +158,7 @@ SweepData load_sweep(const fs::path& dir) {
       continue;
     }
     try {
-      data.runs.push_back(parse_run(ResultStore::read_json(path)));
+      data.runs.push_back(parse_run(ResultStore::read_json(path), path));
     } catch (const nlohmann::json::exception& e) {
       throw InputError(path, "run", e.what());
     }
@@ -203,11 +185,7 @@ SweepData load_sweep(const fs::path& dir) {
         t.run = j.value("run", "");
         t.scans_per_frame = scans_value(j.at("scans"));
         t.frames = j.at("frames_timed");
-        const auto& l = j.at("latency_s");
-        t.integrate = latency(l.at("integrate"));
-        t.search = latency(l.at("search"));
-        t.filter_update = latency(l.at("filter"));
-        t.total = latency(l.at("total"));
+        json_io::read(j.at("latency_s"), path, t.latency, "latency_s");
         data.timings.push_back(std::move(t));
       } catch (const nlohmann::json::exception& e) {
         throw InputError(path, "timing", e.what());

@@ -1,5 +1,4 @@
 #pragma once
-#include <cmath>
 // A sweep folder read back for reporting (see engine/store.hpp for the layout).
 #include <filesystem>
 #include <map>
@@ -9,6 +8,7 @@
 #include <vector>
 
 #include "uavtrack/engine/plan.hpp"
+#include "uavtrack/eval/evaluation.hpp"
 
 namespace uavtrack::report {
 
@@ -34,18 +34,16 @@ struct TrackerFilter {
   friend bool operator==(const TrackerFilter&, const TrackerFilter&) = default;
 };
 
+/// Coverage while observable, its longest re-acquisition and its false-track time NaN: what a
+/// run file from before they were recorded shows.
+TrackQuality unrecorded_quality();
+
 struct RunData {
   std::string hash, recording, tracker, filter, mode, backend;  // tracker: as TrackerFilter's
   int scans_per_frame = 0;
   double radius_m = 0;
-  double ape_mean = 0, ape_median = 0, ape_rmse = 0, ape_std = 0, ape_max = 0;
-  std::size_t matched = 0;
-  double coverage = 0, time_to_first_loss_s = -1, detection_rate = 0, points_per_detection = 0;
-  double coverage_in_view = NAN, max_reacquire_s = NAN,
-         false_track_s = NAN;         // NaN: a run file from before they were
-  std::string observability = "fov";  // what coverage_in_view counted: "fov" or "fov+hits"
-  std::size_t reacquisitions = 0;     // recorded
-  std::size_t loss_events = 0;
+  ApeFigures ape;  // the run file's, by their field lists
+  TrackQuality quality = unrecorded_quality();
   Series estimate;
   std::vector<double> error;  // per frame; NaN without a ground-truth match
   std::vector<bool> detected;
@@ -56,16 +54,12 @@ struct RunData {
   TrackerFilter tracker_filter() const { return {tracker, filter}; }
 };
 
-struct LatencyData {
-  double p50 = 0, p95 = 0, p99 = 0, max = 0;  // seconds
-};
-
 struct TimingData {
   std::string recording, mode, backend, filter;
   std::string run;  // the one run an adaptive group timed ("" for a shared window stream)
   int scans_per_frame = 0;
   std::size_t frames = 0;
-  LatencyData integrate, search, filter_update, total;
+  LatencyStats latency;
 };
 
 /// The radius of a sweep that kept each configuration's own (its manifest's "radii" is
@@ -80,7 +74,7 @@ struct SweepData {
   std::vector<std::string> modes, backends;
   std::vector<int> scans_per_frame;  // the N axis
   std::vector<double> radii;
-  double loss_distance_m = 0.5, loss_min_s = 0.5;
+  QualityOptions quality;  // the sweep's D and loss duration
   std::vector<RecordingData> recordings;
   std::vector<RunData> runs;  // plan order, finished ones only
   std::size_t missing = 0;

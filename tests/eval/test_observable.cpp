@@ -138,9 +138,10 @@ TEST(ObservableCoverage, WithSightingsOnlyTheTimeJustAfterAHitCounts) {
 
 TEST(ObservableCoverage, ObservabilityIsNamedInTheJson) {
   ObservableCoverage o;
-  EXPECT_EQ(to_json(o).at("observability"), "fov");
+  const auto json = [&] { return results::write(o, results::Form::summary); };
+  EXPECT_EQ(json().at("observability"), "fov");
   o.observability = Observability::field_of_view_and_hits;
-  EXPECT_EQ(to_json(o).at("observability"), "fov+hits");
+  EXPECT_EQ(json().at("observability"), "fov+hits");
 }
 
 }  // namespace

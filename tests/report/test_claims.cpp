@@ -31,8 +31,8 @@ struct Sweep {
     r.mode = "tumbling";
     r.backend = "brute";
     r.radius_m = radius;
-    r.ape_mean = ape;
-    r.coverage_in_view = in_view;
+    r.ape.mean = ape;
+    r.quality.observable.coverage = in_view;
     data.runs.push_back(r);
   }
   std::string markdown() const {

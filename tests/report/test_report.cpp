@@ -71,10 +71,14 @@ TEST(Report, WritesEveryFileOfTheReport) {
   std::string line;
   std::size_t rows = 0;
   std::getline(csv, line);
-  EXPECT_EQ(line.rfind("recording,filter,scans,mode,backend,radius_m,ape_mean_m", 0), 0u);
-  // Which observability counted comes last, so the other columns keep their places.
-  EXPECT_EQ(line.substr(line.size() - std::string(",hash,observability").size()),
-            ",hash,observability");
+  // The columns come from the result field lists; scripts index them by position, so their
+  // order is pinned. Which observability counted comes last, so the others kept their places.
+  EXPECT_EQ(line,
+            "recording,filter,scans,mode,backend,radius_m,ape_mean_m,ape_median_m,ape_rmse_m,"
+            "ape_std_m,ape_max_m,matched,coverage,coverage_in_view,reacquisitions,max_reacquire_s,"
+            "false_track_s,loss_events,time_to_first_loss_s,detection_rate,"
+            "points_per_detection,latency_p50_ms,latency_p95_ms,latency_p99_ms,frames,"
+            "frames_computed_by_backend,frames_compared_with_brute,hash,observability");
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, outcome.plan.combinations.size());
   const auto json = engine::ResultStore::read_json(root / "report" / "results.json");

@@ -26,7 +26,7 @@ TimingData timing(const std::string& filter, int n, const std::string& run, doub
   t.filter = filter;
   t.scans_per_frame = n;
   t.run = run;
-  t.total.p50 = p50;
+  t.latency.total.p50 = p50;
   return t;
 }
 
@@ -36,11 +36,11 @@ TEST(SweepData, AnAdaptiveRunShowsItsOwnTimingAFixedNRunItsGroups) {
   data.timings = {timing("kf", adaptive, "aaaa", 1e-3), timing("cv", adaptive, "bbbb", 2e-3),
                   timing("kf", 10, "", 3e-3)};
   // Each adaptive combination is its own group: the cv run must not show the kf run's latency.
-  EXPECT_EQ(data.timing_of(run("bbbb", "cv", adaptive))->total.p50, 2e-3);
-  EXPECT_EQ(data.timing_of(run("aaaa", "kf", adaptive))->total.p50, 1e-3);
+  EXPECT_EQ(data.timing_of(run("bbbb", "cv", adaptive))->latency.total.p50, 2e-3);
+  EXPECT_EQ(data.timing_of(run("aaaa", "kf", adaptive))->latency.total.p50, 1e-3);
   EXPECT_EQ(data.timing_of(run("cccc", "kf", adaptive)), nullptr);  // untimed
   // A fixed N shares one window stream: every filter of the group shows its timing.
-  EXPECT_EQ(data.timing_of(run("dddd", "ekf", 10))->total.p50, 3e-3);
+  EXPECT_EQ(data.timing_of(run("dddd", "ekf", 10))->latency.total.p50, 3e-3);
 }
 
 }  // namespace

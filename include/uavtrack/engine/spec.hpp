@@ -47,7 +47,8 @@ struct SweepSpec {
 
 /// Reads a sweep config file's keys over `base`: recordings, filters, scans, modes
 /// ("tumbling"/"sliding"), backends ("all" allowed), radii, tracker {config_from_json keys},
-/// ape {align, correct_scale, t_max_diff}, quality {distance_m, loss_min_s}. An unknown key or
+/// ape {align, correct_scale, t_max_diff}, quality {distance_m, loss_min_s, max_age_s,
+/// hit_window_s} (their field lists, eval/). An unknown key or
 /// a wrong type is an InputError "<source>: <key path>: <what>" (e.g. tracker.kf.sigma_q).
 SweepSpec spec_from_json(const nlohmann::json& j, const std::filesystem::path& source,
                          SweepSpec base = {});

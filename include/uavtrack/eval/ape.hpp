@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <span>
 
+#include "uavtrack/eval/result_fields.hpp"
+#include "uavtrack/io/json_reader.hpp"
 #include "uavtrack/io/trajectory.hpp"
 
 namespace uavtrack {
@@ -14,6 +16,13 @@ struct ApeOptions {
   bool correct_scale = false;  // without align: scale only
   double t_max_diff = 0.01;    // s, association tolerance
 };
+
+template <class V, json_io::Either<ApeOptions> S>
+void fields(V& v, S& ape) {
+  v("align", ape.align);
+  v("correct_scale", ape.correct_scale);
+  v("t_max_diff", ape.t_max_diff);
+}
 
 struct Association {
   // File-backed (io/scratch_vector.hpp), as the trajectories: one entry per matched pose.
@@ -34,9 +43,26 @@ struct Alignment {
 Alignment umeyama(std::span<const Eigen::Vector3d> from, std::span<const Eigen::Vector3d> to,
                   bool with_scale);
 
-struct ApeStats {
+/// The statistics of the errors (metres), as evo's APE reports them.
+struct ApeFigures {
   double rmse = 0, mean = 0, median = 0, std = 0, min = 0, max = 0, sse = 0;
-  std::size_t matched = 0;
+  std::size_t matched = 0;  // poses associated
+};
+
+// In results.csv's column order.
+template <class V, json_io::Either<ApeFigures> S>
+void fields(V& v, S& a) {
+  v("mean", a.mean, results::column("ape_mean_m"));
+  v("median", a.median, results::column("ape_median_m"));
+  v("rmse", a.rmse, results::column("ape_rmse_m"));
+  v("std", a.std, results::column("ape_std_m"));
+  v("min", a.min);
+  v("max", a.max, results::column("ape_max_m"));
+  v("sse", a.sse, results::not_in_run_files);
+  v("matched", a.matched, results::column("matched"));
+}
+
+struct ApeStats : ApeFigures {
   ScratchVector<double> errors;  // per matched pose, association order
   Association association;
   Alignment alignment;

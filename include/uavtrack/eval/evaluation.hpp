@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "uavtrack/eval/ape.hpp"
+#include "uavtrack/eval/result_fields.hpp"
 #include "uavtrack/io/recording.hpp"
 #include "uavtrack/track/tracker.hpp"
 
@@ -20,6 +21,17 @@ struct QualityOptions {
   double hit_window_s = 0.1;  // and, where the recording knows its hits, the target must have
                               // been hit by a ray this recently
 };
+
+template <class V, json_io::Either<QualityOptions> S>
+void fields(V& v, S& quality) {
+  v("distance_m", quality.distance_m, json_io::positive);
+  v("loss_min_s", quality.loss_min_s, json_io::at_least(0));
+  // Written only when set: the sweeps' hashes from before these were keys keep their bytes.
+  if (!json_io::writing<V> || quality.max_age_s != QualityOptions{}.max_age_s)
+    v("max_age_s", quality.max_age_s, json_io::positive);
+  if (!json_io::writing<V> || quality.hit_window_s != QualityOptions{}.hit_window_s)
+    v("hit_window_s", quality.hit_window_s, json_io::positive);
+}
 
 /// When rays actually hit the target (a simulated recording's target_hits.csv): for each scan
 /// with returns on it, the times of the first and the last, seconds on the recording's clock.
@@ -43,7 +55,11 @@ enum class Observability {
   field_of_view,           // the ground truth inside the sensor's field of view
   field_of_view_and_hits,  // that, and a ray hit the target within hit_window_s
 };
-std::string to_string(Observability observability);  // "fov", "fov+hits"
+inline constexpr json_io::Name<Observability> kObservabilityNames[] = {
+    {Observability::field_of_view, "fov"}, {Observability::field_of_view_and_hits, "fov+hits"}};
+constexpr std::span<const json_io::Name<Observability>> names(Observability) {
+  return kObservabilityNames;
+}
 
 /// Coverage while observable: over the ground-truth time from the first estimate on during
 /// which the target is inside the sensor's field of view (from the ground truth and the
@@ -64,6 +80,17 @@ struct ObservableCoverage {
                                    // something that is not the UAV, or coasting away from it
 };
 
+template <class V, json_io::Either<ObservableCoverage> S>
+void fields(V& v, S& o) {
+  v("coverage", o.coverage, results::column("coverage_in_view"));
+  v("observability", o.observability, results::late_column("observability"));
+  v("observable_s", o.observable_s);
+  v("reacquisitions", o.reacquisitions, results::column("reacquisitions"));
+  v("max_reacquire_s", o.max_reacquire_s, results::column("max_reacquire_s"));
+  v("lost_output_s", o.lost_output_s);
+  v("false_track_s", o.false_track_s, results::column("false_track_s"));
+}
+
 /// Track quality is measured at the ground-truth stamps from the first frame's stamp on (before
 /// it the tracker has output nothing). At a ground-truth stamp t the estimate is the latest frame
 /// at or before t (zero-order hold: what a consumer of the tracker had at that moment), so a
@@ -80,13 +107,42 @@ struct TrackQuality {
   ObservableCoverage observable;
 };
 
+// In results.csv's column order.
+template <class V, json_io::Either<TrackQuality> S>
+void fields(V& v, S& q) {
+  v("coverage", q.coverage, results::column("coverage"));
+  v("observable", q.observable);
+  v("loss_events", q.loss_events, results::column("loss_events"));
+  v("time_to_first_loss_s", q.time_to_first_loss_s, results::column("time_to_first_loss_s"));
+  v("detection_rate", q.detection_rate, results::of_frames, results::column("detection_rate"));
+  v("points_per_detection", q.points_per_detection, results::of_frames,
+    results::column("points_per_detection"));
+}
+
 struct Percentiles {
   double p50 = 0, p95 = 0, p99 = 0, max = 0;  // seconds (numpy-style linear interpolation)
 };
 
+template <class V, json_io::Either<Percentiles> S>
+void fields(V& v, S& p) {
+  v("p50", p.p50);
+  v("p95", p.p95);
+  v("p99", p.p99);
+  v("max", p.max);
+}
+
+/// Per frame: the window's update and build, the radius search, the filter step, all three.
 struct LatencyStats {
   Percentiles integrate, search, filter, total;
 };
+
+template <class V, json_io::Either<LatencyStats> S>
+void fields(V& v, S& l) {
+  v("integrate", l.integrate);
+  v("search", l.search);
+  v("filter", l.filter);
+  v("total", l.total);
+}
 
 LatencyStats latency_stats(const FrameResults& frames);
 
@@ -140,10 +196,7 @@ TrajectoryEvaluation evaluate_trajectory(const Trajectory& estimate_world,
                                          const TargetSightings* sightings = nullptr);
 nlohmann::json to_json(const TrajectoryEvaluation& evaluation);
 
-nlohmann::json to_json(const ApeStats& ape);  // rmse mean median std min max sse matched
-nlohmann::json to_json(const ObservableCoverage& observable);
-nlohmann::json to_json(const TrackQuality& quality);
-nlohmann::json to_json(const LatencyStats& latency);
+nlohmann::json to_json(const ApeStats& ape);              // its figures, as summary.json has them
 nlohmann::json to_json(const RunEvaluation& evaluation);  // summary.json: no per-pose arrays
 
 }  // namespace uavtrack

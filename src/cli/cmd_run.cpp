@@ -179,11 +179,29 @@ int run(const RunOptions& o) {
   return 0;
 }
 
+// What the options default to: the default profile's settings (TrackerConfig's when the
+// profile cannot be read, an error `run` itself reports).
+TrackerConfig default_profile(const std::string& name) {
+  try {
+    return tracker_profile(name, sim::default_datasets_dir());
+  } catch (const std::exception&) {
+    return TrackerConfig{};
+  }
+}
+
+template <class T>
+std::string shown(const T& value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
 CommandRegistration register_run{
     "run", [](CLI::App& app) {
       auto* sub =
           app.add_subcommand("run", "Track the UAV through a recording and evaluate the run");
       auto o = std::make_shared<RunOptions>();
+      const TrackerConfig defaults = default_profile(o->tracker);
       sub->add_option("REC", o->recording, "Recording directory")->required();
       sub->add_option("-o,--output", o->output, "Output directory")->required();
       sub->add_option("--tracker", o->tracker,
@@ -199,15 +217,18 @@ CommandRegistration register_run{
                     "itself (needs a profile with loss handling, e.g. robust)");
       sub->add_option("--filter", o->filter,
                       "kf | ekf | cv | cv-ekf | imm | cv-naive (default kf)");
-      o->scans_opt = sub->add_option(
-          "--scans", o->scans_per_frame,
-          "N scans integrated per frame (default 2), or 'adaptive': N chosen per frame");
+      o->scans_opt =
+          sub->add_option("--scans", o->scans_per_frame,
+                          "N scans integrated per frame, or 'adaptive': N chosen per frame")
+              ->default_str(engine::scans_label(engine::scans_of(defaults)));
       sub->add_flag("--sliding", o->sliding,
                     "A frame at every scan over the last N (default tumbling)");
-      o->radius_opt =
-          sub->add_option("--radius", o->radius, "Search radius in metres (default 0.5)");
-      sub->add_option("--backend", o->backend, "Neighbour-search backend (default brute)");
-      sub->add_option("--miss", o->miss, "predict | hold: what a frame without points does");
+      o->radius_opt = sub->add_option("--radius", o->radius, "Search radius in metres")
+                          ->default_str(shown(defaults.radius_m));
+      sub->add_option("--backend", o->backend, "Neighbour-search backend")
+          ->default_str(defaults.backend);
+      sub->add_option("--miss", o->miss, "predict | hold: what a frame without points does")
+          ->default_str(to_string(defaults.miss));
       sub->add_option("--config", o->config_file,
                       "JSON tracker config over the profile (CLI options override it)");
       sub->add_option("--t-max-diff", o->t_max_diff, "APE association tolerance in seconds")

@@ -19,15 +19,24 @@
 namespace uavtrack::cli {
 namespace {
 
+// The engine's options are bound directly (their defaults are engine::SweepOptions'); the
+// others are text parsed in run().
 struct SweepCliOptions {
-  std::string config, output, shard = "1/1", progress = "auto", verify_frames = "100";
+  engine::SweepOptions engine;
+  std::string config, output, shard = "1/1", progress = "auto",
+                              verify_frames = std::to_string(engine.verify_frames);
   std::vector<std::string> recordings, filters, trackers, modes, backends, scans_per_frame;
   std::vector<double> radii;
-  bool sliding = false, quiet = false, no_timing = false, reuse_other_code = false;
-  int threads = 0;
-  std::size_t timing_frames = 300;
-  double timing_budget_s = 0.25;
+  bool sliding = false, quiet = false, no_timing = false;
 };
+
+// "a,b,c": how an axis' default is shown.
+template <class Values, class Text>
+std::string listed(const Values& values, Text text) {
+  std::string out;
+  for (const auto& v : values) out += (out.empty() ? "" : ",") + text(v);
+  return out;
+}
 
 std::atomic<bool> g_stop{false};
 
@@ -100,18 +109,14 @@ engine::ProgressMode progress_mode(const SweepCliOptions& o) {
 int run(const SweepCliOptions& o, const CLI::App& sub) {
   const engine::SweepSpec spec = build_spec(o, sub);
   validate(spec, o, sub);
-  engine::SweepOptions options;
+  engine::SweepOptions options = o.engine;
   options.out_dir = o.output;
-  options.threads = o.threads;
   options.shard =
       naming_flags({{"shard", "--shard"}}, [&] { return engine::parse_shard(o.shard); });
   options.progress = progress_mode(o);
   options.stop = &g_stop;
   options.timing = !o.no_timing;
-  options.reuse_other_code = o.reuse_other_code;
   options.verify_frames = verify_frames(o.verify_frames);
-  options.timing_max_frames = o.timing_frames;
-  options.timing_budget_s = o.timing_budget_s;
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   std::atomic<bool> finished{false};
@@ -156,6 +161,7 @@ CommandRegistration register_sweep{
     "sweep", [](CLI::App& app) {
       auto* sub = app.add_subcommand("sweep", "Run every filter x N x mode x backend combination");
       auto o = std::make_shared<SweepCliOptions>();
+      const engine::SweepSpec defaults;
       sub->add_option("REC", o->recordings, "Recording directories");
       sub->add_option("--config", o->config, "JSON sweep config (axes and tracker parameters)")
           ->check(CLI::ExistingFile);
@@ -169,16 +175,24 @@ CommandRegistration register_sweep{
           ->delimiter(',');
       sub->add_option("--scans", o->scans_per_frame,
                       "Integration rates N, e.g. 2,5,10,20,50; 'adaptive': N chosen per frame")
-          ->delimiter(',');
+          ->delimiter(',')
+          ->default_str(listed(defaults.scans_per_frame, engine::scans_label));
       sub->add_option("--modes", o->modes, "Integration modes: tumbling,sliding")
           ->delimiter(',')
+          ->default_str(
+              listed(defaults.sliding,
+                     [](bool sliding) { return std::string(engine::mode_name(sliding)); }))
           ->check(CLI::IsMember({"tumbling", "sliding"}));
       sub->add_flag("--sliding", o->sliding, "Also run the sliding mode (tumbling and sliding)");
-      sub->add_option("--backends", o->backends, "Search backends, or 'all'")->delimiter(',');
+      sub->add_option("--backends", o->backends, "Search backends, or 'all'")
+          ->delimiter(',')
+          ->default_str(listed(defaults.backends, [](const std::string& b) { return b; }));
       sub->add_option("--radii", o->radii, "Search radii in metres")->delimiter(',');
-      sub->add_option("--threads", o->threads, "Worker threads (default: every core)")
+      sub->add_option("--threads", o->engine.threads, "Worker threads (0: every core)")
+          ->capture_default_str()
           ->check(CLI::NonNegativeNumber);
-      sub->add_option("--shard", o->shard, "Run the K-th of N deterministic parts (K/N)");
+      sub->add_option("--shard", o->shard, "Run the K-th of N deterministic parts (K/N)")
+          ->capture_default_str();
       sub->add_option("--progress", o->progress, "auto, bar or lines")
           ->check(CLI::IsMember({"auto", "bar", "lines"}));
       sub->add_flag("-q,--quiet", o->quiet, "No progress output");
@@ -186,12 +200,17 @@ CommandRegistration register_sweep{
       sub->add_option("--verify-frames", o->verify_frames,
                       "Frames of an exact backend checked against brute force before it is "
                       "given brute force's results, and of an approximate backend against its "
-                      "fast path's (N or 'all'; default 100)");
-      sub->add_flag("--reuse-results-from-other-code", o->reuse_other_code,
+                      "fast path's (N or 'all')")
+          ->capture_default_str();
+      sub->add_flag("--reuse-results-from-other-code", o->engine.reuse_other_code,
                     "Take finished results of another build for this one's (listed on stderr)");
-      sub->add_option("--timing-frames", o->timing_frames, "Frames timed per group at most")
+      sub->add_option("--timing-frames", o->engine.timing_max_frames,
+                      "Frames timed per group at most")
+          ->capture_default_str()
           ->check(CLI::PositiveNumber);
-      sub->add_option("--timing-budget", o->timing_budget_s, "Seconds of timing per group (about)")
+      sub->add_option("--timing-budget", o->engine.timing_budget_s,
+                      "Seconds of timing per group (about)")
+          ->capture_default_str()
           ->check(CLI::PositiveNumber);
       sub->add_option("-o,--output", o->output, "Result folder (resumed when it exists)")
           ->required();

@@ -2,6 +2,12 @@
 // files back, and names the results.csv columns.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
 #include "uavtrack/eval/evaluation.hpp"
 
 namespace uavtrack {
@@ -68,6 +74,37 @@ TEST(ResultFields, QualityOptionsWriteTheirNewKeysOnlyWhenSet) {
   QualityOptions read;
   json_io::read(nlohmann::json{{"hit_window_s", 0.2}}, "sweep.json", read, "quality");
   EXPECT_EQ(read.hit_window_s, 0.2);
+}
+
+// Every metric a run writes and every evaluation option is named in docs/tracking.md (as `key`):
+// a new field without its line in the docs fails here.
+struct KeyLister {
+  std::vector<std::string> keys;
+  template <class T, class... Rules>
+  void operator()(const char* key, const T& value, const Rules&...) {
+    keys.emplace_back(key);
+    if constexpr (json_io::detail::HasFields<const T>) fields(*this, value);
+  }
+};
+
+TEST(ResultFields, EveryMetricAndOptionIsInTheDocs) {
+  std::ifstream in(std::filesystem::path(UAVTRACK_SOURCE_DIR) / "docs" / "tracking.md");
+  const std::string doc{std::istreambuf_iterator<char>(in), {}};
+  ASSERT_FALSE(doc.empty());
+  KeyLister all;
+  const ApeFigures ape;
+  const TrackQuality quality;
+  const LatencyStats latency;
+  const ApeOptions ape_options;
+  const QualityOptions quality_options;  // the reader's view: every key, set or not
+  fields(all, ape);
+  fields(all, quality);
+  fields(all, latency);
+  fields(all, ape_options);
+  fields(all, quality_options);
+  EXPECT_GE(all.keys.size(), 30u);
+  for (const std::string& key : all.keys)
+    EXPECT_NE(doc.find("`" + key + "`"), std::string::npos) << key << " is not in docs/tracking.md";
 }
 
 }  // namespace

@@ -120,7 +120,7 @@ void write_outputs(const fs::path& output,
                          entry.path().filename().string() +
                          ", which a run does not write; refusing to replace the folder");
   }
-  const fs::path staged = temporary_sibling(dir);
+  const fs::path staged = create_staging_directory(dir);
   try {
     for (const auto& [name, fill] : files) write_file_atomically(staged / name, fill);
     replace_directory(staged, dir);

@@ -57,11 +57,9 @@ MergeOutcome merge_shards(const std::vector<fs::path>& shards, const fs::path& o
       throw InputError(path, "manifest", "belongs to another sweep than " + shards[0].string());
   }
 
-  fs::create_directories(out.has_parent_path() ? out.parent_path() : fs::path("."));
-  const fs::path staged = temporary_sibling(out);
+  const fs::path staged = create_staging_directory(out);
   MergeOutcome outcome;
   try {
-    fs::create_directories(staged);
     nlohmann::json infos = nlohmann::json::array();
     for (const fs::path& shard : shards) {
       copy_files(shard, staged, "recordings", true);

@@ -25,10 +25,9 @@ std::string pcd_name(std::int64_t start_ns) {
 std::size_t export_pcd(const Recording& recording, const fs::path& dir,
                        const PcdExportOptions& options) {
   if (options.window < 1) throw SettingError("window", "must be at least 1");
-  const fs::path staged = temporary_sibling(dir);
+  const fs::path staged = create_staging_directory(dir);
   std::size_t files = 0;
   try {
-    fs::create_directories(staged);
     const Eigen::Matrix4f T = recording.meta().sensor_to_world.cast<float>();
     const std::size_t count = recording.scan_count();
     const auto window = static_cast<std::size_t>(options.window);

@@ -68,9 +68,10 @@ struct RecordingWriter::Impl {
     static constexpr char zeros[utr::kAlign] = {};
     write(zeros, aligned - offset);
   }
+  // Named by the recording the user asked for, not by its staging directory.
   [[noreturn]] void fail(const char* what) const {
     throw std::system_error(errno, std::generic_category(),
-                            (staging / kScansFile).string() + ": " + what);
+                            (target / kScansFile).string() + ": " + what);
   }
   // One writev per scan (a syscall per ~50 kB): a writer that dies leaves whole blocks behind.
   void flush() {
@@ -119,25 +120,32 @@ RecordingWriter::RecordingWriter(fs::path dir, RecordingMeta meta)
     : impl_(std::make_unique<Impl>()) {
   validate_meta(meta);
   Impl& w = *impl_;
-  w.target = std::move(dir);
-  w.staging = temporary_sibling(w.target);
+  w.target = without_trailing_slash(dir);  // "rec/" names the directory rec
   w.meta = std::move(meta);
   w.limits = scan_limits(w.meta.scan_period_s, w.meta.sensor.lasers);
-  if (w.target.has_parent_path()) fs::create_directories(w.target.parent_path());
-  fs::create_directory(w.staging);
-  // Metadata first: a staging directory left by a dead writer then reads as a recording whose
-  // scans.utr has no footer, which the reader reports as such.
-  write_json(w.staging / kMetaFile, w.meta);
-  w.fd = ::open((w.staging / kScansFile).c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (w.fd < 0) w.fail("cannot create");
+  w.staging = create_staging_directory(w.target);
+  try {
+    // Metadata first: a staging directory left by a dead writer then reads as a recording whose
+    // scans.utr has no footer, which the reader reports as such.
+    write_json(w.staging / kMetaFile, w.meta);
+    w.fd = ::open((w.staging / kScansFile).c_str(),
+                  O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (w.fd < 0) w.fail("cannot create");
 
-  utr::FileHeader header{};
-  std::memcpy(header.magic, utr::kFileMagic, sizeof header.magic);
-  header.version = utr::kVersion;
-  header.header_size = sizeof header;
-  header.checksum = utr::header_checksum(header);
-  w.write(&header, sizeof header);
-  w.flush();
+    utr::FileHeader header{};
+    std::memcpy(header.magic, utr::kFileMagic, sizeof header.magic);
+    header.version = utr::kVersion;
+    header.header_size = sizeof header;
+    header.checksum = utr::header_checksum(header);
+    w.write(&header, sizeof header);
+    w.flush();
+  } catch (...) {  // no destructor runs for a constructor that throws (a full disk, here)
+    if (w.fd >= 0) ::close(w.fd);
+    w.fd = -1;
+    std::error_code ignored;
+    fs::remove_all(w.staging, ignored);
+    throw;
+  }
 }
 
 RecordingWriter::RecordingWriter(RecordingWriter&&) noexcept = default;

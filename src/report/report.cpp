@@ -439,7 +439,7 @@ ReportOutcome write_report(const ReportOptions& options) {
   // there), so it is not replaced whole: figures/ is staged and swapped in as one directory,
   // then every file beside it is written atomically.
   fs::create_directories(options.out_dir);
-  const fs::path staged = temporary_sibling(options.out_dir / "figures");
+  const fs::path staged = create_staging_directory(options.out_dir / "figures");
   try {
     fs::create_directories(staged / "trajectories");
     for (const auto& png : pngs)

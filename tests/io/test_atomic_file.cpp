@@ -1,5 +1,7 @@
 // Outputs appear whole or not at all.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <filesystem>
@@ -7,8 +9,11 @@
 #include <iterator>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
+#include "uavtrack/core/error.hpp"
 #include "uavtrack/io/atomic_file.hpp"
+#include "uavtrack/io/recording.hpp"
 
 namespace uavtrack {
 namespace {
@@ -58,6 +63,96 @@ TEST(AtomicFile, TemporarySiblingsAreUniqueAndBeside) {
   EXPECT_NE(a, b);
   EXPECT_EQ(a.parent_path(), fs::path("/some/dir"));
   EXPECT_EQ(a.filename().string().rfind("out.tum.partial-", 0), 0u);
+}
+
+// "<name>.partial-<pid>-<16 hex digits>": no counter another process could predict.
+TEST(AtomicFile, TemporaryNamesAreUnpredictable) {
+  const std::string prefix = "out.tum.partial-" + std::to_string(::getpid()) + "-";
+  for (int k = 0; k < 3; ++k) {
+    const std::string name = temporary_sibling("dir/out.tum").filename().string();
+    ASSERT_EQ(name.rfind(prefix, 0), 0u) << name;
+    const std::string random = name.substr(prefix.size());
+    EXPECT_EQ(random.size(), 16u) << name;
+    EXPECT_EQ(random.find_first_not_of("0123456789abcdef"), std::string::npos) << name;
+  }
+}
+
+// The names the temporaries had (a counter after the pid) are where an attacker plants links:
+// neither the file nor the directory writes may follow or reuse what they find there.
+TEST(AtomicFile, APlantedLinkOrDirectoryIsNeverWrittenThrough) {
+  const fs::path dir = scratch("planted");
+  std::ofstream(dir / "victim") << "keep";
+  fs::create_directories(dir / "attacker");
+  std::ofstream(dir / "attacker" / "planted.txt") << "planted";
+  const std::string pid = std::to_string(::getpid());
+  for (int n = 0; n < 100; ++n) {
+    fs::create_symlink(dir / "victim", dir / ("a.txt.partial-" + pid + "-" + std::to_string(n)));
+    fs::create_directory_symlink(dir / "attacker",
+                                 dir / ("rec.partial-" + pid + "-" + std::to_string(n)));
+  }
+  write_text_atomically(dir / "a.txt", "new");
+  EXPECT_EQ(slurp(dir / "victim"), "keep");
+  EXPECT_EQ(slurp(dir / "a.txt"), "new");
+  EXPECT_FALSE(fs::is_symlink(dir / "a.txt"));
+
+  RecordingWriter writer(dir / "rec", RecordingMeta{});
+  writer.finish();
+  EXPECT_FALSE(fs::exists(dir / "rec" / "planted.txt")) << "an existing staging directory used";
+  EXPECT_FALSE(fs::exists(dir / "attacker" / "recording.json"));
+}
+
+// A trailing slash names the directory: "rec/" is staged beside rec, not inside it.
+TEST(AtomicFile, ATrailingSlashNamesTheDirectory) {
+  const fs::path dir = scratch("slash");
+  EXPECT_EQ(without_trailing_slash("a/rec/"), fs::path("a/rec"));
+  EXPECT_EQ(without_trailing_slash("a/rec//"), fs::path("a/rec"));
+  EXPECT_EQ(without_trailing_slash("/"), fs::path("/"));
+  const fs::path target = fs::path(dir.string() + "/rec/");
+  for (int round = 0; round < 2; ++round) {  // created, then replaced
+    const fs::path staged = create_staging_directory(target);
+    EXPECT_EQ(staged.parent_path(), dir);
+    std::ofstream(staged / "file") << round;
+    replace_directory(staged, target);
+    EXPECT_EQ(slurp(dir / "rec" / "file"), std::to_string(round));
+    EXPECT_EQ(entries(dir), 1u);
+  }
+  RecordingWriter writer(target, RecordingMeta{});
+  writer.finish();
+  EXPECT_TRUE(fs::exists(dir / "rec" / "scans.utr"));
+  EXPECT_EQ(entries(dir), 1u);
+}
+
+TEST(AtomicFile, AFileOutputNamingADirectoryIsAUsageError) {
+  const fs::path dir = scratch("file_expected");
+  EXPECT_THROW(write_text_atomically(fs::path(dir.string() + "/t/"), "x"), UsageError);
+  EXPECT_THROW(write_text_atomically(dir, "x"), UsageError);
+  EXPECT_EQ(entries(dir), 0u);
+}
+
+// A pid no process has: a child's, once it has been reaped.
+pid_t dead_pid() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);
+  return child;
+}
+
+// What a writer killed with SIGKILL leaves (a staging directory, a temporary file, in today's
+// form and in the older counter form) goes at the next write into that directory; a live
+// process's temporaries and names that only look alike stay.
+TEST(AtomicFile, TemporariesOfDeadProcessesAreRemovedByTheNextWrite) {
+  const fs::path dir = scratch("stale");
+  const std::string dead = std::to_string(dead_pid()), live = std::to_string(::getppid());
+  const std::vector<std::string> stale = {"rec.partial-" + dead + "-0123456789abcdef",
+                                          "rec.partial-" + dead + "-3",
+                                          "a.txt.partial-" + dead + "-fedcba9876543210"};
+  const std::vector<std::string> kept = {"rec.partial-" + live + "-0123456789abcdef",
+                                         "notes.partial-" + dead + "-final.txt", "rec.partial-x"};
+  for (const auto& name : stale) fs::create_directories(dir / name / "scans");
+  for (const auto& name : kept) std::ofstream(dir / name) << "x";
+  write_text_atomically(dir / "other.txt", "new");
+  for (const auto& name : stale) EXPECT_FALSE(fs::exists(dir / name)) << name;
+  for (const auto& name : kept) EXPECT_TRUE(fs::exists(dir / name)) << name;
 }
 
 TEST(AtomicFile, ReplaceDirectory) {

@@ -42,7 +42,9 @@ CommandRegistration register_export{
         auto* sub = group->add_subcommand("tum", "The ground truth as a TUM trajectory");
         auto o = std::make_shared<ExportOptions>();
         sub->add_option("REC", o->recording, "Recording directory")->required();
-        sub->add_option("-o,--output", o->output, "TUM file to write")->required();
+        sub->add_option("-o,--output", o->output, "TUM file to write")
+            ->required()
+            ->check(file_to_write());
         on_run(sub, [o] {
           const Recording rec = Recording::open(o->recording);
           if (rec.ground_truth().empty())
@@ -58,7 +60,9 @@ CommandRegistration register_export{
         auto o = std::make_shared<ExportOptions>();
         auto topics = std::make_shared<McapExportOptions>();
         sub->add_option("REC", o->recording, "Recording directory")->required();
-        sub->add_option("-o,--output", o->output, "MCAP file to write")->required();
+        sub->add_option("-o,--output", o->output, "MCAP file to write")
+            ->required()
+            ->check(file_to_write());
         sub->add_option("--lidar-topic", topics->lidar_topic, "Scan topic")->capture_default_str();
         sub->add_option("--gt-topic", topics->gt_topic, "Ground-truth topic")
             ->capture_default_str();

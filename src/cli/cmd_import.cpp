@@ -28,7 +28,8 @@ void add_common(CLI::App* sub, CommonOptions& o, const char* input_name, const c
 ImportSettings settings_of(const CommonOptions& o) {
   ImportSettings s;
   if (o.scan_period) {
-    if (!(*o.scan_period > 0.0)) throw UsageError("--scan-period must be positive");
+    // 0 would silently mean "no re-cut": the range is the importer's.
+    if (!(*o.scan_period > 0.0)) throw UsageError("--scan-period: " + scan_period_range());
     s.scan_period_s = *o.scan_period;
   }
   if (!o.extrinsic.empty()) s.sensor_to_world = read_extrinsic(o.extrinsic);

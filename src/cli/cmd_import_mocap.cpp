@@ -32,7 +32,9 @@ CommandRegistration register_import_mocap{
           "mocap", "A motion-capture CSV (secs, nsecs, x, y, z columns) to a TUM trajectory");
       auto c = std::make_shared<MocapCommand>();
       sub->add_option("CSV", c->input, "The CSV file")->required();
-      sub->add_option("-o,--output", c->output, "TUM trajectory to write")->required();
+      sub->add_option("-o,--output", c->output, "TUM trajectory to write")
+          ->required()
+          ->check(file_to_write());
       sub->add_option("--near-duplicate", c->options.near_duplicate_s,
                       "Drop rows closer than this to the previous kept row, s")
           ->capture_default_str();

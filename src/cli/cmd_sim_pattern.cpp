@@ -135,9 +135,11 @@ CommandRegistration register_sim_pattern{
         sub->add_option("--span", o->span_s, "Seconds of pattern (e.g. 0.01, 0.1, 0.5)")
             ->required();
         sub->add_option("--start", o->start_s, "Start time in the stream (s)");
-        sub->add_option("--png", o->png, "Azimuth/elevation picture to write (colour = laser)");
+        sub->add_option("--png", o->png, "Azimuth/elevation picture to write (colour = laser)")
+            ->check(file_to_write());
         sub->add_option("--pcd", o->pcd,
-                        "ASCII PCD of the span cast against a sphere (sensor frame)");
+                        "ASCII PCD of the span cast against a sphere (sensor frame)")
+            ->check(file_to_write());
         sub->add_option("--radius", o->radius_m, "Radius of that sphere (m)")
             ->check(CLI::Range(1.0, 200.0));
         sub->add_option("--seed", o->seed, "Noise seed for the PCD");

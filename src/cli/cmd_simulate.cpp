@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <thread>
@@ -31,20 +33,40 @@ struct SimulateOptions {
   bool reuse = false, list = false, quiet = false, background_only = false;
 };
 
-// What produced the recording at `dir` (its input hash and code id), if it is a readable
-// recording.
-std::optional<std::pair<std::string, std::string>> existing_origin(const fs::path& dir) {
-  if (!fs::is_directory(dir)) return std::nullopt;
+std::string text_of(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Why the recording at `dir` does not stand for `prepared` run by `code`: "" when it does, and
+// "inputs changed" when it was made from other inputs or code (or is foreign). Its provenance
+// alone is not enough: the payload is checked against every block's checksum and the other
+// files against what this simulation writes (the ground truth as computed, the target hits
+// present and consistent with the scans), so a damaged or partly deleted recording is redone.
+std::string why_not_reusable(const fs::path& dir, const sim::PreparedSimulation& prepared,
+                             const std::string& code) {
+  const char* const changed = "inputs changed";
   try {
-    const Recording rec = Recording::open(dir, Verify::lazy);
-    const auto& p = rec.meta().provenance;
-    if (p.contains("input_hash") && p["input_hash"].is_string() && p.contains("code") &&
-        p["code"].is_string())
-      return std::pair{p["input_hash"].get<std::string>(), p["code"].get<std::string>()};
-  } catch (const std::exception&) {
-    // Unreadable or foreign: regenerate.
+    {
+      const Recording origin = Recording::open(dir, Verify::lazy);
+      const auto& p = origin.meta().provenance;
+      if (!(p.contains("input_hash") && p["input_hash"] == prepared.input_hash &&
+            p.contains("code") && p["code"] == code))
+        return changed;
+    }
+    const Recording rec = Recording::open(dir, Verify::all);
+    const sim::Simulator& simulator = prepared.simulator;
+    const std::string ground_truth = format_tum(simulator.ground_truth());
+    if (ground_truth.empty() != !fs::exists(dir / "groundtruth.tum"))
+      return "groundtruth.tum is " + std::string(ground_truth.empty() ? "unexpected" : "missing");
+    if (!ground_truth.empty() && text_of(dir / "groundtruth.tum") != ground_truth)
+      return "groundtruth.tum differs from the simulated ground truth";
+    if (simulator.world().uav.has_value() != rec.target_hits().has_value())
+      return "target_hits.csv is " + std::string(rec.target_hits() ? "unexpected" : "missing");
+  } catch (const std::exception& e) {
+    return e.what();  // unreadable, damaged or foreign
   }
-  return std::nullopt;
+  return "";
 }
 
 int run_simulate(const SimulateOptions& o) {
@@ -69,10 +91,14 @@ int run_simulate(const SimulateOptions& o) {
   // what a recording is reused for.
   const std::string& code = engine::code_id();
   prepared.meta.provenance["code"] = code;
-  if (o.reuse && existing_origin(o.output) == std::pair{prepared.input_hash, code}) {
-    std::cout << o.output << ": up to date (inputs unchanged, hash " << prepared.input_hash
-              << ", same code " << code << "); not regenerated\n";
-    return 0;
+  if (o.reuse && fs::is_directory(o.output)) {
+    const std::string problem = why_not_reusable(o.output, prepared, code);
+    if (problem.empty()) {
+      std::cout << o.output << ": up to date (inputs unchanged, hash " << prepared.input_hash
+                << ", same code " << code << ", every file verified); not regenerated\n";
+      return 0;
+    }
+    std::cerr << o.output << ": not reused (" << problem << "); simulating again\n";
   }
   std::optional<tbb::global_control> limit;
   if (o.threads > 0)

@@ -11,6 +11,7 @@
 //
 // Nested commands share a parent through group(app, "import", "...").
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <string>
@@ -42,6 +43,19 @@ void on_run(CLI::App* sub, Action action);
 
 /// The subcommand `name` of `app`, created (requiring one subcommand of its own) if missing.
 CLI::App* group(CLI::App& app, const std::string& name, const std::string& description);
+
+/// Checks an option naming a file to write: "t/" or an existing directory is a usage error
+/// saying a file is expected (a directory output takes "out" and "out/" alike).
+inline const CLI::Validator& file_to_write() {
+  static const CLI::Validator validator(
+      [](const std::string& value) -> std::string {
+        if (!value.empty() && (value.back() == '/' || std::filesystem::is_directory(value)))
+          return value + " is a directory: a file is expected";
+        return {};
+      },
+      "FILE");
+  return validator;
+}
 
 /// A command's flags by the library setting (SettingError::field) each one sets.
 using FlagOfField = std::map<std::string, std::string>;

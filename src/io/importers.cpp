@@ -106,13 +106,20 @@ struct RecordingImport::Impl {
   }
 };
 
+std::string scan_period_range() {
+  char text[64];
+  std::snprintf(text, sizeof text, "must be within [%g, %g] s", kMinScanPeriodS, kMaxScanPeriodS);
+  return text;
+}
+
 RecordingImport::RecordingImport(fs::path output, fs::path source, ImportSettings settings)
     : impl_(std::make_unique<Impl>()) {
   impl_->output = std::move(output);
   impl_->source = std::move(source);
   impl_->settings = settings;
-  if (!(settings.scan_period_s >= 0.0) || settings.scan_period_s > 1.0)
-    throw SettingError("scan_period_s", "must be in (0, 1] s");
+  if (settings.scan_period_s != 0.0 &&
+      !(settings.scan_period_s >= kMinScanPeriodS && settings.scan_period_s <= kMaxScanPeriodS))
+    throw SettingError("scan_period_s", scan_period_range());
   if (settings.scan_period_s > 0.0)
     impl_->cutter.emplace(std::llround(settings.scan_period_s * 1e9),
                           [impl = impl_.get()](const ScanBuffer& scan) { impl->write(scan); });

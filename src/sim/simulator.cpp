@@ -416,7 +416,7 @@ WrittenRecording write_recording(const Simulator& simulator, const std::filesyst
               }));
   // Only where there is a target: a background recording has nothing to be hit.
   if (simulator.world().uav) writer.set_target_hits(std::move(hits));
-  Trajectory gt = simulator.ground_truth(100.0);
+  Trajectory gt = simulator.ground_truth();  // the default rate: simulate --reuse checks it
   written.scan_count = total;
   written.rays = static_cast<std::uint64_t>(total) * simulator.points_per_scan();
   written.ground_truth_poses = gt.size();

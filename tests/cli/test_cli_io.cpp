@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "cli/cli_support.hpp"
 #include "engine/synthetic_recording.hpp"
 #include "uavtrack/io/recording.hpp"
 
@@ -19,56 +20,12 @@ namespace uavtrack {
 namespace {
 
 namespace fs = std::filesystem;
+using namespace cli_test;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-struct CliRun {
-  int code;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "uavtrack_cli_io" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-CliRun run_cli(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command = std::string("'") + UAVTRACK_CLI_PATH + "' " + args + " >'" +
-                              out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
-
-fs::path small_recording(const fs::path& dir) {
-  const fs::path rec = dir / "rec";
-  const RecordingMeta meta;
-  RecordingWriter writer(rec, meta);
-  for (int k = 0; k < 10; ++k) {
-    ScanBuffer scan;
-    scan.start_ns = 1'000'000'000 + k * 10'000'000;
-    for (int i = 0; i < 50; ++i)
-      scan.push_back(
-          {1.0f + i, -2.0f, 0.5f * k, 7, 0, static_cast<std::uint8_t>(i % 6), 1000u * i});
-    scan.push_back({0, 0, 0, 0, 0, 0, 0});  // a no-return point: excluded from the extents
-    writer.write_scan(scan.view());
-  }
-  Trajectory gt;
-  for (int i = 0; i <= 5; ++i) gt.push_back(1.0 + 0.01 * i, {0, 0, 1});
-  writer.set_ground_truth(gt);
-  writer.finish();
-  return rec;
-}
-
 TEST(CliInfo, SummarisesARecordingAsJson) {
-  const fs::path dir = scratch("info_json");
+  const fs::path dir = scratch_dir("info_json");
   const CliRun r = run_cli("info --json '" + small_recording(dir).string() + "'", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -87,7 +44,7 @@ TEST(CliInfo, SummarisesARecordingAsJson) {
 }
 
 TEST(CliInfo, TextSummary) {
-  const fs::path dir = scratch("info_text");
+  const fs::path dir = scratch_dir("info_text");
   const CliRun r = run_cli("info '" + small_recording(dir).string() + "'", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("scans         10\n"));
@@ -96,7 +53,7 @@ TEST(CliInfo, TextSummary) {
 }
 
 TEST(CliInfo, CorruptRecordingExitsTwoWithOneLine) {
-  const fs::path dir = scratch("info_corrupt");
+  const fs::path dir = scratch_dir("info_corrupt");
   const fs::path rec = small_recording(dir);
   std::string bytes = slurp(rec / "scans.utr");
   bytes[64 + 64 + 3] ^= 0x10;  // a payload byte of scan 0
@@ -109,7 +66,7 @@ TEST(CliInfo, CorruptRecordingExitsTwoWithOneLine) {
 }
 
 TEST(CliImportMocap, WritesTumAndSummary) {
-  const fs::path dir = scratch("mocap");
+  const fs::path dir = scratch_dir("mocap");
   std::ofstream(dir / "in.csv") << "secs,nsecs,x,y,z\n10,0,1,2,3\n10,10000000,1,2,3.01\n";
   const CliRun r = run_cli(
       "import mocap '" + (dir / "in.csv").string() + "' -o '" + (dir / "out.tum").string() + "'",
@@ -120,7 +77,7 @@ TEST(CliImportMocap, WritesTumAndSummary) {
 }
 
 TEST(CliImportMocap, BadCsvExitsTwoAndWritesNothing) {
-  const fs::path dir = scratch("mocap_bad");
+  const fs::path dir = scratch_dir("mocap_bad");
   std::ofstream(dir / "in.csv") << "secs,x,y,z\n10,1,2,3\n";
   const CliRun r = run_cli(
       "import mocap '" + (dir / "in.csv").string() + "' -o '" + (dir / "out.tum").string() + "'",
@@ -158,7 +115,7 @@ void write_estimate(const fs::path& path, double off_from_s, double off_to_s) {
 }
 
 TEST(CliEval, ScoresAnOutsideEstimate) {
-  const fs::path dir = scratch("eval");
+  const fs::path dir = scratch_dir("eval");
   const fs::path rec = crossing_recording(dir);
   write_estimate(dir / "perfect.tum", -1, -1);
   write_estimate(dir / "perturbed.tum", 4, 5);  // 2 m off for 1 s in view
@@ -180,7 +137,7 @@ TEST(CliEval, ScoresAnOutsideEstimate) {
 }
 
 TEST(CliEval, BadEstimateExitsTwoWithOneLine) {
-  const fs::path dir = scratch("eval-bad");
+  const fs::path dir = scratch_dir("eval-bad");
   const fs::path rec = crossing_recording(dir);
   std::ofstream(dir / "bad.tum") << "0 1 2\n";
   const CliRun r = run_cli("eval '" + rec.string() + "' '" + (dir / "bad.tum").string() + "'", dir);
@@ -193,7 +150,7 @@ TEST(CliEval, BadEstimateExitsTwoWithOneLine) {
 // The library names a spec's field; the command names the flag that set it, or else the key of
 // the config file it came from.
 TEST(CliSweep, SpecErrorsNameTheFlagOrTheConfigKey) {
-  const fs::path dir = scratch("sweep_errors");
+  const fs::path dir = scratch_dir("sweep_errors");
   const std::string sweep =
       "sweep '" + small_recording(dir).string() + "' -o '" + (dir / "out").string() + "'";
   const CliRun flag = run_cli(sweep + " --scans 2,2", dir);
@@ -208,7 +165,7 @@ TEST(CliSweep, SpecErrorsNameTheFlagOrTheConfigKey) {
 }
 
 TEST(CliRun, WritesItsThreeFilesAsOneFolderAndReplacesOnlyItsOwn) {
-  const fs::path dir = scratch("run_outputs");
+  const fs::path dir = scratch_dir("run_outputs");
   testing_support::write_synthetic_recording(dir / "rec", 1.0);
   const std::string args =
       "run '" + (dir / "rec").string() + "' -o '" + (dir / "out").string() + "'";
@@ -232,12 +189,8 @@ TEST(CliRun, WritesItsThreeFilesAsOneFolderAndReplacesOnlyItsOwn) {
   EXPECT_EQ(partials, 0u);
 }
 
-std::size_t lines(const std::string& text) {
-  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-}
-
 TEST(CliParse, AnUnknownOptionIsOneLineAndExitTwo) {
-  const fs::path dir = scratch("parse_unknown");
+  const fs::path dir = scratch_dir("parse_unknown");
   const CliRun r = run_cli("sweep --bogus -o '" + (dir / "out").string() + "'", dir);
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.out, "");
@@ -248,7 +201,7 @@ TEST(CliParse, AnUnknownOptionIsOneLineAndExitTwo) {
 }
 
 TEST(CliParse, AMissingRequiredOptionAndAnUnknownCommandAreOneLineEach) {
-  const fs::path dir = scratch("parse_missing");
+  const fs::path dir = scratch_dir("parse_missing");
   for (const char* args : {"sweep rec", "no-such-command", "run", "sweep --threads=-1 -o x"}) {
     const CliRun r = run_cli(args, dir);
     EXPECT_EQ(r.code, 2) << args;
@@ -258,7 +211,7 @@ TEST(CliParse, AMissingRequiredOptionAndAnUnknownCommandAreOneLineEach) {
 }
 
 TEST(CliParse, HelpStillPrintsInFull) {
-  const fs::path dir = scratch("parse_help");
+  const fs::path dir = scratch_dir("parse_help");
   const CliRun r = run_cli("sweep --help", dir);
   EXPECT_EQ(r.code, 0);
   EXPECT_THAT(r.out, HasSubstr("--reuse-results-from-other-code"));
@@ -268,7 +221,7 @@ TEST(CliParse, HelpStillPrintsInFull) {
 // Every JSON input rejects a key it does not know, naming its path: a one-bit typo must not
 // silently leave a default in place.
 struct UnknownKeys : ::testing::Test {
-  fs::path dir = scratch(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::path dir = scratch_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::path datasets = fs::path(UAVTRACK_SOURCE_DIR) / "datasets";
 
   void expect_rejected(const std::string& args, const fs::path& file, const std::string& key) {

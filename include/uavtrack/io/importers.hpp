@@ -15,8 +15,15 @@
 
 namespace uavtrack {
 
+/// The re-cut scan period's range (ImportSettings::scan_period_s), s: a period shorter than
+/// 0.1 ms holds a few Horizon points (and one under 0.5 ns rounds to none), a longer one than
+/// 1 s is no scan.
+inline constexpr double kMinScanPeriodS = 1e-4, kMaxScanPeriodS = 1.0;
+std::string scan_period_range();  // "must be within [0.0001, 1] s"
+
 struct ImportSettings {
-  /// Scan period of the recording; 0 keeps the source's frames as scans.
+  /// Scan period of the recording, in [kMinScanPeriodS, kMaxScanPeriodS]; 0 keeps the source's
+  /// frames as scans.
   double scan_period_s = 0.0;
   Eigen::Matrix4d sensor_to_world = Eigen::Matrix4d::Identity();
   std::optional<double> target_size_m;  // else TargetInfo's default

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "streamed_json.hpp"
+#include "uavtrack/engine/machine.hpp"
 
 namespace uavtrack::engine {
 namespace {
@@ -142,9 +143,18 @@ void write_recording_record(std::ostream& out, const RecordingInfo& info,
                                }}});
 }
 
+nlohmann::json timing_conditions(std::size_t min_frames, std::size_t max_frames, double budget_s) {
+  const Machine machine = this_machine();
+  return {{"min_frames", min_frames},
+          {"max_frames", max_frames},
+          {"budget_s", budget_s},
+          {"machine", {{"cpu", machine.cpu}, {"cpus", machine.cpus}, {"host", machine.host}}}};
+}
+
 nlohmann::json timing_record(const Group& g, const RecordingInfo& recording,
                              const Combination& timed, std::size_t frames,
-                             const LatencyStats& latency, const std::string& code) {
+                             const LatencyStats& latency, const std::string& code,
+                             const nlohmann::json& conditions) {
   const TrackerConfig& config = timed.config;
   nlohmann::json record = {
       {"group", g.hash},
@@ -156,6 +166,7 @@ nlohmann::json timing_record(const Group& g, const RecordingInfo& recording,
       {"filter", to_string(config.filter)},
       {"radius_m", config.radius_m},
       {"frames_timed", frames},
+      {"measured_with", conditions},
       {"method",
        "single-threaded timing pass after the parallel accuracy pass; steady-clock wall time "
        "per frame over a prefix of the recording"},

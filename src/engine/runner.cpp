@@ -402,7 +402,7 @@ void accuracy_pass(Sweep& s, int threads) {
 
 // 6. The timing pass.
 
-void time_group(const Sweep& s, const Group& group) {
+void time_group(const Sweep& s, const Group& group, const nlohmann::json& conditions) {
   const Loaded& rec = s.recording_of(group);
   const SweepOptions& o = s.options;
   const Combination& timed = s.plan.combinations[group.members.front()];
@@ -415,22 +415,25 @@ void time_group(const Sweep& s, const Group& group) {
   const auto wanted = static_cast<std::size_t>(o.timing_budget_s / std::max(per_frame, 1e-7));
   const std::size_t count = std::clamp(wanted, o.timing_min_frames, o.timing_max_frames);
   if (count > frames.size()) frames = track(prefix(rec.scans(), group, count), rec.start(), config);
-  ResultStore::write_json(
-      s.store.timing_path(group.hash),
-      timing_record(group, rec.info, timed, frames.size(), latency_stats(frames), s.plan.code));
+  ResultStore::write_json(s.store.timing_path(group.hash),
+                          timing_record(group, rec.info, timed, frames.size(),
+                                        latency_stats(frames), s.plan.code, conditions));
 }
 
 void timing_pass(Sweep& s) {
   const auto t1 = Clock::now();
   if (s.options.timing && !stop_requested(s.options)) {
+    const SweepOptions& o = s.options;
+    const nlohmann::json conditions =
+        timing_conditions(o.timing_min_frames, o.timing_max_frames, o.timing_budget_s);
     std::vector<std::size_t> untimed;
     for (std::size_t g : s.groups)
-      if (!s.store.has_timing(s.plan.groups[g].hash)) untimed.push_back(g);
+      if (!s.store.has_timing(s.plan.groups[g].hash, conditions)) untimed.push_back(g);
     Progress progress(s.log, s.options.progress, "timing", untimed.size());
     // One thread, outside the arena: nothing else of ours runs while a frame is timed.
     for (std::size_t g : untimed) {
       if (stop_requested(s.options)) break;
-      time_group(s, s.plan.groups[g]);
+      time_group(s, s.plan.groups[g], conditions);
       ++s.outcome.timed;
       progress.advance();
     }

@@ -44,8 +44,13 @@ bool ResultStore::has_run(const std::string& hash) const {
   return stored != j->end() && stored->is_string() && *stored == hash;
 }
 
-bool ResultStore::has_timing(const std::string& group_hash) const {
-  return stored_object(timing_path(group_hash)).has_value();
+bool ResultStore::has_timing(const std::string& group_hash,
+                             const nlohmann::json& conditions) const {
+  const auto j = stored_object(timing_path(group_hash));
+  if (!j) return false;
+  const auto group = j->find("group"), measured_with = j->find("measured_with");
+  return group != j->end() && *group == group_hash && measured_with != j->end() &&
+         *measured_with == conditions;
 }
 
 std::mutex& ResultStore::write_mutex() {

@@ -291,6 +291,36 @@ TEST_F(SweepTest, TimingPassWritesOneFilePerGroup) {
   EXPECT_TRUE(fs::exists(store.info_path()));
 }
 
+// A timing file stands for the options and the machine it was measured with: a rerun with the
+// same keeps it, one with other timing options measures again (it reported the old
+// measurements under the new description), and so does one on another machine.
+TEST_F(SweepTest, TimingIsRemeasuredUnderOtherTimingOptionsOrOnAnotherMachine) {
+  SweepOptions o = options("retimed", 1);
+  o.timing = true;
+  o.timing_max_frames = 25;
+  const std::size_t groups = run_sweep(spec(), o).timed;
+  ASSERT_GT(groups, 0u);
+  EXPECT_EQ(run_sweep(spec(), o).timed, 0u) << "same options, same machine: kept";
+
+  o.timing_max_frames = 21;
+  EXPECT_EQ(run_sweep(spec(), o).timed, groups) << "other options: measured again";
+  const ResultStore store(o.out_dir);
+  const SweepOutcome kept = run_sweep(spec(), o);
+  EXPECT_EQ(kept.timed, 0u);
+  for (const Group& g : kept.plan.groups) {
+    const auto t = ResultStore::read_json(store.timing_path(g.hash));
+    EXPECT_EQ(t.at("measured_with").at("max_frames"), 21);
+    EXPECT_LE(t.at("frames_timed").get<int>(), 21);
+  }
+
+  // The same file moved to another machine: its conditions name that machine, not this one.
+  const fs::path file = store.timing_path(kept.plan.groups.front().hash);
+  nlohmann::json moved = ResultStore::read_json(file);
+  moved["measured_with"]["machine"]["cpu"] = "another CPU";
+  ResultStore::write_json(file, moved);
+  EXPECT_EQ(run_sweep(spec(), o).timed, 1u);
+}
+
 // The run files of a result folder without the record of how their frames came about (which
 // the exact-backend shortcut changes and nothing else): hash -> JSON.
 std::map<std::string, nlohmann::json> runs_without_frame_source(const fs::path& dir) {

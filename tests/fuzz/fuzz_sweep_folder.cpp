@@ -39,7 +39,7 @@ UAVTRACK_FUZZ_TARGET(sweep_folder) {
   return fuzz::guarded([&] {
     const engine::ResultStore store(shard);
     (void)store.has_run(name);
-    (void)store.has_timing(name);
+    (void)store.has_timing(name, {});
     engine::Plan plan;
     plan.code = "fuzz";
     engine::Combination planned;

@@ -31,10 +31,17 @@ void write_run_record(std::ostream& out, const Combination& combination,
 void write_recording_record(std::ostream& out, const RecordingInfo& info,
                             const Recording& recording);
 
-/// The timing file of a group: latency percentiles of the timing pass. An adaptive group is
-/// one combination (its windows follow its own state), so its file also names that run.
+/// What a group's measured latency depends on beyond the group itself: the timing options and
+/// the machine (CPU model, hardware threads, host). A timing file stands only under the same
+/// (ResultStore::has_timing): a rerun with other options or elsewhere measures again.
+nlohmann::json timing_conditions(std::size_t min_frames, std::size_t max_frames, double budget_s);
+
+/// The timing file of a group: latency percentiles of the timing pass, measured under
+/// `conditions` (timing_conditions). An adaptive group is one combination (its windows follow
+/// its own state), so its file also names that run.
 nlohmann::json timing_record(const Group& group, const RecordingInfo& recording,
                              const Combination& timed, std::size_t frames,
-                             const LatencyStats& latency, const std::string& code);
+                             const LatencyStats& latency, const std::string& code,
+                             const nlohmann::json& conditions);
 
 }  // namespace uavtrack::engine

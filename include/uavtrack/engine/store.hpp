@@ -35,7 +35,9 @@ class ResultStore {
   /// e.g. a file truncated by a full disk, is redone). The hash holds the code id, so results
   /// of other code are never found here.
   bool has_run(const std::string& hash) const;
-  bool has_timing(const std::string& group_hash) const;
+  /// A group's timing counts as done when its file names the group and was measured under the
+  /// same `conditions` (timing_conditions: the timing options and the machine).
+  bool has_timing(const std::string& group_hash, const nlohmann::json& conditions) const;
 
   /// Pretty (one-space indent) or compact, newline-terminated.
   static void write_json(const std::filesystem::path& path, const nlohmann::json& j,

@@ -1,4 +1,4 @@
-// The TIERS motion-capture CSV (../shared/data/mocap/README.md) to a Trajectory.
+// The TIERS motion-capture CSV (datasets/mocap/README.md) to a Trajectory.
 #include <charconv>
 #include <cmath>
 #include <cstdio>

@@ -33,10 +33,10 @@ void fields(V& v, S& t) {
   v("yaw_deg", t.yaw_deg);
 }
 
-// One of waypoints (a datasets/trajectories name or file), shared_mocap (a file of
-// ../shared/data/mocap) or file (TUM or mocap CSV beside the preset).
+// One of waypoints (a datasets/trajectories name or file), mocap (a file of datasets/mocap,
+// the shipped motion-capture flights) or file (TUM or mocap CSV beside the preset).
 struct TrajectoryFile {
-  std::optional<std::string> waypoints, shared_mocap, file;
+  std::optional<std::string> waypoints, mocap, file;
   TransformFile transform;
   double skip_s = 0.0;
   double bridge_gap_s = GapPolicy{}.bridge_s;
@@ -45,7 +45,7 @@ struct TrajectoryFile {
 template <class V, json_io::Either<TrajectoryFile> S>
 void fields(V& v, S& t) {
   v("waypoints", t.waypoints);
-  v("shared_mocap", t.shared_mocap);
+  v("mocap", t.mocap);
   v("file", t.file);
   v("transform", t.transform);
   v("skip_s", t.skip_s);
@@ -222,11 +222,9 @@ PreparedSimulation prepare_simulation(const fs::path& preset_file,
                                       const PresetOverrides& overrides) {
   const Source preset = read_source(preset_file, preset_file, "open");
   const auto root = detail::read_as<PresetFile>(preset.text, preset_file);
-  // datasets/presets/<file>: the datasets directory is the preset's grandparent, and the
-  // repository root (beside which ../shared lives) is the datasets directory's parent.
+  // datasets/presets/<file>: the datasets directory is the preset's grandparent.
   const fs::path base = fs::absolute(preset_file).parent_path();
   const fs::path datasets = base.parent_path();
-  const fs::path repo_root = datasets.parent_path();
 
   const std::string& name = root.name;
   const Source scene_file =
@@ -251,20 +249,14 @@ PreparedSimulation prepare_simulation(const fs::path& preset_file,
   } else if (t.waypoints) {
     const fs::path path = resolve(*t.waypoints, datasets, "trajectories", base);
     flight = flight_from_file(path, preset_file, "trajectory.waypoints", placement, gaps);
-  } else if (t.shared_mocap) {
-    const fs::path shared = repo_root / ".." / "shared";
-    if (!fs::is_directory(shared))
-      throw InputError(preset_file, "trajectory.shared_mocap",
-                       "needs the shared motion-capture flights in ../shared beside the "
-                       "repository (" +
-                           shared.lexically_normal().string() + " is absent)");
-    const fs::path path = shared / "data" / "mocap" / *t.shared_mocap;
-    flight = flight_from_file(path, preset_file, "trajectory.shared_mocap", placement, gaps);
+  } else if (t.mocap) {
+    const fs::path path = datasets / "mocap" / *t.mocap;
+    flight = flight_from_file(path, preset_file, "trajectory.mocap", placement, gaps);
   } else if (t.file) {
     flight = flight_from_file(base / *t.file, preset_file, "trajectory.file", placement, gaps);
   } else {
     throw InputError(preset_file, "trajectory",
-                     "expected \"waypoints\", \"shared_mocap\" or \"file\"");
+                     "expected \"waypoints\", \"mocap\" or \"file\"");
   }
 
   World world;

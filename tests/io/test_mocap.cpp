@@ -138,8 +138,7 @@ TEST(Mocap, MalformedRows) {
 }
 
 TEST(Mocap, ReadsAllRealSequences) {
-  const fs::path dir = fs::path(UAVTRACK_SOURCE_DIR) / ".." / "shared" / "data" / "mocap";
-  if (!fs::is_directory(dir)) GTEST_SKIP() << "no shared mocap data at " << dir;
+  const fs::path dir = fs::path(UAVTRACK_SOURCE_DIR) / "datasets" / "mocap";
   int files = 0;
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (entry.path().extension() != ".csv") continue;

@@ -14,16 +14,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kDatasets = fs::path(UAVTRACK_SOURCE_DIR) / "datasets";
-bool shared_present() {
-  return fs::is_directory(fs::path(UAVTRACK_SOURCE_DIR) / ".." / "shared");
-}
-
-bool uses_shared_mocap(const fs::path& preset) {
-  std::ifstream in(preset);
-  const std::string text{std::istreambuf_iterator<char>(in), {}};
-  return text.find("\"shared_mocap\"") != std::string::npos;
-}
-
 void write(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
   std::ofstream(p) << text;
@@ -63,11 +53,9 @@ std::string error_of(const std::function<void()>& f) {
 
 TEST(Preset, EveryShippedPresetLoads) {
   const auto names = list_presets(kDatasets);
-  ASSERT_GE(names.size(), 5u);
+  ASSERT_GE(names.size(), 13u);
   for (const std::string& name : names) {
     const fs::path preset = find_preset(name, kDatasets);
-    // A preset replaying a shared flight needs ../shared, which a clone may lack.
-    if (uses_shared_mocap(preset) && !shared_present()) continue;
     const PreparedSimulation p = prepare_simulation(preset);
     EXPECT_EQ(p.meta.provenance["preset"], name);
     EXPECT_GT(p.simulator.scan_count(), 0u) << name;
@@ -185,19 +173,20 @@ TEST(Preset, ErrorsNameTheFileAndTheKey) {
   EXPECT_THROW(prepare_simulation(repo.preset("scratch", kGoodPreset), o), UsageError);
 }
 
-TEST(Preset, SharedFlightsNeedTheSharedFolder) {
-  const ScratchRepo repo;  // no ../shared beside this scratch repository
+TEST(Preset, MocapFlightsAreTheDatasetsOwn) {
+  const ScratchRepo repo;  // its datasets/ has no mocap/ folder
   const fs::path preset = repo.preset("hall", R"({
     "name": "hall", "description": "t", "scene": "mocap-hall", "uav": "holybro-x500",
-    "trajectory": {"shared_mocap": "holybro_track_1.csv"}, "sensor": {"position_m": [3.5, -6, 1.2]}
+    "trajectory": {"mocap": "holybro_track_1.csv"}, "sensor": {"position_m": [3.5, -6, 1.2]}
   })");
   const std::string e = error_of([&] { prepare_simulation(preset); });
-  EXPECT_NE(e.find("hall.json: trajectory.shared_mocap"), std::string::npos) << e;
-  EXPECT_NE(e.find("shared"), std::string::npos) << e;
+  EXPECT_NE(e.find("hall.json: trajectory.mocap: no such file: " +
+                   (repo.root / "datasets" / "mocap" / "holybro_track_1.csv").string()),
+            std::string::npos)
+      << e;
 }
 
-TEST(Preset, SharedFlightKeepsItsGapsOutOfTheGroundTruth) {
-  if (!shared_present()) GTEST_SKIP() << "../shared absent";
+TEST(Preset, MocapFlightKeepsItsGapsOutOfTheGroundTruth) {
   const PreparedSimulation p = prepare_simulation(find_preset("hall-tello-track-1", kDatasets));
   EXPECT_FALSE(p.simulator.world().flight.no_truth().empty());  // the Tello loses tracking
   const Trajectory gt = p.simulator.ground_truth();

@@ -2,8 +2,7 @@
 // Presets: small JSON files in datasets/presets/ naming a scene, a UAV, a flight, the sensor's
 // pose and the simulation settings (see docs/simulator.md). Names resolve inside the datasets
 // directory the preset lives in (datasets/scenes/<name>.json, datasets/uavs/<name>.json,
-// datasets/trajectories/<name>.json); the shared motion-capture flights resolve as
-// ../shared/data/mocap/<file> beside the repository.
+// datasets/trajectories/<name>.json, the motion-capture flights datasets/mocap/<file>).
 #include <cstdint>
 #include <filesystem>
 #include <optional>

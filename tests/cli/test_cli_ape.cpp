@@ -1,5 +1,5 @@
 // `uavtrack ape` prints what `evo_ape tum REF EST [-a] [-s] --t_max_diff X` prints, for every
-// case of ../shared/data/evo-reference. The reference holds evo's numbers (expected.json), not
+// case of tests/data/evo-reference. The reference holds evo's numbers (expected.json), not
 // its console text, so the text is rebuilt as evo builds it: the title of main_ape.py, then
 // Result.pretty_str() ("{:>10}\t{:.6f}" per statistic, sorted by name).
 #include <gtest/gtest.h>
@@ -17,7 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path ape_reference_dir() {
-  return fs::path(UAVTRACK_SOURCE_DIR) / ".." / "shared" / "data" / "evo-reference";
+  return fs::path(UAVTRACK_SOURCE_DIR) / "tests" / "data" / "evo-reference";
 }
 
 std::string evo_printout(const nlohmann::json& expected, bool align, bool correct_scale) {
@@ -51,7 +51,6 @@ std::string ape_printout(const fs::path& dir, const std::string& options) {
 }
 
 TEST(CliApe, PrintsEveryEvoReferenceCaseAsEvoDoes) {
-  if (!fs::is_directory(ape_reference_dir())) GTEST_SKIP() << "no " << ape_reference_dir();
   int cases = 0;
   for (const auto& entry : fs::directory_iterator(ape_reference_dir())) {
     if (!fs::exists(entry.path() / "expected.json")) continue;

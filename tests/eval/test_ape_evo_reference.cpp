@@ -1,4 +1,4 @@
-// Every case of ../shared/data/evo-reference (computed by evo 1.36.5 itself): all statistics and
+// Every case of tests/data/evo-reference (computed by evo 1.36.5 itself): all statistics and
 // the per-pose error array to 1e-9 relative.
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path reference_dir() {
-  return fs::path(UAVTRACK_SOURCE_DIR) / ".." / "shared" / "data" / "evo-reference";
+  return fs::path(UAVTRACK_SOURCE_DIR) / "tests" / "data" / "evo-reference";
 }
 
 void expect_relative(double actual, double expected, const std::string& what) {
@@ -22,7 +22,6 @@ void expect_relative(double actual, double expected, const std::string& what) {
 }
 
 TEST(ApeEvoReference, EveryCaseMatchesEvo) {
-  if (!fs::is_directory(reference_dir())) GTEST_SKIP() << "no " << reference_dir();
   int cases = 0;
   for (const auto& entry : fs::directory_iterator(reference_dir())) {
     if (!fs::exists(entry.path() / "expected.json")) continue;

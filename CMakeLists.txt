@@ -335,7 +335,9 @@ endif()
     string(REPLACE "_" "-" script ${script})
     add_test(NAME scripts.${script}
              COMMAND Python3::Interpreter ${test} ${PROJECT_SOURCE_DIR}/scripts/${script})
-    set_tests_properties(scripts.${script} PROPERTIES LABELS scripts)
+    # A unittest skip prints "OK (skipped=N)": counted as ctest's Skipped, which fails CI.
+    set_tests_properties(scripts.${script} PROPERTIES LABELS scripts
+                         SKIP_REGULAR_EXPRESSION "skipped=[1-9]")
   endforeach()
 endif()
 

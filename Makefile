@@ -25,9 +25,14 @@ build: deps $(BUILD)/CMakeCache.txt
 
 # Builds what ctest runs (the CLI, the test and corpus-replay binaries), not the benchmarks:
 # `make bench` and `make perf` build those, and CI's perf smoke compiles them with -Werror.
+# Under CI a skipped or disabled test fails too (ctest exits 0 on those): a clean clone has
+# everything every test needs, so a skip there is a test that silently stopped testing.
 test: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS) --target uavtrack_tests
-	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) --output-junit ctest-junit.xml
+ifdef CI
+	@scripts/no-skipped-tests $(BUILD)/ctest-junit.xml
+endif
 
 # The same tests under AddressSanitizer + UndefinedBehaviorSanitizer (clang, -O1, line tables
 # only: 40 % of the CPU time of GCC's RelWithDebInfo sanitizer build per TU, docs/perf.md), in

@@ -313,7 +313,7 @@ SweepSpec exact_backends_spec(SweepSpec s) {
 
 TEST_F(SweepTest, SharingBruteForceWithExactBackendsGivesTheSameResultsAsRunningThem) {
   const SweepSpec s = exact_backends_spec(spec());
-  if (s.backends.size() < 2) GTEST_SKIP() << "no exact backend besides brute in this build";
+  ASSERT_GE(s.backends.size(), 2u);  // every build has exact backends besides brute
   SweepOptions shared = options("exact_shared", 2), full = options("exact_full", 2);
   shared.verify_frames = 10;
   full.exact_backends = ExactBackends::run;
@@ -340,7 +340,7 @@ TEST_F(SweepTest, SharingBruteForceWithExactBackendsGivesTheSameResultsAsRunning
 
 TEST_F(SweepTest, VerifyingEveryFrameComparesTheWholeRecording) {
   const SweepSpec s = exact_backends_spec(spec());
-  if (s.backends.size() < 2) GTEST_SKIP() << "no exact backend besides brute in this build";
+  ASSERT_GE(s.backends.size(), 2u);  // every build has exact backends besides brute
   SweepOptions o = options("exact_verify_all", 2);
   o.verify_frames = kVerifyAllFrames;
   const SweepOutcome outcome = run_sweep(s, o);

@@ -40,8 +40,23 @@ std::string utc_now() {
   return buffer;
 }
 
+namespace {
+
+// Clang defines __GNUC__ too (as 4.2.1), so it is asked first.
+std::string compiler() {
+#if defined(__clang__)
+  return "Clang " __clang_version__;
+#elif defined(__GNUC__)
+  return "GCC " __VERSION__;
+#else
+  return "unknown compiler";
+#endif
+}
+
+}  // namespace
+
 Machine this_machine() {
-  Machine m{cpu_model(), std::thread::hardware_concurrency(), "GCC " __VERSION__, "", ""};
+  Machine m{cpu_model(), std::thread::hardware_concurrency(), compiler(), "", ""};
   utsname u{};
   if (uname(&u) == 0) {
     m.host = u.nodename;

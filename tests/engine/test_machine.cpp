@@ -10,7 +10,13 @@ TEST(Machine, SweepInfoKeysComeFromTheOneDescription) {
   const Machine machine = this_machine();
   EXPECT_GT(machine.cpus, 0u);
   EXPECT_FALSE(machine.cpu.empty());
-  EXPECT_EQ(machine.compiler.rfind("GCC ", 0), 0u);
+  // The compiler that built this test built the library too (one tree, one compiler).
+#if defined(__clang__)
+  const std::string compiler = "Clang " + std::to_string(__clang_major__) + ".";
+#else
+  const std::string compiler = "GCC " + std::to_string(__GNUC__) + ".";
+#endif
+  EXPECT_EQ(machine.compiler.rfind(compiler, 0), 0u) << machine.compiler;
   const nlohmann::json info = machine_info();
   EXPECT_EQ(info.size(), 4u);
   EXPECT_EQ(info.at("nproc"), machine.cpus);

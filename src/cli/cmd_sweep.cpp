@@ -1,5 +1,6 @@
 // `uavtrack sweep`: every filter x N x mode x backend x radius combination over recordings,
 // resumable, shardable; see docs/sweep.md.
+#include <atomic>
 #include <charconv>
 #include <chrono>
 #include <condition_variable>
@@ -25,6 +26,7 @@ struct SweepCliOptions {
   std::vector<double> radii;
   bool sliding = false, quiet = false, no_timing = false, reuse_other_code = false;
   int threads = 0;
+  std::size_t stop_self_after = 0;  // a test's seam: see --stop-self-after
   std::size_t timing_frames = 300;
   double timing_budget_s = 0.25;
 };
@@ -112,6 +114,12 @@ int run(const SweepCliOptions& o, const CLI::App& sub) {
   options.verify_frames = verify_frames(o.verify_frames);
   options.timing_max_frames = o.timing_frames;
   options.timing_budget_s = o.timing_budget_s;
+  if (o.stop_self_after > 0)
+    options.on_run_stored =
+        [after = o.stop_self_after,
+         stored = std::make_shared<std::atomic<std::size_t>>(0)](const engine::Combination&) {
+          if (++*stored == after) std::raise(SIGSTOP);
+        };
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   std::atomic<bool> finished{false};
@@ -195,6 +203,9 @@ CommandRegistration register_sweep{
           ->check(CLI::PositiveNumber);
       sub->add_option("-o,--output", o->output, "Result folder (resumed when it exists)")
           ->required();
+      // Hidden, for tests: the process stops itself (SIGSTOP) once the N-th run file is on
+      // disk, so that a test signals it at a known point (tests/cli/test_cli_sweep_signals.cpp).
+      sub->add_option("--stop-self-after", o->stop_self_after)->group("");
       on_run(sub, [o, sub] { return run(*o, *sub); });
     }};
 

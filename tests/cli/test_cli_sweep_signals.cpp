@@ -1,6 +1,7 @@
 // A real `uavtrack sweep` process interrupted by SIGINT, SIGTERM or SIGKILL at several points,
 // then resumed with the same command, ends with the same result files, byte for byte, as a run
-// that was never interrupted.
+// that was never interrupted. Each interruption is certain: the sweep stops itself once its
+// N-th run file is on disk (the hidden --stop-self-after), and the signal arrives then.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -8,14 +9,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "engine/synthetic_recording.hpp"
@@ -26,31 +25,38 @@ namespace uavtrack {
 namespace {
 namespace fs = std::filesystem;
 
+// One folder per process: the machine's /tmp is shared, and another checkout's ctest may run
+// this test at the same time.
 fs::path signals_scratch(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "uavtrack_cli_signals" / name;
+  const fs::path dir = fs::path(::testing::TempDir()) /
+                       ("uavtrack_cli_signals-" + std::to_string(::getpid())) / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
 }
 
-std::vector<std::string> sweep_args(const fs::path& rec, const fs::path& out) {
-  return {UAVTRACK_CLI_PATH,
-          "sweep",
-          rec.string(),
-          "--filters",
-          "kf,ekf,cv",
-          "--scans",
-          "1,2,3,4",
-          "--modes",
-          "tumbling,sliding",
-          "--radii",
-          "0.3,0.5",
-          "--threads",
-          "1",
-          "--no-timing",
-          "-q",
-          "-o",
-          out.string()};
+std::vector<std::string> sweep_args(const fs::path& rec, const fs::path& out,
+                                    std::size_t stop_self_after = 0) {
+  std::vector<std::string> args{UAVTRACK_CLI_PATH,
+                                "sweep",
+                                rec.string(),
+                                "--filters",
+                                "kf,ekf,cv",
+                                "--scans",
+                                "1,2,3,4",
+                                "--modes",
+                                "tumbling,sliding",
+                                "--radii",
+                                "0.3,0.5",
+                                "--threads",
+                                "1",
+                                "--no-timing",
+                                "-q",
+                                "-o",
+                                out.string()};
+  if (stop_self_after > 0)
+    args.insert(args.end(), {"--stop-self-after", std::to_string(stop_self_after)});
+  return args;
 }
 
 pid_t spawn(const std::vector<std::string>& args) {
@@ -100,35 +106,32 @@ TEST(CliSweepSignals, InterruptedAndResumedEqualsUninterrupted) {
   const std::size_t total = finished_runs(dir / "whole");
   ASSERT_EQ(total, 3u * 4 * 2 * 2);
 
-  int interrupted = 0;
-  // SIGINT and SIGTERM stop gracefully (exit 130), SIGKILL mid-write; early and halfway.
+  // SIGINT and SIGTERM stop gracefully (exit 130; the group running may finish first),
+  // SIGKILL at once; early and halfway.
   const std::pair<int, std::size_t> cuts[] = {
       {SIGINT, 1}, {SIGTERM, total / 2}, {SIGKILL, 1}, {SIGKILL, total / 2}};
   for (const auto& [signal, after] : cuts) {
     SCOPED_TRACE(std::string(strsignal(signal)) + " after " + std::to_string(after) + " runs");
     const fs::path out = dir / ("cut_" + std::to_string(signal) + "_" + std::to_string(after));
-    const pid_t pid = spawn(sweep_args(dir / "rec", out));
+    const pid_t pid = spawn(sweep_args(dir / "rec", out, after));
     int status = 0;
-    pid_t ended = 0;
-    while (finished_runs(out) < after && (ended = waitpid(pid, &status, WNOHANG)) == 0)
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
-    if (ended == 0) {
-      kill(pid, signal);
-      status = wait_for(pid);
-    }
-    const bool cut = finished_runs(out) < total;
-    interrupted += cut;
-    if (cut) {
-      if (signal == SIGKILL) {
-        EXPECT_TRUE(WIFSIGNALED(status));
-      } else {
-        EXPECT_EQ(WEXITSTATUS(status), 130);
-      }
+    ASSERT_EQ(waitpid(pid, &status, WUNTRACED), pid);
+    ASSERT_TRUE(WIFSTOPPED(status)) << "the sweep ended before its " << after << "-th run";
+    EXPECT_EQ(finished_runs(out), after);
+    kill(pid, signal);
+    kill(pid, SIGCONT);
+    status = wait_for(pid);
+    if (signal == SIGKILL) {
+      EXPECT_TRUE(WIFSIGNALED(status));
+      EXPECT_EQ(finished_runs(out), after);
+    } else {
+      EXPECT_EQ(WEXITSTATUS(status), 130);
+      EXPECT_LT(finished_runs(out), total);
     }
     ASSERT_EQ(WEXITSTATUS(wait_for(spawn(sweep_args(dir / "rec", out)))), 0);
     EXPECT_EQ(result_files(out), whole);
   }
-  EXPECT_GT(interrupted, 0) << "every sweep finished before its signal: nothing was tested";
+  fs::remove_all(dir.parent_path());
 }
 
 }  // namespace

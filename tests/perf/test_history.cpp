@@ -88,6 +88,14 @@ TEST_F(PerfHistory, AppendKeepsEarlierLinesByteForByte) {
   std::string line;
   std::getline(in, line);
   EXPECT_EQ(line + "\n", first);
+  // The new record is one more line, and the last.
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_NE(line.find("\"bbbb2222\""), std::string::npos) << line;
+  EXPECT_FALSE(std::getline(in, line)) << line;
+  const std::vector<Record> back = read_history(history);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].commit, "aaaa1111");
+  EXPECT_EQ(back[1].commit, "bbbb2222");
 }
 
 TEST_F(PerfHistory, BadLineNamesFileAndLine) {

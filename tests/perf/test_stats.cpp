@@ -60,8 +60,17 @@ TEST(PerfStats, UTestAsymptoticNineVersusNine) {
   EXPECT_NEAR(t->p_value, 0.0004122948020616911, 1e-12);
 }
 
-// Ties force the normal approximation with the tie correction: U1 = 26.5, tie term
-// (2^3-2) * 3 + (3^3-3) = 42, sigma = sqrt(90/12 * (20 - 42/342)), p = 0.1400701500657.
+// Ties force the normal approximation with the tie correction (scipy.stats.mannwhitneyu's
+// method="asymptotic", use_continuity=True), derived here by hand. N = 19; the tied values are
+// 2 (a twice, b once: t = 3), 3 (a once, b twice: t = 3) and 4 (t = 2), so the tie term is
+// sum(t^3 - t) = 24 + 24 + 6 = 54. U1 = 26.5 (pairs with a > b, ties a half), mean 45,
+// sigma = sqrt(90/12 * (20 - 54/342)) = 12.1990077, z = (18.5 - 0.5) / sigma = 1.4755298,
+// p = erfc(z / sqrt 2) = 0.14007015006573514. The same with Python's standard library alone:
+//   python3 -c "import math, collections; a=[1,2,2,3,4,5,6,7,8,9]; b=[2,3,3,4,10,11,12,13,14];
+//     u=sum((x>y)+0.5*(x==y) for x in a for y in b); c=collections.Counter(a+b);
+//     s=math.sqrt(90/12*(20-sum(t**3-t for t in c.values())/342));
+//     print(u, math.erfc((abs(u-45)-0.5)/s/math.sqrt(2)))"    -> 26.5 0.14007015006573514
+// (a tie term of 42, one group too few, would give 0.1404205: outside the tolerance).
 TEST(PerfStats, UTestAsymptoticWithTies) {
   const std::vector<double> a{1, 2, 2, 3, 4, 5, 6, 7, 8, 9}, b{2, 3, 3, 4, 10, 11, 12, 13, 14};
   const auto t = mann_whitney_u(a, b);

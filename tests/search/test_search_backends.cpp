@@ -123,6 +123,14 @@ class SearchBackend : public testing::TestWithParam<std::string> {
     search_->clear();
     reference_.scans.clear();
   }
+  /// Pads the window with empty scans to whole blocks of voxel-hash (10 scans; it indexes a
+  /// block once its 10 scans are in and loops over the scans still waiting): a corner case
+  /// added in a scan or two then reaches its grid, not that loop. The other backends see empty
+  /// scans.
+  void whole_blocks() {
+    constexpr std::size_t kVoxelHashBlockScans = 10;
+    while (reference_.scans.size() % kVoxelHashBlockScans != 0) add(empty_);
+  }
 
   /// Builds, then runs every query: exact backends must match the reference exactly,
   /// approximate ones must find every point within R - reach and none beyond R + reach.
@@ -168,6 +176,7 @@ class SearchBackend : public testing::TestWithParam<std::string> {
   }
 
   SearchParams params_;
+  const ScanBuffer empty_;
   std::unique_ptr<NeighborSearch> search_;
   Reference reference_;
   int approximate_queries_ = 0;
@@ -235,6 +244,7 @@ TEST_P(SearchBackend, PointsExactlyOnTheBoundary) {
   }
   const ScanBuffer scan = scan_of(points);
   add(scan);
+  whole_blocks();
   check({{{c.x, c.y, c.z}, r}, {{c.x, c.y, c.z}, std::nextafter(r, 0.f)}, {{c.x, c.y, c.z}, -r}});
 }
 
@@ -244,6 +254,7 @@ TEST_P(SearchBackend, Duplicates) {
   const ScanBuffer a = scan_of(points), b = scan_of(points);
   add(a);
   add(b);
+  whole_blocks();
   check({{{1.5f, -2.0f, 0.75f}, 0.0f},
          {{1.5f, -2.0f, 0.75f}, 0.1f},
          {{1.6f, -2.0f, 0.75f}, 0.2f},
@@ -258,11 +269,12 @@ TEST_P(SearchBackend, EmptyWindowsAndScans) {
   check(queries);
   add(zeros);
   add(empty);
+  whole_blocks();
   check(queries);
   evict();
   evict();
-  check(queries);
-  evict();
+  check(queries);  // the zeros left: a block of empty scans and a stale point
+  while (!reference_.scans.empty()) evict();
   check(queries);  // empty again after evictions
   EXPECT_THROW(search_->evict_oldest(), std::logic_error);
 }
@@ -271,6 +283,7 @@ TEST_P(SearchBackend, FarCentresTinyAndHugeRadii) {
   Rng rng(3);
   const ScanBuffer scan = horizon_scan(rng, 2400, {8, 0, 0}, 40);
   add(scan);
+  whole_blocks();
   check({{{5000, -5000, 9000}, 0.5f},
          {{-9999, 0, 0}, 1000.0f},
          {{8, 0, 0}, 1e-6f},
@@ -352,6 +365,7 @@ TEST_P(SearchBackend, TargetMeanErrorIsBounded) {
                            : Point{rng.uniform(2, 20), rng.uniform(-5, 5), -1.4f});
   const ScanBuffer scan = scan_of(points);
   add(scan);
+  whole_blocks();
   search_->build();
   const double bound = GetParam() == "octomap" ? reach_m(GetParam(), params_) : 1e-4;
   double worst = 0;

@@ -40,9 +40,11 @@ TEST(ReturnModel, StrongestEchoOfAMixedFootprint) {
 
 TEST(ReturnModel, PartialHitTooWeakForItsRange) {
   const ReturnModelConfig config;
-  // One sub-ray in eight on a 10 % surface: 1.25 % effective reaches ~32 m only.
-  std::vector<SubHit> near = {{25.0, 0.1, true}};
-  std::vector<SubHit> far = {{40.0, 0.1, true}};
+  // One sub-ray in eight on a 10 % surface: 1.25 % effective reaches 90 m x sqrt(0.0125 / 0.1)
+  // = 31.82 m (below 10 % the published range scales with the square root): just inside
+  // returns, just beyond does not.
+  std::vector<SubHit> near = {{31.8, 0.1, true}};
+  std::vector<SubHit> far = {{31.85, 0.1, true}};
   Echo echo;
   EXPECT_TRUE(strongest_echo(near, 8, config, echo));
   EXPECT_FALSE(strongest_echo(far, 8, config, echo));

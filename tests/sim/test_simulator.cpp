@@ -103,10 +103,12 @@ TEST(Simulator, NoReturnPolicy) {
 TEST(Simulator, FalseAlarmsAboutOneInTenThousand) {
   World world;  // sky only
   SimulationConfig config;
-  config.duration_s = 1.0;
+  config.duration_s = 4.0;
   const Counts c = count(Simulator(world, config));
-  EXPECT_GE(c.points, 5u);  // 24 expected
-  EXPECT_LE(c.points, 50u);
+  // 240 000 shots a second x 1e-4 x 4 s = 96 expected, Poisson sigma 9.8: within 3 sigma. A
+  // rate of half or twice as much (48 or 192 expected) is far outside.
+  EXPECT_GE(c.points, 67u);
+  EXPECT_LE(c.points, 125u);
 }
 
 TEST(Simulator, RangeNoiseAboutTwoCentimetres) {

@@ -269,7 +269,15 @@ TEST(Ekf, YawStaysWrapped) {
   for (int k = 1; k <= 20; ++k) {
     ekf.predict(0.1 * k);
     ekf.update({std::cos(0.3 * k), std::sin(0.3 * k), 0});  // circling: yaw keeps growing
-    EXPECT_LE(std::abs(ekf.state()[Ekf::kYaw]), std::numbers::pi);
+    const double yaw = ekf.state()[Ekf::kYaw];
+    EXPECT_LE(std::abs(yaw), std::numbers::pi);
+    // ... and follows the heading (0.3 k + pi/2 going round, 6 rad in all: it wraps) once the
+    // turn is learnt, rather than staying anywhere within (-pi, pi].
+    const double heading = 0.3 * k + std::numbers::pi / 2;
+    const double off = std::remainder(yaw - heading, 2 * std::numbers::pi);
+    if (k >= 8) {
+      EXPECT_LT(std::abs(off), 0.6) << k << ": yaw " << yaw;
+    }
   }
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "uavtrack/eval/evaluation.hpp"
 
@@ -141,6 +142,59 @@ TEST(ObservableCoverage, ObservabilityIsNamedInTheJson) {
   EXPECT_EQ(to_json(o).at("observability"), "fov");
   o.observability = Observability::field_of_view_and_hits;
   EXPECT_EQ(to_json(o).at("observability"), "fov+hits");
+}
+
+// The target hovering 10 m ahead (always in view), ground truth at the given stamps.
+Trajectory hover_at(const std::vector<double>& stamps) {
+  Trajectory gt;
+  for (const double t : stamps) gt.push_back(t, {10, 0, 0});
+  return gt;
+}
+
+// The estimate exactly on the truth at every ground-truth stamp from `from_s` on.
+Trajectory exact_from(const Trajectory& gt, double from_s) {
+  Trajectory est;
+  for (std::size_t i = 0; i < gt.size(); ++i)
+    if (gt.stamps[i] >= from_s) est.push_back(gt.stamps[i], gt.positions[i]);
+  return est;
+}
+
+std::vector<double> stamps_from(int first, int last) {  // first..last centiseconds, 100 Hz
+  std::vector<double> out;
+  for (int i = first; i <= last; ++i) out.push_back(0.01 * i);
+  return out;
+}
+
+TEST(ObservableCoverage, APoseBeforeAGapStandsForATenthOfASecondAtMost) {
+  // Poses at 0, 0.01, 0.02 s, a motion-capture gap, then 2.00 ... 2.10 s: the pose at 0.02 s
+  // stands for 0.1 s, not for the 1.98 s to the next; the last pose for nothing.
+  std::vector<double> stamps = {0.0, 0.01, 0.02};
+  for (const double t : stamps_from(200, 210)) stamps.push_back(t);
+  const Trajectory gt = hover_at(stamps);
+  const ObservableCoverage o = observable_coverage(exact_from(gt, 0.0), gt, RecordingMeta{});
+  EXPECT_NEAR(o.observable_s, 0.01 + 0.01 + 0.1 + 10 * 0.01, 1e-9);
+  EXPECT_DOUBLE_EQ(o.coverage, 1.0);
+}
+
+TEST(ObservableCoverage, CountsFromThePoseAtTheFirstEstimate) {
+  // Truth over 0 ... 2 s, estimates from 1 s on: the first second is no one's to cover, and the
+  // pose at exactly 1 s (the first estimate's time) is counted.
+  const Trajectory gt = hover_at(stamps_from(0, 200));
+  const ObservableCoverage o = observable_coverage(exact_from(gt, 1.0), gt, RecordingMeta{});
+  EXPECT_NEAR(o.observable_s, 1.0, 1e-9);  // poses 1.00 ... 1.99, 0.01 s each
+  EXPECT_DOUBLE_EQ(o.coverage, 1.0);
+  EXPECT_DOUBLE_EQ(o.lost_output_s, 0.0);
+}
+
+TEST(ObservableCoverage, AnEstimateAtAPosesTimeIsTheOneThatPoseSees) {
+  // With max_age 5 ms only the estimate at a pose's own time is fresh for it (the one before is
+  // 10 ms old): coverage is 1 exactly when an estimate at t counts for the pose at t.
+  const Trajectory gt = hover_at(stamps_from(0, 100));
+  QualityOptions q;
+  q.max_age_s = 0.005;
+  const ObservableCoverage o = observable_coverage(exact_from(gt, 0.0), gt, RecordingMeta{}, q);
+  EXPECT_DOUBLE_EQ(o.coverage, 1.0);
+  EXPECT_DOUBLE_EQ(o.lost_output_s, 0.0);
 }
 
 }  // namespace

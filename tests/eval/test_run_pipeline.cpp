@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "track/floor_scene.hpp"
 #include "track/synthetic.hpp"
 #include "uavtrack/eval/trackable_recording.hpp"
 #include "uavtrack/io/recording.hpp"
@@ -100,8 +101,56 @@ TEST_F(RecordingFixture, AShortReplayTracksTheFirstScansOnly) {
   EXPECT_EQ(rec.scans().front().start_ns, rec.recording().scan(0).start_ns);
 }
 
+// `uavtrack run --tracker robust` on a hall whose target is hidden from 3.0 to 4.5 s: the lost
+// frames are rows of frames.csv in state `lost` with empty estimate columns, and no line of
+// estimate.tum; the other rows are estimate.tum's lines, in order.
+TEST_F(RecordingFixture, LostFramesAreRowsWithoutAnEstimateAndNoLineOfTheTum) {
+  test::FloorScene scene;
+  scene.hidden_from_s = 3.0;
+  scene.hidden_to_s = 4.5;
+  RecordingMeta meta;
+  meta.initial_time_s = scene.start_s();
+  meta.initial_position_world = scene.centre_at(scene.start_s());
+  const fs::path hall = dir / "hall";
+  {
+    RecordingWriter writer(hall, meta);
+    for (const ScanBuffer& scan : scene.make()) writer.write_scan(scan.view());
+    Trajectory gt;
+    for (int i = 0; i <= scene.scans; ++i)
+      gt.push_back(scene.start_s() + 0.01 * i, scene.centre_at(scene.start_s() + 0.01 * i));
+    writer.set_ground_truth(gt);
+    writer.finish();
+  }
+  const fs::path log = dir / "log.txt", out = dir / "out";
+  ASSERT_EQ(cli("run " + hall.string() + " --tracker robust -o " + out.string(), log), 0)
+      << text(log);
+  const Trajectory estimate = read_tum(out / "estimate.tum");
+  std::istringstream csv(text(out / "frames.csv"));
+  std::string row;
+  std::getline(csv, row);  // the header
+  std::size_t lost = 0, line = 0;
+  while (std::getline(csv, row)) {
+    std::vector<std::string> cells;
+    std::stringstream fields(row);
+    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 14u) << row;
+    if (cells[13] == "lost") {
+      ++lost;
+      EXPECT_EQ(cells[1] + cells[2] + cells[3] + cells[7], "") << row;
+      continue;
+    }
+    ASSERT_LT(line, estimate.size()) << row;
+    EXPECT_NEAR(std::stod(cells[0]), estimate.stamps[line], 1e-6) << row;
+    EXPECT_NEAR(std::stod(cells[1]), estimate.positions[line].x(), 1e-6) << row;
+    ++line;
+  }
+  EXPECT_EQ(line, estimate.size());
+  // Lost from max_unseen_s (1 s) after the last sight to the re-acquisition after 4.5 s: some
+  // 25 frames of 20 ms at least.
+  EXPECT_GT(lost, 20u);
+}
+
 TEST_F(RecordingFixture, CommandLine) {
-  if (!fs::exists(UAVTRACK_CLI_PATH)) GTEST_SKIP() << "the uavtrack CLI is not built";
   const fs::path log = dir / "log.txt", out = dir / "out";
   const std::string rec = (dir / "rec").string();
   ASSERT_EQ(cli("run " + rec + " --filter kf --scans 5 --sliding -o " + out.string(), log), 0)

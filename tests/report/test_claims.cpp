@@ -1,6 +1,8 @@
 // The claims table on hand-made sweeps: each claim holds or fails for the reason its figures say.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "claims.hpp"
 
 namespace uavtrack::report {
@@ -97,6 +99,42 @@ TEST(Claims, EachFailsWithItsFigures) {
   EXPECT_TRUE(has(md,
                   "| only CV keeps the target all along | no | lowest coverage in view over "
                   "N: CV 0.500, KF 1.000, EKF 1.000 |"));
+}
+
+TEST(Claims, KeepingTheTargetIsACoverageInViewOfAtLeast095) {
+  // CV exactly at 0.95 keeps the target; KF exactly at 0.95 keeps it too, so the claim that
+  // only CV does fails; just under, it holds.
+  const auto verdict = [](double cv_worst, double kf_worst) {
+    Sweep s({"kf", "ekf", "cv"});
+    s.run("kf", 2, 0.05, 0.99);
+    s.run("kf", 10, 0.8, kf_worst);
+    s.run("ekf", 2, 1.5, 0.50);
+    s.run("ekf", 10, 3.3, 0.30);
+    s.run("cv", 2, 0.08, cv_worst);
+    s.run("cv", 10, 0.09, 0.99);
+    return s.markdown();
+  };
+  EXPECT_TRUE(has(verdict(0.95, 0.9499), "| only CV keeps the target all along | yes |"));
+  EXPECT_TRUE(has(verdict(0.9499, 0.9), "| only CV keeps the target all along | no |"));
+  EXPECT_TRUE(has(verdict(0.95, 0.95), "| only CV keeps the target all along | no |"));
+}
+
+TEST(Claims, RunsFromBeforeCoverageInViewAreJudgedOnTheirCoverage) {
+  Sweep s({"kf", "ekf", "cv"});
+  const auto run = [&s](const std::string& filter, int n, double ape, double coverage) {
+    s.run(filter, n, ape, std::numeric_limits<double>::quiet_NaN());
+    s.data.runs.back().coverage = coverage;
+  };
+  run("kf", 2, 0.05, 0.99);
+  run("kf", 10, 0.8, 0.60);
+  run("ekf", 2, 1.5, 0.50);
+  run("ekf", 10, 3.3, 0.30);
+  run("cv", 2, 0.08, 0.97);
+  run("cv", 10, 0.09, 0.96);
+  EXPECT_TRUE(has(s.markdown(),
+                  "| only CV keeps the target all along | yes | lowest coverage in view over "
+                  "N: CV 0.960, KF 0.600, EKF 0.300 |"))
+      << s.markdown();
 }
 
 TEST(Claims, MissingRunsSayNotRun) {

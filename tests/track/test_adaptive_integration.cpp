@@ -60,6 +60,19 @@ TEST(AdaptiveScans, FewPointsLengthenTheWindowUpToTheSpeedLimit) {
   EXPECT_EQ(a.choose(2, 0), 20);
 }
 
+TEST(AdaptiveScans, ThePointsPerScanAreThoseOfTheLastHistoryFrames) {
+  // history_frames 5, min_points 8, 2 m away (the distance alone: 3 scans). A frame without
+  // points, then frames of one point per scan: while the empty one is among the last five the
+  // rate is 16 / 20 = 0.8 a scan (10 scans for 8 points); the sixth frame evicts it (1 a scan:
+  // 8 scans). A history one frame short or long gives 8 then 8, or 10 then 10.
+  AdaptiveScans a(params(), kPeriod);
+  a.record(4, 0);
+  for (int k = 0; k < 4; ++k) a.record(4, 4);
+  EXPECT_EQ(a.choose(2, 0), 10);
+  a.record(4, 4);
+  EXPECT_EQ(a.choose(2, 0), 8);
+}
+
 TEST(AdaptiveScans, WindowsTumbleAndGrowOverEmptyFrames) {
   const AdaptiveScans a(params(), kPeriod);
   const int n = a.choose(0, 0);  // 2

@@ -88,26 +88,28 @@ TEST(RobustTracker, LostTrackOutputsNothingAndIsReacquired) {
     return Eigen::Vector3d(8.0, 0.8 * u - 1.6 * back, rest + std::min(t - 1.5, 1.0));
   };
   const FloorRun run{s};
-  const auto frames = track(run.scans, run.start(), profile("robust"));
-  bool lost = false;
-  double reacquired_s = -1;
+  const TrackerConfig c = profile("robust");
+  ASSERT_EQ(c.loss.max_unseen_s, 1.0);
+  const auto frames = track(run.scans, run.start(), c);
+  double first_lost_s = -1, last_lost_s = -1, reacquired_s = -1;
   for (const FrameResult& f : frames) {
     const double t = f.stamp_s - s.start_s();
-    if (t < 3.0) {
-      EXPECT_TRUE(f.tracked) << t;
-    }
-    if (!f.tracked) lost = true;
+    if (!f.tracked && first_lost_s < 0) first_lost_s = t;
+    if (!f.tracked) last_lost_s = t;
     if (t >= 4.5 && f.tracked && reacquired_s < 0 && run.error(f) < 0.3) reacquired_s = t;
   }
-  EXPECT_TRUE(lost) << "a 1.5 s occlusion must be declared a loss (max_unseen_s 1.0)";
+  // Lost at the first frame more than max_unseen_s after the last sight (just before 3.0 s; a
+  // frame every 20 ms): a threshold 0.05 s off either way moves it out of this window.
+  EXPECT_GT(first_lost_s, 3.0 + 1.0 - 0.03);
+  EXPECT_LT(first_lost_s, 3.0 + 1.0 + 0.03);
   ASSERT_GE(reacquired_s, 0) << "never re-acquired";
   EXPECT_LT(reacquired_s - 4.5, 1.0);
+  EXPECT_LT(last_lost_s, reacquired_s);
   EXPECT_LT(run.max_error_after(frames, reacquired_s), 0.3);
-  // No estimate is output while lost: the lost frames are not in the tracked output at all.
+  // Every frame from the loss to the re-acquisition is lost: no estimate is output meanwhile.
   for (const FrameResult& f : frames) {
-    if (!f.tracked) {
-      EXPECT_GT(f.stamp_s - s.start_s(), 3.0);
-    }
+    const double t = f.stamp_s - s.start_s();
+    EXPECT_EQ(f.tracked, t < first_lost_s || t > last_lost_s) << t;
   }
 }
 
@@ -126,7 +128,9 @@ TEST(RobustTracker, AcquiresWithoutAStartPosition) {
     }
   }
   ASSERT_GE(first_tracked, 0);
-  EXPECT_LT(first_tracked, 1.5);  // after the second of scene learning
+  // Not before the second of scene learning, and soon after it.
+  EXPECT_GE(first_tracked, 1.0);
+  EXPECT_LT(first_tracked, 1.1);
   EXPECT_LT(run.max_error_after(frames, first_tracked), 0.3);
 }
 
@@ -425,6 +429,122 @@ TEST(RobustTracker, SurfaceOffsetIsUnwrittenWhenZeroAndAFraction) {
   EXPECT_THROW(
       config_from_json(nlohmann::json::parse(R"({"measurement": {"surface_offset": 1.5}})")),
       InputError);
+}
+
+}  // namespace
+}  // namespace uavtrack
+
+namespace uavtrack {
+namespace {
+
+// In flight 1.5 m up from the start; hidden from 3.0 to 3.4 s, during which it moves `side_m`
+// sideways: it reappears that far from where the track last saw it.
+FloorScene jump_scene(double side_m) {
+  FloorScene s;
+  s.hidden_from_s = 3.0;
+  s.hidden_to_s = 3.4;
+  s.path = [side_m](const FloorScene& scene, double t) {
+    return Eigen::Vector3d(8.0 + 0.4 * t, t < 3.2 ? 0.0 : side_m, scene.floor_z + 1.5);
+  };
+  return s;
+}
+
+// The robust profile, lost soon after the occlusion starts and searching only once lost.
+TrackerConfig searching(double speed_mps, double all_after_s) {
+  TrackerConfig c = profile("robust");
+  c.loss.early_search_s = 0;
+  c.loss.max_unseen_s = 0.3;
+  c.loss.search_speed_mps = speed_mps;
+  c.loss.search_all_after_s = all_after_s;
+  return c;
+}
+
+// Seconds after the start of the first frame at or after `from_s` that tracks within 0.3 m.
+double first_on_target(const FloorRun& run, const FrameResults& frames, double from_s) {
+  for (const FrameResult& f : frames) {
+    const double t = f.stamp_s - run.scene.start_s();
+    if (t >= from_s && f.tracked && run.error(f) < 0.3) return t;
+  }
+  return 1e9;
+}
+
+TEST(RobustLoss, TheSearchRegionGrowsAtTheSearchSpeed) {
+  // The region's radius is the target's radius + the gate's largest (0.25 + 1.5 m) + speed x
+  // the time since the last sight (3.0 s). The target is back 4 m sideways at 3.4 s: its
+  // nearest returns, 3.75 m away, are inside from (3.75 - 1.75) / speed on.
+  const FloorRun run{jump_scene(4.0)};
+  for (const double speed : {2.0, 4.0}) {
+    SCOPED_TRACE(speed);
+    const auto frames = track(run.scans, run.start(), searching(speed, 10.0));
+    EXPECT_NEAR(first_on_target(run, frames, 3.4), 3.0 + 2.0 / speed, 0.06);
+  }
+}
+
+TEST(RobustLoss, AfterSearchAllAfterTheWholeViewIsSearched) {
+  // A region that hardly grows (0.01 m/s) never reaches the target 4 m away: it is found when
+  // the whole view is searched, search_all_after_s after the last sight (3.0 s).
+  const FloorRun run{jump_scene(4.0)};
+  for (const double all_after : {0.8, 1.2}) {
+    SCOPED_TRACE(all_after);
+    const auto frames = track(run.scans, run.start(), searching(0.01, all_after));
+    EXPECT_NEAR(first_on_target(run, frames, 3.4), 3.0 + all_after, 0.06);
+  }
+}
+
+// The first frame that outputs no estimate, seconds after the start (1e9: none).
+double first_lost(const FloorRun& run, const FrameResults& frames) {
+  for (const FrameResult& f : frames)
+    if (!f.tracked) return f.stamp_s - run.scene.start_s();
+  return 1e9;
+}
+
+TEST(RobustLoss, ATrackWhoseUncertaintyPassesMaxSigmaIsLost) {
+  // Hidden from 3.0 s on; never lost for being unseen (max_unseen_s 100): the coasting filter's
+  // position sigma (sqrt(trace(P) / 3)) passes max_sigma_m, the larger the later.
+  FloorScene s = jump_scene(0.0);
+  s.hidden_to_s = 1e9;
+  const FloorRun run{s};
+  TrackerConfig c = profile("robust");
+  c.loss.max_unseen_s = 100;
+  c.loss.early_search_s = 0;
+  // Measured (frames every 20 ms, so +-15 ms is that frame alone): a threshold compared
+  // otherwise, or a sigma other than sqrt(trace / 3), loses the track at another frame.
+  const double expected_s[] = {3.34, 3.48};
+  const double sigmas[] = {0.3, 0.6};
+  for (int k = 0; k < 2; ++k) {
+    SCOPED_TRACE(sigmas[k]);
+    c.loss.max_sigma_m = sigmas[k];
+    const auto frames = track(run.scans, run.start(), c);
+    EXPECT_NEAR(first_lost(run, frames), expected_s[k], 0.015);
+  }
+}
+
+TEST(RobustLoss, MinPointsIsTheFewestReturnsThatMakeADetection) {
+  // Three returns on the target per scan, two scans a frame: six per window, none elsewhere
+  // (the scene is learnt). With min_points 6 every frame after the first sees the target; with
+  // 7 none does, and without a start position none ever tracks it.
+  FloorScene s;
+  s.target_points = 3;
+  s.path = [](const FloorScene& scene, double t) {
+    return Eigen::Vector3d(7.0 + 0.4 * t, -1.0 + 0.5 * t, scene.floor_z + 1.5);
+  };
+  const FloorRun run{s};
+  TrackerConfig c = profile("robust");
+  for (const int min_points : {6, 7}) {
+    SCOPED_TRACE(min_points);
+    c.loss.min_points = min_points;
+    std::size_t detected = 0;
+    for (const FrameResult& f : track(run.scans, run.start(true), c)) detected += f.detected;
+    std::size_t tracked = 0;
+    for (const FrameResult& f : track(run.scans, run.start(false), c)) tracked += f.tracked;
+    if (min_points == 6) {
+      EXPECT_GT(detected, 250u);  // of 300 frames
+      EXPECT_GT(tracked, 150u);   // after the second of scene learning
+    } else {
+      EXPECT_EQ(detected, 0u);
+      EXPECT_EQ(tracked, 0u);
+    }
+  }
 }
 
 }  // namespace

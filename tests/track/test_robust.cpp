@@ -88,8 +88,11 @@ TEST(RobustTracker, LostTrackOutputsNothingAndIsReacquired) {
     return Eigen::Vector3d(8.0, 0.8 * u - 1.6 * back, rest + std::min(t - 1.5, 1.0));
   };
   const FloorRun run{s};
-  const TrackerConfig c = profile("robust");
+  TrackerConfig c = profile("robust");
   ASSERT_EQ(c.loss.max_unseen_s, 1.0);
+  // The profile's max_sigma_m (2.5 m) is passed about when max_unseen_s is: out of the way,
+  // the loss is max_unseen_s's alone.
+  c.loss.max_sigma_m = 100;
   const auto frames = track(run.scans, run.start(), c);
   double first_lost_s = -1, last_lost_s = -1, reacquired_s = -1;
   for (const FrameResult& f : frames) {
@@ -516,6 +519,22 @@ TEST(RobustLoss, ATrackWhoseUncertaintyPassesMaxSigmaIsLost) {
     c.loss.max_sigma_m = sigmas[k];
     const auto frames = track(run.scans, run.start(), c);
     EXPECT_NEAR(first_lost(run, frames), expected_s[k], 0.015);
+  }
+}
+
+TEST(RobustLoss, ATrackUnseenForMaxUnseenIsLost) {
+  // Hidden from 3.0 s on, never lost for its uncertainty (max_sigma_m 100): lost at the first
+  // frame more than max_unseen_s after the last sight (the window of scans up to 3.0 s).
+  FloorScene s = jump_scene(0.0);
+  s.hidden_to_s = 1e9;
+  const FloorRun run{s};
+  TrackerConfig c = profile("robust");
+  c.loss.max_sigma_m = 100;
+  c.loss.early_search_s = 0;
+  for (const double unseen : {0.5, 0.8}) {
+    SCOPED_TRACE(unseen);
+    c.loss.max_unseen_s = unseen;
+    EXPECT_NEAR(first_lost(run, track(run.scans, run.start(), c)), 3.0 + unseen, 0.015);
   }
 }
 

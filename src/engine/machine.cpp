@@ -45,7 +45,9 @@ namespace {
 // Clang defines __GNUC__ too (as 4.2.1), so it is asked first.
 std::string compiler() {
 #if defined(__clang__)
-  return "Clang " __clang_version__;
+  std::string version = __clang_version__;  // "14.0.6 ": a trailing space
+  while (!version.empty() && version.back() == ' ') version.pop_back();
+  return "Clang " + version;
 #elif defined(__GNUC__)
   return "GCC " __VERSION__;
 #else

@@ -501,15 +501,19 @@ double first_lost(const FloorRun& run, const FrameResults& frames) {
   return 1e9;
 }
 
-TEST(RobustLoss, ATrackWhoseUncertaintyPassesMaxSigmaIsLost) {
-  // Hidden from 3.0 s on; never lost for being unseen (max_unseen_s 100): the coasting filter's
-  // position sigma (sqrt(trace(P) / 3)) passes max_sigma_m, the larger the later.
+// In flight, hidden from 3.0 s to the end.
+FloorScene hidden_for_good() {
   FloorScene s = jump_scene(0.0);
   s.hidden_to_s = 1e9;
-  const FloorRun run{s};
-  TrackerConfig c = profile("robust");
+  return s;
+}
+
+TEST(RobustLoss, ATrackWhoseUncertaintyPassesMaxSigmaIsLost) {
+  // Never lost for being unseen (max_unseen_s 100): the coasting filter's position sigma
+  // (sqrt(trace(P) / 3)) passes max_sigma_m, the larger the later.
+  const FloorRun run{hidden_for_good()};
+  TrackerConfig c = searching(6.0, 2.0);  // the profile's search
   c.loss.max_unseen_s = 100;
-  c.loss.early_search_s = 0;
   // Measured (frames every 20 ms, so +-15 ms is that frame alone): a threshold compared
   // otherwise, or a sigma other than sqrt(trace / 3), loses the track at another frame.
   const double expected_s[] = {3.34, 3.48};
@@ -523,14 +527,11 @@ TEST(RobustLoss, ATrackWhoseUncertaintyPassesMaxSigmaIsLost) {
 }
 
 TEST(RobustLoss, ATrackUnseenForMaxUnseenIsLost) {
-  // Hidden from 3.0 s on, never lost for its uncertainty (max_sigma_m 100): lost at the first
-  // frame more than max_unseen_s after the last sight (the window of scans up to 3.0 s).
-  FloorScene s = jump_scene(0.0);
-  s.hidden_to_s = 1e9;
-  const FloorRun run{s};
-  TrackerConfig c = profile("robust");
+  // Never lost for its uncertainty (max_sigma_m 100): lost at the first frame more than
+  // max_unseen_s after the last sight (the window of scans up to 3.0 s).
+  const FloorRun run{hidden_for_good()};
+  TrackerConfig c = searching(6.0, 2.0);  // the profile's search
   c.loss.max_sigma_m = 100;
-  c.loss.early_search_s = 0;
   for (const double unseen : {0.5, 0.8}) {
     SCOPED_TRACE(unseen);
     c.loss.max_unseen_s = unseen;

@@ -1,5 +1,6 @@
 // `uavtrack sweep`: every filter x N x mode x backend x radius combination over recordings,
 // resumable, shardable; see docs/sweep.md.
+#include <atomic>
 #include <charconv>
 #include <chrono>
 #include <condition_variable>
@@ -28,6 +29,7 @@ struct SweepCliOptions {
   std::vector<std::string> recordings, filters, trackers, modes, backends, scans_per_frame;
   std::vector<double> radii;
   bool sliding = false, quiet = false, no_timing = false;
+  std::size_t stop_self_after = 0;  // a test's seam: see --stop-self-after
 };
 
 // "a,b,c": how an axis' default is shown.
@@ -117,6 +119,12 @@ int run(const SweepCliOptions& o, const CLI::App& sub) {
   options.stop = &g_stop;
   options.timing = !o.no_timing;
   options.verify_frames = verify_frames(o.verify_frames);
+  if (o.stop_self_after > 0)
+    options.on_run_stored =
+        [after = o.stop_self_after,
+         stored = std::make_shared<std::atomic<std::size_t>>(0)](const engine::Combination&) {
+          if (++*stored == after) std::raise(SIGSTOP);
+        };
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   std::atomic<bool> finished{false};
@@ -214,6 +222,9 @@ CommandRegistration register_sweep{
           ->check(CLI::PositiveNumber);
       sub->add_option("-o,--output", o->output, "Result folder (resumed when it exists)")
           ->required();
+      // Hidden, for tests: the process stops itself (SIGSTOP) once the N-th run file is on
+      // disk, so that a test signals it at a known point (tests/cli/test_cli_sweep_signals.cpp).
+      sub->add_option("--stop-self-after", o->stop_self_after)->group("");
       on_run(sub, [o, sub] { return run(*o, *sub); });
     }};
 

@@ -74,6 +74,7 @@ struct SensorMountFile {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   double pitch_deg = 0.0;  // up: x towards +z
   double yaw_deg = 0.0;
+  std::optional<ReturnMode> return_mode;  // absent: ReturnModelConfig's (first)
 };
 
 template <class V, json_io::Either<SensorMountFile> S>
@@ -81,6 +82,7 @@ void fields(V& v, S& m) {
   v("position_m", m.position_m, json_io::required);
   v("pitch_deg", m.pitch_deg);
   v("yaw_deg", m.yaw_deg);
+  v("return_mode", m.return_mode);
 }
 
 struct PresetFile {
@@ -292,6 +294,7 @@ PreparedSimulation prepare_simulation(const fs::path& preset_file,
                      std::to_string(config.duration_s));
   config.clock_start_s = root.clock_start_s;
   if (root.no_return) config.no_return = *root.no_return;
+  if (root.sensor.return_mode) config.returns.mode = *root.sensor.return_mode;
 
   // What the recording depends on, by content: a changed file changes the hash.
   const std::string seed_text = std::to_string(config.seed);
@@ -328,7 +331,8 @@ PreparedSimulation prepare_simulation(const fs::path& preset_file,
                                        {r.divergence_vertical_deg, r.divergence_horizontal_deg},
                                        r.footprint_samples,
                                        r.min_range_m,
-                                       r.false_alarm_rate});
+                                       r.false_alarm_rate,
+                                       r.mode});
   const std::string hash = content_hash(all);
   return {Simulator(std::move(world), config), std::move(meta), hash};
 }

@@ -23,14 +23,15 @@ std::uint8_t reflectivity_byte(double reflectivity) {
   return static_cast<std::uint8_t>(std::lround(std::clamp(reflectivity, 0.0, 1.0) * 150.0));
 }
 
-bool strongest_echo(std::span<SubHit> hits, int samples, const ReturnModelConfig& config,
-                    Echo& out) {
+bool reported_echo(std::span<SubHit> hits, int samples, const ReturnModelConfig& config,
+                   Echo& out) {
   if (hits.empty() || samples <= 0) return false;
   std::sort(hits.begin(), hits.end(),
             [](const SubHit& a, const SubHit& b) { return a.range < b.range; });
   double best_energy = -1.0;
   std::size_t begin = 0;
-  while (begin < hits.size()) {
+  const bool first = config.mode == ReturnMode::first;
+  while (begin < hits.size() && !(first && best_energy >= 0.0)) {
     std::size_t end = begin + 1;
     while (end < hits.size() && hits[end].range - hits[end - 1].range <= config.echo_separation_m)
       ++end;

@@ -269,7 +269,7 @@ bool Simulator::cast_point(std::uint64_t index, std::size_t rough_cell, const Ua
   }
 
   Echo echo;
-  bool returned = strongest_echo(hits.first(hit_count), samples, rc, echo);
+  bool returned = reported_echo(hits.first(hit_count), samples, rc, echo);
   on_target = returned && echo.target;
   point.line = static_cast<std::uint8_t>(beam.laser);
   point.tag = 0;

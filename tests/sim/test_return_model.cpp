@@ -26,16 +26,48 @@ TEST(ReturnModel, ReflectivityByte) {
   EXPECT_EQ(reflectivity_byte(2.0), 150);
 }
 
+ReturnModelConfig strongest() {
+  ReturnModelConfig config;
+  config.mode = ReturnMode::strongest;
+  return config;
+}
+
 TEST(ReturnModel, StrongestEchoOfAMixedFootprint) {
-  const ReturnModelConfig config;
+  const ReturnModelConfig config = strongest();
   // Two of eight sub-rays on a near bright part, six on a dim wall far behind.
   std::vector<SubHit> hits = {{10.0, 0.8, true}, {10.05, 0.8, true}};
   for (int k = 0; k < 6; ++k) hits.push_back({40.0, 0.3, false});
   Echo echo;
-  ASSERT_TRUE(strongest_echo(hits, 8, config, echo));
+  ASSERT_TRUE(reported_echo(hits, 8, config, echo));
   EXPECT_TRUE(echo.target);  // 0.2 / 100 beats 0.225 / 1600
   EXPECT_NEAR(echo.range, 10.025, 1e-9);
   EXPECT_NEAR(echo.reflectivity, 0.2, 1e-12);  // footprint-averaged
+}
+
+// The case that decides how many returns a small UAV gives: a thin dark arm in front of a
+// bright wall. Strongest mode reports the wall, first mode the arm (the Livox default).
+TEST(ReturnModel, FirstModeReportsTheNearPartialHitThatStrongestLoses) {
+  std::vector<SubHit> hits = {{12.0, 0.08, true}, {12.01, 0.08, true}};
+  for (int k = 0; k < 6; ++k) hits.push_back({25.0, 0.6, false});
+  Echo echo;
+  ASSERT_TRUE(reported_echo(hits, 8, strongest(), echo));
+  EXPECT_FALSE(echo.target);  // 0.45 / 625 beats 0.02 / 144
+  EXPECT_NEAR(echo.range, 25.0, 1e-9);
+  ASSERT_TRUE(reported_echo(hits, 8, ReturnModelConfig{}, echo));
+  EXPECT_EQ(ReturnModelConfig{}.mode, ReturnMode::first);
+  EXPECT_TRUE(echo.target);
+  EXPECT_NEAR(echo.range, 12.005, 1e-9);
+  EXPECT_NEAR(echo.reflectivity, 0.02, 1e-12);
+}
+
+// First means the first DETECTABLE echo: one too weak for its range gives way to the next.
+TEST(ReturnModel, FirstModeSkipsANearEchoTooWeakToDetect) {
+  std::vector<SubHit> hits = {{40.0, 0.1, true}};  // 1.25 % effective: undetectable at 40 m
+  for (int k = 0; k < 7; ++k) hits.push_back({60.0, 0.5, false});
+  Echo echo;
+  ASSERT_TRUE(reported_echo(hits, 8, ReturnModelConfig{}, echo));
+  EXPECT_FALSE(echo.target);
+  EXPECT_NEAR(echo.range, 60.0, 1e-9);
 }
 
 TEST(ReturnModel, PartialHitTooWeakForItsRange) {
@@ -44,16 +76,16 @@ TEST(ReturnModel, PartialHitTooWeakForItsRange) {
   std::vector<SubHit> near = {{25.0, 0.1, true}};
   std::vector<SubHit> far = {{40.0, 0.1, true}};
   Echo echo;
-  EXPECT_TRUE(strongest_echo(near, 8, config, echo));
-  EXPECT_FALSE(strongest_echo(far, 8, config, echo));
+  EXPECT_TRUE(reported_echo(near, 8, config, echo));
+  EXPECT_FALSE(reported_echo(far, 8, config, echo));
   std::vector<SubHit> whole(8, SubHit{40.0, 0.1, true});
-  EXPECT_TRUE(strongest_echo(whole, 8, config, echo));
+  EXPECT_TRUE(reported_echo(whole, 8, config, echo));
 }
 
 TEST(ReturnModel, MinimumRange) {
   std::vector<SubHit> hits = {{0.3, 0.8, false}};
   Echo echo;
-  EXPECT_FALSE(strongest_echo(hits, 1, ReturnModelConfig{}, echo));
+  EXPECT_FALSE(reported_echo(hits, 1, ReturnModelConfig{}, echo));
 }
 
 TEST(PointRandom, CounterBasedAndWellSpread) {

@@ -1,11 +1,13 @@
 // The default recording's bytes are part of the simulator's contract: the shipped recordings
 // and every table of the docs were measured on them, so a change of the cast that moves any
 // point must come with a new kSimulatorVersion (and new hashes here). Scans of
-// open-field-paper (seed 1) as "uavtrack-sim 2" writes them: the UAV near (sub-rays across
+// open-field-paper (seed 1) as "uavtrack-sim 3" writes them: the UAV near (sub-rays across
 // the footprint), far, and the last scan.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 
@@ -37,17 +39,37 @@ std::string scan_hash(const Simulator& sim, std::size_t k) {
   return content_hash(bytes);
 }
 
-TEST(SimulatorBytes, DefaultPresetScansAreThoseOfVersion2) {
-  EXPECT_STREQ(kSimulatorVersion, "uavtrack-sim 2");
+TEST(SimulatorBytes, DefaultPresetScansAreThoseOfVersion3) {
+  EXPECT_STREQ(kSimulatorVersion, "uavtrack-sim 3");
   const PreparedSimulation p = prepare_simulation(
       find_preset("open-field-paper", fs::path(UAVTRACK_SOURCE_DIR) / "datasets"));
   const std::pair<std::size_t, const char*> expected[] = {
-      {0, "38e7b9dca726cbec"},
+      {0, "176da13f4330c76a"},  // version 2 (strongest echo): 38e7b9dca726cbec
       {150, "a98eef4b1d1aad51"},
       {2500, "9c4491dddf611708"},
       {6000, "e1fad2b21d54da08"},
       {8999, "a6283666767d228b"}};
   for (const auto& [k, hash] : expected) EXPECT_EQ(scan_hash(p.simulator, k), hash) << "scan " << k;
+}
+
+// `"return_mode": "strongest"` is version 2's cast exactly: the mode is the only change of
+// version 3, and the recording says which one it was simulated with.
+TEST(SimulatorBytes, StrongestModeIsVersion2sCast) {
+  const fs::path datasets = fs::path(UAVTRACK_SOURCE_DIR) / "datasets";
+  const fs::path dir = fs::path(::testing::TempDir()) / "uavtrack_strongest_preset";
+  fs::create_directories(dir / "presets");
+  for (const char* sub : {"scenes", "uavs", "trajectories"})
+    fs::copy(datasets / sub, dir / sub,
+             fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  nlohmann::json preset =
+      nlohmann::json::parse(std::ifstream(datasets / "presets" / "open-field-paper.json"));
+  preset["sensor"]["return_mode"] = "strongest";
+  std::ofstream(dir / "presets" / "strongest.json") << preset.dump();
+  const PreparedSimulation p = prepare_simulation(dir / "presets" / "strongest.json");
+  EXPECT_EQ(scan_hash(p.simulator, 0), "38e7b9dca726cbec");
+  EXPECT_EQ(p.meta.sensor.parameters.at("return_mode"), "strongest");
+  const PreparedSimulation first = prepare_simulation(find_preset("open-field-paper", datasets));
+  EXPECT_EQ(first.meta.sensor.parameters.at("return_mode"), "first");
 }
 
 }  // namespace

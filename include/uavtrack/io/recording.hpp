@@ -51,6 +51,16 @@ constexpr std::span<const json_io::Name<NoReturnPolicy>> names(NoReturnPolicy) {
   return kNoReturnNames;
 }
 
+// Which echo a single-return Livox reports when a footprint returns several (Livox SDK return
+// modes 0x00 "single return first" and 0x01 "single return strongest"; the ROS driver's default
+// configuration, return_mode 0, is first).
+enum class ReturnMode { first, strongest };
+inline constexpr json_io::Name<ReturnMode> kReturnModeNames[] = {
+    {ReturnMode::first, "first"}, {ReturnMode::strongest, "strongest"}};
+constexpr std::span<const json_io::Name<ReturnMode>> names(ReturnMode) {
+  return kReturnModeNames;
+}
+
 /// sensor.parameters of a "livox-horizon" recording: the simulated Horizon's return model (the
 /// simulator writes them from this list; imports of a real Horizon carry none). They are read
 /// strictly, so a corrupted key is an error rather than a silently missing noise figure. Other
@@ -62,6 +72,8 @@ struct HorizonParameters {
   int footprint_samples = 0;
   double min_range_m = 0;
   double false_alarm_rate = 0;
+  // Absent in recordings of "uavtrack-sim 2" and earlier, which reported the strongest echo.
+  ReturnMode return_mode = ReturnMode::strongest;
 };
 
 template <class V, json_io::Either<HorizonParameters> S>
@@ -73,6 +85,7 @@ void fields(V& v, S& p) {
   v("footprint_samples", p.footprint_samples, non_negative);
   v("min_range_m", p.min_range_m, non_negative);
   v("false_alarm_rate", p.false_alarm_rate, json_io::within(0, 1));
+  v("return_mode", p.return_mode);
 }
 
 struct RecordingMeta {

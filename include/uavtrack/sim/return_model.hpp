@@ -3,17 +3,24 @@
 // of a footprint that only partly falls on a surface.
 //
 // A mixed footprint (part UAV, part background) is sampled with sub-rays across the beam's
-// divergence. Sub-ray hits closer than echo_separation_m merge into one echo; the sensor, in
-// single-return mode, reports the STRONGEST echo (energy ~ covered share x reflectivity x
-// cos(incidence) / range^2), at the energy-weighted mean range of its sub-rays. That echo must
-// also be detectable: its footprint-averaged reflectivity sets its maximum range, so a
-// propeller edge filling a fifth of the footprint is seen only at short range.
+// divergence. Sub-ray hits closer than echo_separation_m merge into one echo, at the
+// energy-weighted mean range of its sub-rays (energy ~ covered share x reflectivity x
+// cos(incidence) / range^2). An echo must be detectable: its footprint-averaged reflectivity
+// sets its maximum range, so a propeller edge filling a fifth of the footprint is seen only at
+// short range. Of the detectable echoes a single-return sensor reports the FIRST (nearest; the
+// Livox default) or the STRONGEST. The difference is the UAV: a footprint that is partly UAV
+// and partly a bright wall behind it reports the UAV in first mode and, in strongest mode,
+// usually the wall, so strongest loses most of a small UAV's returns beyond ~10 m
+// (docs/simulator.md, "Which echo").
 #include <cstdint>
 #include <span>
+
+#include "uavtrack/io/recording.hpp"
 
 namespace uavtrack::sim {
 
 struct ReturnModelConfig {
+  ReturnMode mode = ReturnMode::first;
   double range_noise_m = 0.02;      // 1 sigma
   double angular_noise_deg = 0.05;  // 1 sigma, per axis
   double divergence_vertical_deg = 0.28;
@@ -44,9 +51,8 @@ struct Echo {
   bool target = false;        // most of its energy came from the UAV
 };
 
-/// The reported echo of a footprint sampled by `samples` sub-rays of which `hits` hit
-/// something (sorted or not), or false when nothing detectable returns.
-bool strongest_echo(std::span<SubHit> hits, int samples, const ReturnModelConfig& config,
-                    Echo& out);
+/// The reported echo (config.mode) of a footprint sampled by `samples` sub-rays of which `hits`
+/// hit something (sorted or not), or false when nothing detectable returns.
+bool reported_echo(std::span<SubHit> hits, int samples, const ReturnModelConfig& config, Echo& out);
 
 }  // namespace uavtrack::sim

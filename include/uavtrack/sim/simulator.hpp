@@ -25,7 +25,7 @@ namespace uavtrack::sim {
 /// reused (`simulate --reuse`) does not rest on bumping it: the provenance also records the
 /// code id (engine/code_id.hpp) of the binary that simulated it, and reuse needs both equal.
 /// 2: the recording has target_hits.csv (scans.utr is byte for byte what version 1 wrote).
-inline constexpr const char* kSimulatorVersion = "uavtrack-sim 2";
+inline constexpr const char* kSimulatorVersion = "uavtrack-sim 3";
 
 struct World {
   Scene scene;

@@ -123,7 +123,7 @@ TEST(Claims, RunsFromBeforeCoverageInViewAreJudgedOnTheirCoverage) {
   Sweep s({"kf", "ekf", "cv"});
   const auto run = [&s](const std::string& filter, int n, double ape, double coverage) {
     s.run(filter, n, ape, std::numeric_limits<double>::quiet_NaN());
-    s.data.runs.back().coverage = coverage;
+    s.data.runs.back().quality.coverage = coverage;
   };
   run("kf", 2, 0.05, 0.99);
   run("kf", 10, 0.8, 0.60);

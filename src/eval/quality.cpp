@@ -62,23 +62,26 @@ TrackQuality track_quality(const FrameResults& frames, const Trajectory& estimat
     if (i + 1 < t.size()) return t[i + 1] - t[i];
     return i > 0 ? t[i] - t[i - 1] : 1.0;
   };
+  // A NaN error (a NaN estimate) is not within D: it is a loss, never a sample that is
+  // neither within nor beyond D (the loss loop below would not advance past one).
+  const auto within = [&](std::size_t k) { return errors[k] <= options.distance_m; };
   double covered = 0, total = 0;
   for (std::size_t k = 0; k < errors.size(); ++k) {
     const double w = weight(first + k);
     total += w;
-    if (errors[k] <= options.distance_m) covered += w;
+    if (within(k)) covered += w;
   }
   q.coverage = total > 0 ? covered / total : 0.0;
 
   // Loss events: runs of samples beyond D, lasting from the run's first sample to the next
   // sample back within D (or the last ground-truth stamp).
   for (std::size_t k = 0; k < errors.size();) {
-    if (errors[k] <= options.distance_m) {
+    if (within(k)) {
       ++k;
       continue;
     }
-    std::size_t end = k;
-    while (end < errors.size() && errors[end] > options.distance_m) ++end;
+    std::size_t end = k + 1;
+    while (end < errors.size() && !within(end)) ++end;
     const double begin_s = t[first + k];
     const double end_s = end < errors.size() ? t[first + end] : t.back();
     if (end_s - begin_s > options.loss_min_s) {

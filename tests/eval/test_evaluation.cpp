@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <limits>
 
 #include "uavtrack/eval/evaluation.hpp"
 
@@ -57,6 +58,16 @@ TEST(TrackQuality, ALossRunningToTheEndCounts) {
   const auto frames = frames_with_error([](double t) { return t > 9 ? 2.0 : 0.0; });
   const auto q = track_quality(frames, estimate_in_world(frames, identity), ground_truth());
   EXPECT_EQ(q.loss_events, 1u);
+}
+
+TEST(TrackQuality, ANanEstimateIsALossNotAHang) {
+  // Issue 25 #5: a NaN error was neither within nor beyond D, and the loss loop stood still.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto frames = frames_with_error([&](double t) { return t >= 3 && t < 4 ? nan : 0.0; });
+  const auto q = track_quality(frames, estimate_in_world(frames, identity), ground_truth());
+  EXPECT_EQ(q.loss_events, 1u);
+  EXPECT_NEAR(q.time_to_first_loss_s, 3.05 - 0.05, 1e-9);
+  EXPECT_NEAR(q.coverage, 1.0 - 1.0 / 9.96, 1e-9);
 }
 
 TEST(Evaluation, EstimatesGoThroughTheExtrinsic) {

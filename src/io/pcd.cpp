@@ -104,6 +104,7 @@ PcdCloud parse_pcd(std::string_view bytes, const fs::path& source, std::int64_t 
   std::vector<std::string_view> names, sizes, types, counts;
   std::uint64_t width = 0, height = 1, points = 0;
   bool have_points = false;
+  std::size_t points_line = 0;
   std::string data_kind;
   std::size_t pos = 0, line_no = 0;
   auto fail_line = [&](const std::string& what) -> void {
@@ -140,7 +141,7 @@ PcdCloud parse_pcd(std::string_view bytes, const fs::path& source, std::int64_t 
     else if (key == "HEIGHT")
       number(height);
     else if (key == "POINTS")
-      number(points), have_points = true;
+      number(points), have_points = true, points_line = line_no;
     else if (key == "DATA") {
       if (t.size() != 1) fail_line("expected DATA ascii|binary");
       data_kind = std::string(t[0]);
@@ -150,8 +151,18 @@ PcdCloud parse_pcd(std::string_view bytes, const fs::path& source, std::int64_t 
   if (names.empty() || sizes.size() != names.size() || types.size() != names.size() ||
       (!counts.empty() && counts.size() != names.size()))
     fail_line("FIELDS, SIZE, TYPE and COUNT must list the same number of fields");
-  if (!have_points) points = width * height;
-  if (width == 0 && points > 0) fail_line("WIDTH is 0");
+  // PCL's rule: POINTS is WIDTH x HEIGHT. The product is checked for overflow first (2^64-1
+  // squared wraps to 1), then a POINTS line must agree with it.
+  std::uint64_t area = 0;
+  if (__builtin_mul_overflow(width, height, &area))
+    fail_line("WIDTH " + std::to_string(width) + " x HEIGHT " + std::to_string(height) +
+              " overflows 64 bits");
+  if (have_points && points != area)
+    throw InputError(source, at_line(points_line),
+                     "POINTS " + std::to_string(points) + " disagrees with WIDTH x HEIGHT = " +
+                         std::to_string(width) + " x " + std::to_string(height) + " = " +
+                         std::to_string(area));
+  points = area;
   std::vector<PcdField> fields;
   std::uint64_t stride = 0;
   std::size_t values_per_point = 0;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <limits>
 
 #include "import_test_support.hpp"
 #include "uavtrack/core/error.hpp"
@@ -170,6 +171,19 @@ TEST(ImportPcd, MalformedFilesNameTheLineOrByte) {
   EXPECT_NE(pcd_error(header("x y z", "4 4 4", "F F F", 1, "ascii") + "1e9 0 0\n")
                 .find("coordinate beyond"),
             std::string::npos);
+}
+
+TEST(ImportPcd, WidthTimesHeightMustNotWrapAndMustBePoints) {
+  // Issue 25 #8: 2^64-1 x 2^64-1 wrapped to 1 point, and POINTS disagreeing with it passed.
+  const std::string huge = std::to_string(std::numeric_limits<std::uint64_t>::max());
+  const std::string fields = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
+  EXPECT_EQ(pcd_error(fields + "WIDTH " + huge + "\nHEIGHT " + huge + "\nPOINTS 1\nDATA ascii\n" +
+                      "1 2 3\n"),
+            "bad.pcd: line 8: WIDTH " + huge + " x HEIGHT " + huge + " overflows 64 bits");
+  EXPECT_EQ(pcd_error(fields + "WIDTH 2\nHEIGHT 3\nPOINTS 5\nDATA ascii\n"),
+            "bad.pcd: line 7: POINTS 5 disagrees with WIDTH x HEIGHT = 2 x 3 = 6");
+  EXPECT_EQ(pcd_error(fields + "POINTS 1\nDATA ascii\n1 2 3\n"),
+            "bad.pcd: line 5: POINTS 1 disagrees with WIDTH x HEIGHT = 0 x 1 = 0");
 }
 
 TEST(ImportPcd, NoStampsIsAClearError) {

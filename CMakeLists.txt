@@ -141,7 +141,8 @@ uavtrack_layer(report DEPS uavtrack_engine uavtrack_plot)
 file(GLOB rosbag_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/rosbag/*.cpp)
 if(rosbag_sources)
   add_library(uavtrack_io_rosbag STATIC ${rosbag_sources})
-  target_include_directories(uavtrack_io_rosbag PRIVATE ${PROJECT_SOURCE_DIR}/src/io/rosbag)
+  target_include_directories(uavtrack_io_rosbag PRIVATE ${PROJECT_SOURCE_DIR}/src/io/rosbag
+                                                    ${PROJECT_SOURCE_DIR}/src/io)
   target_link_libraries(uavtrack_io_rosbag PUBLIC uavtrack_io PRIVATE uavtrack_rosbag_deps)
 endif()
 
@@ -344,7 +345,8 @@ endif()
 # `uavtrack_fuzz` (ASan + UBSan; UAVTRACK_FUZZ_TARGET picks the harness, scripts/fuzz runs each),
 # and of the corpus replay binary of the tests. Each harness needs the library holding its parser
 # (track for the tracker config, engine for sweep configs, report for sweep folders, sim for the
-# simulator's JSON, io_rosbag for bags, perf for its history inputs, else io); `uavtrack_fuzzers`
+# simulator's JSON, io_rosbag for bags, perf for its history inputs, eval for recording.json's
+# numbers, which it evaluates a run with, else io); `uavtrack_fuzzers`
 # builds the fuzzer without the rest of the project.
 file(GLOB fuzz_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_*.cpp)
 function(uavtrack_fuzz_link target name)
@@ -363,6 +365,8 @@ function(uavtrack_fuzz_link target name)
     target_link_libraries(${target} PRIVATE uavtrack_io_rosbag2)
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src/io/rosbag2
                                                  ${PROJECT_SOURCE_DIR}/src/io)
+  elseif(name STREQUAL "fuzz_recording_numbers")
+    target_link_libraries(${target} PRIVATE uavtrack_eval)
   elseif(name MATCHES "^fuzz_perf_")
     target_link_libraries(${target} PRIVATE uavtrack_perf)
   else()

@@ -51,8 +51,10 @@ int run_ape(const ApeCommandOptions& o) {
   } catch (const std::invalid_argument& e) {  // nothing associated, or degenerate alignment
     throw InputError(o.estimate, "against " + o.reference, e.what());
   }
+  const nlohmann::json result = to_json(s);
+  require_finite(result, o.estimate);
   if (o.json) {
-    std::cout << to_json(s).dump() << "\n";
+    std::cout << result.dump() << "\n";
   } else {
     print_like_evo(s, o.ape);
   }

@@ -57,8 +57,10 @@ int run_eval(const EvalOptions& o) {
   } catch (const std::invalid_argument& error) {
     throw InputError(o.estimate, "against " + o.recording, error.what());
   }
+  const nlohmann::json result = to_json(e);
+  require_finite(result, o.estimate);
   if (o.json) {
-    std::cout << to_json(e).dump() << "\n";
+    std::cout << result.dump() << "\n";
   } else {
     print(e);
   }

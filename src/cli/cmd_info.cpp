@@ -198,8 +198,10 @@ struct InfoOptions {
 int run(const InfoOptions& o) {
   const Recording rec = Recording::open(o.path, Verify::all);
   const Info info = gather(rec);
+  const nlohmann::json summary = to_json(info, rec);
+  require_finite(summary, o.path);
   if (o.json)
-    std::cout << to_json(info, rec).dump(2) << "\n";
+    std::cout << summary.dump(2) << "\n";
   else
     print_text(info, rec);
   return 0;

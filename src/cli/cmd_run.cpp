@@ -163,6 +163,10 @@ int run(const RunOptions& o) {
   const RunEvaluation& e = run.evaluation;
 
   nlohmann::json summary = to_json(e);
+  require_finite(summary, o.recording);
+  for (std::size_t k = 0; k < e.estimate_world.size(); ++k)
+    if (!e.estimate_world.positions[k].allFinite())
+      throw InputError(o.recording, "estimate " + std::to_string(k), "not finite (NaN or infinite)");
   summary["recording"] = fs::path(o.recording).filename().string();
   summary["tracker"] = o.tracker;
   summary["config"] = to_json(config);

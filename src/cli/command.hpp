@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "uavtrack/core/error.hpp"
+#include "uavtrack/io/json_reader.hpp"
 
 namespace uavtrack::cli {
 
@@ -56,6 +57,13 @@ auto naming_flags(const FlagOfField& flags, Call&& call) -> decltype(call()) {
     if (flag == flags.end()) throw;
     throw UsageError(flag->second + ": " + e.problem());
   }
+}
+
+/// What a command prints or writes holds finite numbers only (nlohmann writes NaN and inf as
+/// null): else InputError "<file>: result <key path>: not finite", exit 2, nothing written.
+inline void require_finite(const nlohmann::json& result, const std::string& file) {
+  if (auto where = json_io::first_non_finite(result))
+    throw InputError(file, "result " + *where, "not finite (NaN or infinite)");
 }
 
 }  // namespace uavtrack::cli

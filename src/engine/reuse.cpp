@@ -1,9 +1,11 @@
 #include "uavtrack/engine/reuse.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <map>
 #include <optional>
+
+#include "uavtrack/core/error.hpp"
+#include "uavtrack/io/json_reader.hpp"
 
 namespace uavtrack::engine {
 namespace fs = std::filesystem;
@@ -12,9 +14,13 @@ namespace {
 
 // A run file that is intact (names its own hash) and says which identity it holds.
 std::optional<nlohmann::json> intact_run(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  auto j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded() || !j.is_object() || !j.contains("identity") || !j["identity"].is_string() ||
+  nlohmann::json j;
+  try {
+    j = json_io::parse(read_text(path), path);  // depth-bounded: the record is copied on
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+  if (!j.is_object() || !j.contains("identity") || !j["identity"].is_string() ||
       !j.contains("code") || !j["code"].is_string() || !j.contains("hash") ||
       j["hash"] != path.stem().string())
     return std::nullopt;

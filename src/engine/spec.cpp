@@ -18,13 +18,13 @@ template <class V, json_io::Either<ApeOptions> S>
 void fields(V& v, S& ape) {
   v("align", ape.align);
   v("correct_scale", ape.correct_scale);
-  v("t_max_diff", ape.t_max_diff);
+  v("t_max_diff", ape.t_max_diff, json_io::within(0, 3600));
 }
 
 template <class V, json_io::Either<QualityOptions> S>
 void fields(V& v, S& quality) {
-  v("distance_m", quality.distance_m);
-  v("loss_min_s", quality.loss_min_s);
+  v("distance_m", quality.distance_m, json_io::Bound{0, 1e4, true});
+  v("loss_min_s", quality.loss_min_s, json_io::within(0, 86400));
 }
 
 namespace engine {

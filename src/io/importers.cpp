@@ -40,7 +40,7 @@ RecordingMeta permissive_meta() {
   // The final metadata is only known at the end; write_scan checks against this one and
   // finish() against the final one.
   RecordingMeta meta;
-  meta.scan_period_s = 1.1;
+  meta.scan_period_s = 1.0;  // the longest recording.json allows: offsets up to 4 s
   meta.sensor.lasers = 256;
   return meta;
 }
@@ -239,8 +239,9 @@ std::string file_xxh3(const fs::path& path) {
 Eigen::Matrix4d read_extrinsic(const fs::path& path) {
   const std::string text = read_text(path);
   std::vector<double> values;
-  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  if (!j.is_discarded()) {
+  // JSON when it parses as JSON (through json_io::parse, which bounds the depth), else text.
+  if (nlohmann::json::accept(text)) {
+    const nlohmann::json j = json_io::parse(text, path);
     const nlohmann::json& m =
         j.is_object() && j.contains("sensor_to_world") ? j["sensor_to_world"] : j;
     auto take = [&](const nlohmann::json& v) {
@@ -270,11 +271,8 @@ Eigen::Matrix4d read_extrinsic(const fs::path& path) {
   Eigen::Matrix4d T;
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) T(r, c) = values[static_cast<std::size_t>(4 * r + c)];
-  if (!T.allFinite() || T.row(3) != Eigen::RowVector4d(0, 0, 0, 1))
-    throw InputError(path, "matrix", "not a rigid transform (last row must be 0 0 0 1)");
-  const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
-  if (!(R.transpose() * R).isApprox(Eigen::Matrix3d::Identity(), 1e-4) || R.determinant() < 0)
-    throw InputError(path, "matrix", "the rotation is not orthonormal");
+  // The rule recording.json is read by: an extrinsic accepted here is one the recording keeps.
+  if (auto problem = rigid_transform_problem(T)) throw InputError(path, "matrix", *problem);
   return T;
 }
 

@@ -1,7 +1,9 @@
 #include "uavtrack/io/json_reader.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
+#include <vector>
 
 namespace uavtrack::json_io {
 namespace {
@@ -16,11 +18,79 @@ std::string found(const nlohmann::json& v) {
   return ", found " + std::string(v.type_name());
 }
 
+// Where the parser is, as a key path ("provenance.a[3].b"), to name a value nested too deep.
+// nlohmann's parser does not recurse, but copying, dumping and comparing a tree do, once per
+// level: a 10^6-deep provenance overflowed the stack of `uavtrack info`. So the depth is bounded
+// while parsing, before any tree that deep exists.
+class DepthGuard {
+ public:
+  explicit DepthGuard(const std::filesystem::path& source) : source_(source) {}
+
+  bool operator()(int depth, nlohmann::json::parse_event_t event, const nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    switch (event) {
+      case Event::object_start:
+      case Event::array_start:
+        // `depth` counts the containers around this one.
+        if (depth >= kMaxDepth)
+          throw InputError(source_, where(),
+                           "nested deeper than " + std::to_string(kMaxDepth) + " levels");
+        levels_.push_back({event == Event::array_start, 0, {}});
+        break;
+      case Event::key:
+        levels_.back().key = parsed.get<std::string>();
+        break;
+      case Event::object_end:
+      case Event::array_end:
+        levels_.pop_back();
+        next_element();
+        break;
+      case Event::value:
+        next_element();
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Level {
+    bool array;
+    std::size_t index;
+    std::string key;
+  };
+
+  void next_element() {
+    if (!levels_.empty() && levels_.back().array) ++levels_.back().index;
+  }
+
+  // At most ~100 characters: the first levels say where the deep value hangs.
+  std::string where() const {
+    constexpr std::size_t kShown = 96;
+    std::string path;
+    std::size_t shown = 0;
+    for (; shown < levels_.size() && path.size() <= kShown; ++shown) {
+      const Level& level = levels_[shown];
+      if (level.array)
+        path += "[" + std::to_string(level.index) + "]";
+      else
+        path += (path.empty() ? "" : ".") + level.key;
+    }
+    if (shown < levels_.size() || path.size() > kShown + 4)
+      return path.substr(0, kShown + 4) + "...";
+    return path.empty() ? "top level" : path;
+  }
+
+  const std::filesystem::path& source_;
+  std::vector<Level> levels_;
+};
+
 }  // namespace
 
 nlohmann::json parse(std::string_view text, const std::filesystem::path& source) {
   try {
-    return nlohmann::json::parse(text);
+    // DepthGuard costs ~6 % of the parse (5 MB of numbers: 52.5 -> 55.9 ms of CPU); a pre-scan
+    // for the depth costs as much.
+    return nlohmann::json::parse(text, DepthGuard(source));
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(source, at_byte(e.byte), "not valid JSON");
   } catch (const nlohmann::json::out_of_range&) {
@@ -31,6 +101,23 @@ nlohmann::json parse(std::string_view text, const std::filesystem::path& source)
 
 nlohmann::json read_file(const std::filesystem::path& path) {
   return parse(read_text(path), path);
+}
+
+std::optional<std::string> first_non_finite(const nlohmann::json& j) {
+  if (j.is_number_float()) {
+    if (std::isfinite(j.get<double>())) return std::nullopt;
+    return std::string();
+  }
+  if (!j.is_structured()) return std::nullopt;
+  std::size_t index = 0;
+  for (const auto& [key, value] : j.items()) {
+    const std::string here = j.is_array() ? "[" + std::to_string(index++) + "]" : key;
+    if (auto inner = first_non_finite(value)) {
+      if (inner->empty()) return here;
+      return here + (inner->front() == '[' ? "" : ".") + *inner;
+    }
+  }
+  return std::nullopt;
 }
 
 std::vector<std::string> file_stems(const std::filesystem::path& dir) {

@@ -13,15 +13,50 @@
 
 namespace uavtrack {
 
-MappedFile::MappedFile(const std::filesystem::path& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+namespace {
+
+const char* file_kind(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "neither a file nor a directory";
+}
+
+}  // namespace
+
+int open_regular_file(const std::filesystem::path& path) {
+  // O_NONBLOCK so that a FIFO opens at once (without it, open() waits for a writer); O_NOCTTY
+  // so that a terminal device never becomes the controlling terminal.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
   if (fd < 0) throw InputError(path, "open", std::strerror(errno));
   struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+  if (::fstat(fd, &st) != 0) {
     const int error = errno;
     ::close(fd);
-    throw InputError(path, "open",
-                     S_ISREG(st.st_mode) ? std::strerror(error) : "not a regular file");
+    throw InputError(path, "open", std::strerror(error));
+  }
+  if (!S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw InputError(path, "open", std::string("not a regular file (") + file_kind(st.st_mode) + ")");
+  }
+  // Reads of a regular file never block anyway; blocking mode keeps read()'s usual meaning.
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  return fd;
+}
+
+void require_regular_file(const std::filesystem::path& path) {
+  ::close(open_regular_file(path));
+}
+
+MappedFile::MappedFile(const std::filesystem::path& path) {
+  const int fd = open_regular_file(path);
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    const int error = errno;
+    ::close(fd);
+    throw InputError(path, "open", std::strerror(error));
   }
   size_ = static_cast<std::size_t>(st.st_size);
   if (size_ > 0) {

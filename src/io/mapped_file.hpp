@@ -7,6 +7,13 @@
 
 namespace uavtrack {
 
+/// A descriptor open for reading on the regular file `path` (the caller closes it). A FIFO,
+/// device, socket or directory is InputError "<path>: open: not a regular file (a FIFO)", found
+/// without blocking: opening a FIFO for reading waits for a writer, so the check comes first.
+int open_regular_file(const std::filesystem::path& path);
+/// open_regular_file, closed again: for readers whose library opens the file itself.
+void require_regular_file(const std::filesystem::path& path);
+
 class MappedFile {
  public:
   /// InputError "<path>: open: <reason>" when the file cannot be opened or mapped.

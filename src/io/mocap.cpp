@@ -9,6 +9,7 @@
 #include "text_file.hpp"
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/io/mocap.hpp"
+#include "uavtrack/io/trajectory.hpp"
 
 namespace uavtrack {
 namespace {
@@ -65,8 +66,10 @@ class CsvParser {
     const std::int64_t nsecs = integer(fields[columns_[1]], "nsecs", line_no);
     if (nsecs < 0 || nsecs >= kNsPerS)
       fail(line_no, "nsecs " + std::to_string(nsecs) + " not in 0..999999999");
-    if (secs < 0 || secs > INT64_MAX / kNsPerS - 1)
-      fail(line_no, "secs " + std::to_string(secs) + " out of range");
+    // The TUM file written must read back: stamps within the recording clock's 2^62 ns.
+    if (secs < 0 || static_cast<double>(secs) >= kMaxStampS - 1)
+      fail(line_no, "secs " + std::to_string(secs) + " out of range (0.." +
+                        std::to_string(static_cast<std::int64_t>(kMaxStampS) - 1) + ")");
     return {secs * kNsPerS + nsecs,
             {real(fields[columns_[2]], "x", line_no), real(fields[columns_[3]], "y", line_no),
              real(fields[columns_[4]], "z", line_no)}};
@@ -92,6 +95,9 @@ class CsvParser {
   double real(std::string_view field, const char* name, std::size_t line_no) const {
     const double value = number<double>(field, name, line_no);
     if (!std::isfinite(value)) fail(line_no, std::string("column '") + name + "' is not finite");
+    if (std::abs(value) > kMaxWorldCoordinateM)
+      fail(line_no, std::string("column '") + name + "': beyond +-1e+07 m: " +
+                        std::string(field));
     return value;
   }
 

@@ -50,6 +50,22 @@ struct RowParser {
            std::to_string(count));
   }
 
+  // Finite but huge values (1e308) made APE inf, and stamps that far apart an infinite weight.
+  void check_range(const double (&values)[kFields]) const {
+    if (std::abs(values[0]) > kMaxStampS)
+      fail("field 'timestamp': beyond the recording clock's +-" + text(kMaxStampS) + " s: " +
+           text(values[0]));
+    for (int k = 1; k <= 3; ++k)
+      if (std::abs(values[k]) > kMaxWorldCoordinateM)
+        fail("field '" + std::string(kFieldNames[k]) + "': beyond +-" + text(kMaxWorldCoordinateM) +
+             " m: " + text(values[k]));
+  }
+
+  static std::string text(double value) {
+    char buffer[32];
+    return {buffer, std::to_chars(buffer, buffer + sizeof buffer, value).ptr};
+  }
+
   double number(std::string_view field, int index) const {
     const std::string name = kFieldNames[index];
     if (field.empty()) {
@@ -84,6 +100,7 @@ Trajectory parse_tum(std::string_view text, const std::filesystem::path& source)
     const RowParser parser{source, line_no};
     double v[kFields];
     parser.parse(line, v);
+    parser.check_range(v);
     if (!trajectory.empty() && !(v[0] > trajectory.stamps.back())) {
       char previous[32];
       *std::to_chars(previous, previous + 31, trajectory.stamps.back()).ptr = '\0';
@@ -122,6 +139,9 @@ void append_tum_row(std::string& out, const Trajectory& trajectory, std::size_t 
   for (double value : values)
     if (!std::isfinite(value))
       throw std::invalid_argument("format_tum: pose " + std::to_string(i) + " is not finite");
+  if (std::abs(t) > kMaxStampS || p.cwiseAbs().maxCoeff() > kMaxWorldCoordinateM)
+    throw std::invalid_argument("format_tum: pose " + std::to_string(i) +
+                                " is beyond the reader's range (stamp, position)");
   if (i > 0 && !(t > trajectory.stamps[i - 1]))
     throw std::invalid_argument("format_tum: timestamps must increase strictly (pose " +
                                 std::to_string(i) + ")");

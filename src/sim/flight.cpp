@@ -111,10 +111,10 @@ struct WaypointFile {
 
 template <class V, json_io::Either<WaypointFile> S>
 void fields(V& v, S& w) {
-  v("t", w.t, json_io::required);
-  v("p", w.p, json_io::required);
-  v("v", w.v);
-  v("a", w.a);
+  v("t", w.t, json_io::required, detail::kDayS);
+  v("p", w.p, json_io::required, detail::kPlaceM);
+  v("v", w.v, json_io::within(-1000, 1000));  // m/s: ten times a racing drone's
+  v("a", w.a, json_io::within(-1000, 1000));  // m/s^2
   v("stop", w.stop);
 }
 

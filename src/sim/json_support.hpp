@@ -22,6 +22,14 @@ constexpr std::span<const json_io::Name<ShapeName>> names(ShapeName) {
   return kShapeNames;
 }
 
+/// Physical ranges of the simulator's files (docs/simulator.md): a scene spans at most 10 km
+/// (a recording's extrinsic reaches that far), a size is positive and no larger, an angle turns
+/// at most once either way, a time or a gap lasts at most a day.
+inline constexpr json_io::Bound kPlaceM = json_io::within(-1e4, 1e4);
+inline constexpr json_io::Bound kSizeM{0, 1e4, true};
+inline constexpr json_io::Bound kAngleDeg = json_io::within(-360, 360);
+inline constexpr json_io::Bound kDayS = json_io::within(0, 86400);
+
 /// {"shape", "centre", sizes by shape, "material" or "reflectivity", "fill", "yaw_deg" or
 /// "axis"}; "name" only labels the primitive for whoever reads the file.
 struct PrimitiveFile {
@@ -41,18 +49,17 @@ struct PrimitiveFile {
 
 template <class V, json_io::Either<PrimitiveFile> S>
 void fields(V& v, S& p) {
-  using json_io::positive;
   v("name", p.name);
   v("shape", p.shape, json_io::required);
-  v("centre", p.centre, json_io::required);
-  v("half_extents", p.half_extents, positive);
-  v("radius", p.radius, positive);
-  v("length", p.length, positive);
-  v("thickness", p.thickness, positive);
+  v("centre", p.centre, json_io::required, kPlaceM);
+  v("half_extents", p.half_extents, kSizeM);
+  v("radius", p.radius, kSizeM);
+  v("length", p.length, kSizeM);
+  v("thickness", p.thickness, kSizeM);
   v("material", p.material);
   v("reflectivity", p.reflectivity, json_io::within(0, 1));
   v("fill", p.fill, json_io::Bound{0, 1, true});
-  v("yaw_deg", p.yaw_deg);
+  v("yaw_deg", p.yaw_deg, kAngleDeg);
   v("axis", p.axis);
 }
 

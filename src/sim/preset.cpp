@@ -29,8 +29,8 @@ struct TransformFile {
 
 template <class V, json_io::Either<TransformFile> S>
 void fields(V& v, S& t) {
-  v("translation", t.translation);
-  v("yaw_deg", t.yaw_deg);
+  v("translation", t.translation, detail::kPlaceM);
+  v("yaw_deg", t.yaw_deg, detail::kAngleDeg);
 }
 
 // One of waypoints (a datasets/trajectories name or file), shared_mocap (a file of
@@ -48,8 +48,8 @@ void fields(V& v, S& t) {
   v("shared_mocap", t.shared_mocap);
   v("file", t.file);
   v("transform", t.transform);
-  v("skip_s", t.skip_s);
-  v("bridge_gap_s", t.bridge_gap_s);
+  v("skip_s", t.skip_s, detail::kDayS);
+  v("bridge_gap_s", t.bridge_gap_s, detail::kDayS);
 }
 
 enum class YawMode { velocity, fixed };
@@ -67,7 +67,7 @@ struct AttitudeFile {
 template <class V, json_io::Either<AttitudeFile> S>
 void fields(V& v, S& a) {
   v("yaw", a.yaw);
-  v("fixed_yaw_deg", a.fixed_yaw_deg);
+  v("fixed_yaw_deg", a.fixed_yaw_deg, detail::kAngleDeg);
 }
 
 struct SensorMountFile {
@@ -78,9 +78,9 @@ struct SensorMountFile {
 
 template <class V, json_io::Either<SensorMountFile> S>
 void fields(V& v, S& m) {
-  v("position_m", m.position_m, json_io::required);
-  v("pitch_deg", m.pitch_deg);
-  v("yaw_deg", m.yaw_deg);
+  v("position_m", m.position_m, json_io::required, detail::kPlaceM);
+  v("pitch_deg", m.pitch_deg, json_io::within(-90, 90));
+  v("yaw_deg", m.yaw_deg, detail::kAngleDeg);
 }
 
 struct PresetFile {
@@ -107,7 +107,7 @@ void fields(V& v, S& p) {
   v("sensor", p.sensor, required);
   v("seed", p.seed);
   v("duration_s", p.duration_s);
-  v("clock_start_s", p.clock_start_s);
+  v("clock_start_s", p.clock_start_s, json_io::within(0, kMaxStampS - 86400));  // + a day
   v("no_return", p.no_return);
 }
 

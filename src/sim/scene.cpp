@@ -156,10 +156,10 @@ struct ReliefFile {
 
 template <class V, json_io::Either<ReliefFile> S>
 void fields(V& v, S& r) {
-  v("amplitude_m", r.amplitude_m, json_io::required);
-  v("wavelength_m", r.wavelength_m, json_io::required, json_io::positive);
-  v("heading_deg", r.heading_deg);
-  v("phase_deg", r.phase_deg);
+  v("amplitude_m", r.amplitude_m, json_io::required, json_io::within(-1000, 1000));
+  v("wavelength_m", r.wavelength_m, json_io::required, detail::kSizeM);
+  v("heading_deg", r.heading_deg, detail::kAngleDeg);
+  v("phase_deg", r.phase_deg, detail::kAngleDeg);
 }
 
 struct GroundFile {
@@ -170,7 +170,7 @@ struct GroundFile {
 
 template <class V, json_io::Either<GroundFile> S>
 void fields(V& v, S& g) {
-  v("height_m", g.height_m);
+  v("height_m", g.height_m, detail::kPlaceM);
   v("material", g.material, json_io::required);
   v("relief", g.relief);
 }

@@ -50,7 +50,7 @@ template <class V, json_io::Either<UavFile> S>
 void fields(V& v, S& u) {
   v("name", u.name, json_io::required);
   v("description", u.description);
-  v("size_m", u.size_m, json_io::required, json_io::positive);
+  v("size_m", u.size_m, json_io::required, json_io::Bound{0, 100, true});  // as recording.json
   v("materials", u.materials, detail::kReflectivity);
   v("parts", u.parts, json_io::required);
 }

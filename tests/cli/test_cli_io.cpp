@@ -190,6 +190,43 @@ TEST(CliEval, BadEstimateExitsTwoWithOneLine) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
 }
 
+// Issue 25 #10: huge finite values gave APE inf (null in --json) with exit 0; now each is exit 2
+// and one line naming the file and where, before anything is printed or written.
+TEST(CliHugeValues, ApeEvalInfoAndRunExitTwoNamingWhere) {
+  const fs::path dir = scratch("huge");
+  const fs::path rec = crossing_recording(dir);
+  write_estimate(dir / "est.tum", -1, -1);
+  std::ofstream(dir / "huge.tum") << "0 1e308 0 0 0 0 0 1\n0.1 -1e308 0 0 0 0 0 1\n";
+  const std::string huge_line =
+      "uavtrack: " + (dir / "huge.tum").string() + ": line 1: field 'tx': beyond +-1e+07 m: 1e+308\n";
+  for (const std::string& args :
+       {"ape --json '" + (dir / "huge.tum").string() + "' '" + (dir / "est.tum").string() + "'",
+        "eval --json '" + rec.string() + "' '" + (dir / "huge.tum").string() + "'"}) {
+    const CliRun r = run_cli(args, dir);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(r.out, "") << args;
+    EXPECT_EQ(r.err, huge_line) << args;
+  }
+  // A recording whose metadata holds 1e308: info and run stop at the key, run writes nothing.
+  const std::string good = slurp(rec / "recording.json");
+  auto meta = nlohmann::json::parse(good);
+  meta["scan_period_s"] = 1e308;
+  std::ofstream(rec / "recording.json", std::ios::trunc) << meta.dump();
+  const std::string period_line = "uavtrack: " + (rec / "recording.json").string() +
+                                  ": scan_period_s: must be within [0.0001, 1], found 1e+308\n";
+  const CliRun info = run_cli("info --json '" + rec.string() + "'", dir);
+  EXPECT_EQ(info.code, 2);
+  EXPECT_EQ(info.err, period_line);
+  meta = nlohmann::json::parse(good);
+  meta["sensor_to_world"][0][0] = 1e300;  // the NaN estimate that made run spin (#5)
+  std::ofstream(rec / "recording.json", std::ios::trunc) << meta.dump();
+  const CliRun run = run_cli("run '" + rec.string() + "' -o '" + (dir / "out").string() + "'", dir);
+  EXPECT_EQ(run.code, 2);
+  EXPECT_EQ(run.err, "uavtrack: " + (rec / "recording.json").string() +
+                         ": sensor_to_world: beyond +-1e+15, found 1e+300\n");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 // The library names a spec's field; the command names the flag that set it, or else the key of
 // the config file it came from.
 TEST(CliSweep, SpecErrorsNameTheFlagOrTheConfigKey) {

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <optional>
 
 #include "uavtrack/io/json_reader.hpp"
 
@@ -116,6 +118,38 @@ TEST(JsonReader, ParseErrorsGiveTheByteOffset) {
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), testing::StartsWith(missing.string() + ": open: "));
   }
+}
+
+TEST(JsonReader, NestingDeeperThanTheBoundIsAnErrorNamingThePath) {
+  // Issue 25 #6: a 10^6-deep provenance overflowed the stack when the tree was copied.
+  const auto nested = [](int depth) {
+    return "{\"provenance\": {\"x\": [0, " + std::string(static_cast<std::size_t>(depth), '[') +
+           std::string(static_cast<std::size_t>(depth), ']') + "]}}";
+  };
+  EXPECT_NO_THROW(json_io::parse(nested(json_io::kMaxDepth - 3), "in.json"));  // 64 levels
+  for (const int depth : {json_io::kMaxDepth - 2, 1'000'000}) {
+    try {
+      json_io::parse(nested(depth), "in.json");
+      ADD_FAILURE() << depth << " levels accepted";
+    } catch (const InputError& e) {
+      EXPECT_THAT(e.what(), testing::StartsWith("in.json: provenance.x[1][0][0]"));
+      EXPECT_THAT(e.what(), testing::EndsWith("...: nested deeper than 64 levels"));
+      EXPECT_LT(std::string(e.what()).size(), 160u) << "the path is cut short";
+    }
+  }
+  std::string first_levels;  // of 64 arrays, the path names the first 33 (~100 characters)
+  for (int k = 0; k < 33; ++k) first_levels += "[0]";
+  EXPECT_EQ(read_error(std::string(65, '[') + "1" + std::string(65, ']')),
+            "in.json: " + first_levels + "...: nested deeper than 64 levels");
+}
+
+TEST(JsonReader, FirstNonFiniteNamesItsPath) {
+  nlohmann::json j = {{"ape", {{"rmse", 1.0}, {"max", 2.0}}}, {"list", {1.0, 2.0}}};
+  EXPECT_EQ(json_io::first_non_finite(j), std::nullopt);
+  j["list"][1] = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(json_io::first_non_finite(j), "list[1]");
+  j["ape"]["rmse"] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(json_io::first_non_finite(j), "ape.rmse");
 }
 
 TEST(JsonReader, WriteAndValidateUseTheSameFields) {

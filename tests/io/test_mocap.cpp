@@ -135,6 +135,11 @@ TEST(Mocap, MalformedRows) {
               HasSubstr(": line 2: column 'nsecs': not a number: 'zero'"));
   EXPECT_THAT(import_error("nsecs", kHeader + std::string("1,,2,,100,1000000000,w,,,1,2,3\n")),
               HasSubstr(": line 2: nsecs 1000000000 not in 0..999999999"));
+  // Issue 25 #10: huge finite values are out of range, as in TUM files.
+  EXPECT_THAT(import_error("huge", kHeader + std::string("1,,2,,100,0,w,,,1e308,2,3\n")),
+              HasSubstr(": line 2: column 'x': beyond +-1e+07 m: 1e308"));
+  EXPECT_THAT(import_error("late", kHeader + std::string("1,,2,,9000000000,0,w,,,1,2,3\n")),
+              HasSubstr(": line 2: secs 9000000000 out of range (0..4611686017)"));
 }
 
 TEST(Mocap, ReadsAllRealSequences) {

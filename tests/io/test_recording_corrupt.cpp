@@ -1,5 +1,7 @@
 // Bad input: every corruption of scans.utr / recording.json is rejected with
 // "<file>: byte N: <what>", never read as data.
+#include <sys/stat.h>
+
 #include "test_recording_support.hpp"
 
 namespace uavtrack {
@@ -105,10 +107,119 @@ TEST_F(CorruptRecording, MalformedMetadata) {
   EXPECT_THAT(open_error(dir_), HasSubstr("no_return: expected one of \"dropped\", \"flagged\""));
 }
 
+// Issue 25 #10: only finiteness was checked, so a scan period of 4 s or 1e308 and a point rate,
+// field of view or start position of 1e308 were read as metadata.
+TEST_F(CorruptRecording, NumbersOutsideTheirPhysicalRange) {
+  const nlohmann::json good = nlohmann::json::parse(read_bytes(dir_ / "recording.json"));
+  const auto error_with = [&](const nlohmann::json::json_pointer& key, const nlohmann::json& value) {
+    nlohmann::json meta = good;
+    meta[key] = value;
+    write_bytes(dir_ / "recording.json", meta.dump());
+    const std::string message = open_error(dir_);
+    write_bytes(dir_ / "recording.json", good.dump());
+    return message.substr(message.find(": ") + 2);  // after the file
+  };
+  using P = nlohmann::json::json_pointer;
+  EXPECT_EQ(error_with(P("/scan_period_s"), 4.0),
+            "scan_period_s: must be within [0.0001, 1], found 4.0");
+  EXPECT_EQ(error_with(P("/scan_period_s"), 1e308),
+            "scan_period_s: must be within [0.0001, 1], found 1e+308");
+  EXPECT_EQ(error_with(P("/scan_period_s"), 1e-9),
+            "scan_period_s: must be within [0.0001, 1], found 1e-09");
+  EXPECT_EQ(error_with(P("/sensor/point_rate_hz"), 1e308),
+            "sensor.point_rate_hz: must be within (0, 1e+08], found 1e+308");
+  EXPECT_EQ(error_with(P("/sensor/fov_horizontal_deg"), 1e308),
+            "sensor.fov_horizontal_deg: must be within (0, 360], found 1e+308");
+  EXPECT_EQ(error_with(P("/sensor/fov_vertical_deg"), -5),
+            "sensor.fov_vertical_deg: must be within (0, 180], found -5.0");
+  EXPECT_EQ(error_with(P("/target/size_m"), 1e300),
+            "target.size_m: must be within (0, 100], found 1e+300");
+  EXPECT_EQ(error_with(P("/target/bounding_radius_m"), 0.0),
+            "target.bounding_radius_m: must be within (0, 100], found 0.0");
+  EXPECT_THAT(error_with(P("/initial_position_world/1"), 1e308),
+              StartsWith("initial_position_world: must be within [-1e+07, 1e+07], found"));
+  EXPECT_THAT(error_with(P("/initial_time_s"), -1e300), StartsWith("initial_time_s: must be within"));
+  EXPECT_THAT(error_with(P("/sensor/parameters/range_noise_m"), 1e308),
+              StartsWith("sensor.parameters.range_noise_m: must be within"));
+  EXPECT_EQ(Recording::open(dir_).scan_count(), kScans) << "the good metadata still reads";
+}
+
+TEST_F(CorruptRecording, TheExtrinsicMustBeRigid) {
+  const nlohmann::json good = nlohmann::json::parse(read_bytes(dir_ / "recording.json"));
+  const auto error_with = [&](const Eigen::Matrix4d& transform) {
+    nlohmann::json meta = good;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) meta["sensor_to_world"][r][c] = transform(r, c);
+    write_bytes(dir_ / "recording.json", meta.dump());
+    const std::string message = open_error(dir_);
+    return message.substr(message.find(": ") + 2);
+  };
+  // The 1e300 entries whose NaN estimate made `run` spin (issue 25 #5), and a mere 1e5.
+  Eigen::Matrix4d huge = Eigen::Matrix4d::Identity();
+  huge.topLeftCorner<3, 3>() *= 1e300;
+  EXPECT_EQ(error_with(huge), "sensor_to_world: beyond +-1e+15, found 1e+300");
+  huge = Eigen::Matrix4d::Identity();
+  huge.topLeftCorner<3, 3>() *= 1e5;
+  EXPECT_EQ(error_with(huge),
+            "sensor_to_world: the rotation is not orthonormal (R^T R differs from I by 1e+10, at "
+            "most 1e-06)");
+  Eigen::Matrix4d loose = Eigen::Matrix4d::Identity();
+  loose(0, 1) = 1e-5;
+  EXPECT_THAT(error_with(loose), StartsWith("sensor_to_world: the rotation is not orthonormal"));
+  Eigen::Matrix4d mirror = Eigen::Matrix4d::Identity();
+  mirror(2, 2) = -1;
+  EXPECT_EQ(error_with(mirror), "sensor_to_world: the rotation is a reflection (determinant -1)");
+  Eigen::Matrix4d far = Eigen::Matrix4d::Identity();
+  far(0, 3) = 8000;
+  far(1, 3) = 8000;
+  EXPECT_EQ(error_with(far), "sensor_to_world: the translation is 1.13e+04 m, beyond 1e+04 m");
+  Eigen::Matrix4d projective = Eigen::Matrix4d::Identity();
+  projective(3, 0) = 0.5;
+  EXPECT_EQ(error_with(projective),
+            "sensor_to_world: not a rigid transform (last row must be 0 0 0 1)");
+  Eigen::Matrix4d turned = Eigen::Matrix4d::Identity();  // a rotation written to 7 digits reads
+  turned.topLeftCorner<2, 2>() << 0.8660254, -0.5, 0.5, 0.8660254;
+  turned(0, 3) = 9999;
+  write_bytes(dir_ / "recording.json", [&] {
+    nlohmann::json meta = good;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) meta["sensor_to_world"][r][c] = turned(r, c);
+    return meta.dump();
+  }());
+  EXPECT_EQ(Recording::open(dir_).meta().sensor_to_world, turned);
+}
+
+TEST_F(CorruptRecording, DeepProvenanceIsAnErrorNotAStackOverflow) {
+  // Issue 25 #6: 10^6 levels (2 MB) overflowed the stack when the provenance was copied.
+  const std::string deep = std::string(1'000'000, '[') + std::string(1'000'000, ']');
+  write_bytes(dir_ / "recording.json", R"({"format_version": 1, "provenance": {"source": )" + deep +
+                                           "}}");
+  EXPECT_THAT(open_error(dir_), StartsWith((dir_ / "recording.json").string() +
+                                           ": provenance.source[0][0][0]"));
+  EXPECT_THAT(open_error(dir_), HasSubstr("nested deeper than 64 levels"));
+}
+
 TEST_F(CorruptRecording, MissingScanFile) {
   fs::remove(scans());
   const std::string message = open_error(dir_);
   EXPECT_THAT(message, StartsWith(scans().string() + ": open: "));
+}
+
+TEST_F(CorruptRecording, AFifoOrADeviceIsRefusedWithoutBlocking) {
+  // Issue 25 #7: open() came before the regular-file check, and a FIFO's open waits for a
+  // writer that never comes.
+  for (const char* file : {"scans.utr", "recording.json"}) {
+    SCOPED_TRACE(file);
+    write_recording(dir_, kScans, kPoints);
+    fs::remove(dir_ / file);
+    ASSERT_EQ(::mkfifo((dir_ / file).c_str(), 0600), 0);
+    EXPECT_EQ(open_error(dir_), (dir_ / file).string() + ": open: not a regular file (a FIFO)");
+    fs::remove(dir_ / file);
+  }
+  write_recording(dir_, kScans, kPoints);
+  fs::create_symlink("/dev/null", dir_ / "groundtruth.tum");
+  EXPECT_EQ(open_error(dir_),
+            (dir_ / "groundtruth.tum").string() + ": open: not a regular file (a character device)");
 }
 
 TEST_F(CorruptRecording, FlippedFileHeaderChecksumByte) {

@@ -83,6 +83,21 @@ TEST(Tum, UnparsableNumbers) {
   EXPECT_THAT(parse_error("1 0 0 1.5x 0 0 0 1\n"), HasSubstr("not a number: '1.5x'"));
 }
 
+TEST(Tum, HugeFiniteValuesAreOutOfRange) {
+  // Issue 25 #10: positions of 1e308 passed the finiteness check and made APE inf.
+  EXPECT_EQ(parse_error(std::string(kGood) + "2 1e308 0 0 0 0 0 1\n"),
+            "traj.tum: line 2: field 'tx': beyond +-1e+07 m: 1e+308");
+  EXPECT_EQ(parse_error("1 0 0 -2e7 0 0 0 1\n"),
+            "traj.tum: line 1: field 'tz': beyond +-1e+07 m: -2e+07");
+  EXPECT_THAT(parse_error("1e300 0 0 0 0 0 0 1\n"),
+              HasSubstr("line 1: field 'timestamp': beyond the recording clock's"));
+  // The largest stamps and coordinates still read (UTM northings, 2^62 ns).
+  EXPECT_EQ(parse_tum("4611686018 0 9999999 -1e7 0 0 0 1\n", "traj.tum").size(), 1u);
+  Trajectory far;
+  far.push_back(1.0, {2e7, 0, 0});
+  EXPECT_THROW(format_tum(far), std::invalid_argument) << "the writer refuses it too";
+}
+
 TEST(Tum, WriteThenReadIsBitForBit) {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> any(-100.0, 100.0);
@@ -90,7 +105,7 @@ TEST(Tum, WriteThenReadIsBitForBit) {
   double stamp = 1690461928.4634039;
   for (int i = 0; i < 500; ++i) {
     stamp = std::nextafter(stamp + 0.01 * std::abs(any(rng)) / 100.0, 2e9);
-    t.push_back(stamp, {any(rng), any(rng) * 1e-9, any(rng) * 1e9},
+    t.push_back(stamp, {any(rng), any(rng) * 1e-9, any(rng) * 1e4},  // 1e4: within 1e7 m
                 Eigen::Quaterniond(any(rng), any(rng), any(rng), any(rng)).normalized());
   }
   const auto path = std::filesystem::path(::testing::TempDir()) / "uavtrack_roundtrip.tum";

@@ -41,10 +41,18 @@ std::string read_text(const std::filesystem::path& path);
 
 namespace json_io {
 
-/// Parses `text`; InputError "<source>: byte N: not valid JSON" at the offending byte.
+/// The deepest nesting of objects and arrays in any JSON input (far more than any file written
+/// here needs): deeper is InputError "<source>: <key path>: nested deeper than 64 levels".
+inline constexpr int kMaxDepth = 64;
+
+/// Parses `text`; InputError "<source>: byte N: not valid JSON" at the offending byte, and
+/// nothing nested deeper than kMaxDepth.
 nlohmann::json parse(std::string_view text, const std::filesystem::path& source);
 /// read_text + parse.
 nlohmann::json read_file(const std::filesystem::path& path);
+/// The key path ("ape.rmse", "a[2]") of the first number of `j` that is NaN or infinite, or
+/// nullopt: what a result must not hold (dump() would write it as null).
+std::optional<std::string> first_non_finite(const nlohmann::json& j);
 /// The names without ".json" of the JSON files in `dir` (presets, tracker profiles), sorted;
 /// none when `dir` cannot be read.
 std::vector<std::string> file_stems(const std::filesystem::path& dir);
@@ -79,6 +87,11 @@ constexpr Bound at_least(double low) {
 constexpr Bound within(double low, double high) {
   return {low, high};
 }
+
+/// Every floating-point field, beside its own rule, is within +-kMaxMagnitude: past it a few
+/// products overflow to inf (1e308 as a noise sigma, a size or a duration), so a field without
+/// a physical range still cannot carry one into a result.
+inline constexpr double kMaxMagnitude = 1e15;
 
 namespace detail {
 
@@ -133,6 +146,9 @@ std::optional<std::string> violation(const T& value, const Rules&... rules) {
           broken = rule.rule() + ", found " + nlohmann::json(value).dump();
     };
     (test(rules), ...);
+    if constexpr (std::is_floating_point_v<T>)
+      if (!broken && std::abs(value) > kMaxMagnitude)
+        broken = "beyond +-1e+15, found " + nlohmann::json(value).dump();
     return broken;
   } else if constexpr (IsMatrix<T>::value) {
     for (Eigen::Index k = 0; k < value.size(); ++k)

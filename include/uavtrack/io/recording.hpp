@@ -66,12 +66,13 @@ struct HorizonParameters {
 
 template <class V, json_io::Either<HorizonParameters> S>
 void fields(V& v, S& p) {
-  const json_io::Bound non_negative = json_io::at_least(0);
-  v("range_noise_m", p.range_noise_m, non_negative);
-  v("angular_noise_deg", p.angular_noise_deg, non_negative);
-  v("divergence_deg", p.divergence_deg, non_negative);
-  v("footprint_samples", p.footprint_samples, non_negative);
-  v("min_range_m", p.min_range_m, non_negative);
+  // Physical ranges (docs/recording-format.md, "Ranges"): a Horizon's are a few cm, 0.1 deg
+  // and 0.5 m; these leave room for any simulated sensor, not for 1e308.
+  v("range_noise_m", p.range_noise_m, json_io::within(0, 10));
+  v("angular_noise_deg", p.angular_noise_deg, json_io::within(0, 10));
+  v("divergence_deg", p.divergence_deg, json_io::within(0, 10));
+  v("footprint_samples", p.footprint_samples, json_io::within(0, 1024));
+  v("min_range_m", p.min_range_m, json_io::within(0, 1000));
   v("false_alarm_rate", p.false_alarm_rate, json_io::within(0, 1));
 }
 
@@ -88,6 +89,13 @@ struct RecordingMeta {
       nlohmann::json::object();  // simulator preset/seed/trajectory, or importer/source/hash
   std::string notes;
 };
+
+/// A sensor-to-world transform is rigid: finite, last row 0 0 0 1, rotation orthonormal to
+/// kRigidTolerance (each entry of R^T R - I) with determinant +1, translation within
+/// kMaxTranslationM. Else what is wrong with it.
+inline constexpr double kRigidTolerance = 1e-6;
+inline constexpr double kMaxTranslationM = 1e4;
+std::optional<std::string> rigid_transform_problem(const Eigen::Matrix4d& transform);
 
 nlohmann::json to_json(const RecordingMeta& meta);
 /// Keys are the field names, nested as the structs are; absent keys take their defaults (hand-

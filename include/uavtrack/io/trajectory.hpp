@@ -12,6 +12,13 @@
 
 namespace uavtrack {
 
+/// The largest |coordinate| of a world position (TUM files, ground truth, a recording's initial
+/// position): 10 000 km holds every Earth-fixed frame (ECEF, UTM northings up to 1e7 m), and
+/// sums of squares of errors over a billion poses stay finite.
+inline constexpr double kMaxWorldCoordinateM = 1e7;
+/// The largest |stamp| in seconds: the recording format's clock, 2^62 ns.
+inline constexpr double kMaxStampS = 4611686018.427387904;
+
 struct Trajectory {
   // File-backed (io/scratch_vector.hpp): a ground truth or an estimate is as long as its recording.
   ScratchVector<double> stamps;  // seconds, strictly increasing
@@ -29,7 +36,8 @@ struct Trajectory {
 };
 
 /// Parses TUM text: `t tx ty tz qx qy qz qw`, single spaces, `#` comment lines, strictly
-/// increasing stamps, unit quaternions (|q| within 1e-3 of 1, then normalised).
+/// increasing stamps within kMaxStampS, positions within kMaxWorldCoordinateM, unit quaternions
+/// (|q| within 1e-3 of 1, then normalised).
 /// Throws InputError naming `source` and the line.
 Trajectory parse_tum(std::string_view text, const std::filesystem::path& source);
 Trajectory read_tum(const std::filesystem::path& path);

@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mapped_file.hpp"
 #include "uavtrack/core/error.hpp"
 
 namespace uavtrack {
@@ -206,6 +207,7 @@ class BagChecker {
 }  // namespace
 
 void check_bag_records(const std::filesystem::path& bag) {
+  require_regular_file(bag);  // a FIFO would block the checker's and rosbag's reads
   BagChecker(bag).check();
 }
 

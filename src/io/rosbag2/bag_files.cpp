@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "mapped_file.hpp"
 #include "mcap_records.hpp"
 #include "text_file.hpp"
 #include "uavtrack/core/error.hpp"
@@ -16,6 +17,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string magic_of(const fs::path& path) {
+  require_regular_file(path);  // a FIFO would block the read below
   char bytes[16] = {};
   std::ifstream(path, std::ios::binary).read(bytes, sizeof bytes);
   if (std::memcmp(bytes, kMcapMagic, 8) == 0) return "mcap";
@@ -72,7 +74,7 @@ std::vector<fs::path> rosbag2_files(const fs::path& bag) {
 }
 
 std::unique_ptr<Ros2Storage> open_storage(const fs::path& file) {
-  if (!fs::is_regular_file(file)) throw InputError(file, "open", "no such file");
+  require_regular_file(file);
   std::string format = magic_of(file);
   if (format.empty()) format = file.extension() == ".db3" ? "sqlite3" : "mcap";
   return format == "mcap" ? open_mcap(file) : open_sqlite(file);

@@ -150,7 +150,7 @@ TEST(CliEval, BadEstimateExitsTwoWithOneLine) {
 // Issue 25 #10: huge finite values gave APE inf (null in --json) with exit 0; now each is exit 2
 // and one line naming the file and where, before anything is printed or written.
 TEST(CliHugeValues, ApeEvalInfoAndRunExitTwoNamingWhere) {
-  const fs::path dir = scratch("huge");
+  const fs::path dir = scratch_dir("huge");
   const fs::path rec = crossing_recording(dir);
   write_estimate(dir / "est.tum", -1, -1);
   std::ofstream(dir / "huge.tum") << "0 1e308 0 0 0 0 0 1\n0.1 -1e308 0 0 0 0 0 1\n";

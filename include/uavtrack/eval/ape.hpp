@@ -21,7 +21,7 @@ template <class V, json_io::Either<ApeOptions> S>
 void fields(V& v, S& ape) {
   v("align", ape.align);
   v("correct_scale", ape.correct_scale);
-  v("t_max_diff", ape.t_max_diff);
+  v("t_max_diff", ape.t_max_diff, json_io::within(0, 3600));
 }
 
 struct Association {

@@ -24,8 +24,8 @@ struct QualityOptions {
 
 template <class V, json_io::Either<QualityOptions> S>
 void fields(V& v, S& quality) {
-  v("distance_m", quality.distance_m, json_io::positive);
-  v("loss_min_s", quality.loss_min_s, json_io::at_least(0));
+  v("distance_m", quality.distance_m, json_io::Bound{0, 1e4, true});
+  v("loss_min_s", quality.loss_min_s, json_io::within(0, 86400));
   // Written only when set: the sweeps' hashes from before these were keys keep their bytes.
   if (!json_io::writing<V> || quality.max_age_s != QualityOptions{}.max_age_s)
     v("max_age_s", quality.max_age_s, json_io::positive);

@@ -20,6 +20,7 @@
 #include "uavtrack/perf/trend.hpp"
 #include "uavtrack/search/neighbor_search.hpp"
 #include "uavtrack/sim/preset.hpp"
+#include "uavtrack/track/filter_registry.hpp"
 #include "uavtrack/track/tracker.hpp"
 
 namespace uavtrack::cli {
@@ -247,7 +248,7 @@ CommandRegistration register_perf{
       auto r = std::make_shared<ReplayOptions>();
       replay->add_option("--rec", r->recording, "Recording directory")->required();
       replay->add_option("--backend", r->backend, "Search backend")->capture_default_str();
-      replay->add_option("--filter", r->filter, "kf | ekf | cv | cv-ekf | imm")
+      replay->add_option("--filter", r->filter, filter_names_help())
           ->capture_default_str();
       replay->add_option("--scans", r->scans_per_frame, "N: scans per frame")
           ->capture_default_str()

@@ -19,6 +19,7 @@
 #include "uavtrack/eval/trackable_recording.hpp"
 #include "uavtrack/io/atomic_file.hpp"
 #include "uavtrack/sim/preset.hpp"
+#include "uavtrack/track/filter_registry.hpp"
 #include "uavtrack/track/profile.hpp"
 
 namespace uavtrack::cli {
@@ -198,7 +199,7 @@ CommandRegistration register_run{
                     "Ignore the recording's start position: the tracker acquires the target "
                     "itself (needs a profile with loss handling, e.g. robust)");
       sub->add_option("--filter", o->filter,
-                      "kf | ekf | cv | cv-ekf | imm | cv-naive (default kf)");
+                      filter_names_help() + " (default kf)");
       o->scans_opt = sub->add_option(
           "--scans", o->scans_per_frame,
           "N scans integrated per frame (default 2), or 'adaptive': N chosen per frame");

@@ -14,6 +14,7 @@
 #include "uavtrack/engine/store.hpp"
 #include "uavtrack/io/json_reader.hpp"
 #include "uavtrack/sim/preset.hpp"
+#include "uavtrack/track/filter_registry.hpp"
 #include "uavtrack/track/profile.hpp"
 
 namespace uavtrack::cli {
@@ -159,7 +160,7 @@ CommandRegistration register_sweep{
       sub->add_option("REC", o->recordings, "Recording directories");
       sub->add_option("--config", o->config, "JSON sweep config (axes and tracker parameters)")
           ->check(CLI::ExistingFile);
-      sub->add_option("--filters", o->filters, "Filters: kf,ekf,cv,cv-ekf,imm,cv-naive")
+      sub->add_option("--filters", o->filters, "Filters: " + filter_names_help(","))
           ->delimiter(',');
       sub->add_option("--trackers", o->trackers,
                       "Tracker profiles swept side by side (datasets/trackers: " +

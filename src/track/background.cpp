@@ -74,11 +74,6 @@ const VoxelTimes::Entry* VoxelTimes::find(std::uint64_t key) const {
   }
 }
 
-void VoxelTimes::clear() {
-  slots_.assign(1024, Entry{});
-  size_ = 0;
-}
-
 void VoxelTimes::grow() {
   std::vector<Entry> old(slots_.size() * 2);
   old.swap(slots_);

@@ -4,7 +4,18 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "uavtrack/track/filter_registry.hpp"
+
 namespace uavtrack {
+
+template <class V, json_io::Either<CvParams> S>
+void fields(V& v, S& cv) {
+  using json_io::positive;
+  v("velocity_baseline_s", cv.velocity_baseline_s, positive);
+  v("max_speed_mps", cv.max_speed_mps, positive);
+  v("radius_growth_mps", cv.radius_growth_mps, json_io::at_least(0));
+  v("max_radius_m", cv.max_radius_m, positive);
+}
 
 DetectionTracker::DetectionTracker(const CvParams& params, double stamp_s,
                                    const Eigen::Vector3d& position)
@@ -63,7 +74,8 @@ Eigen::Vector3d DetectionTracker::extrapolate(double stamp_s) const {
 
 Eigen::Matrix3d DetectionTracker::position_covariance(double stamp_s) const {
   constexpr double kDetectionSigmaM = 0.1;  // a centroid of a few surface points
-  const double sigma = kDetectionSigmaM + params_.radius_growth_mps * (stamp_s - last_detection_s());
+  const double sigma =
+      kDetectionSigmaM + params_.radius_growth_mps * (stamp_s - last_detection_s());
   return Eigen::Matrix3d::Identity() * sigma * sigma;
 }
 
@@ -71,5 +83,15 @@ double DetectionTracker::search_radius(double stamp_s, double base_m) const {
   const double widened = base_m + params_.radius_growth_mps * (stamp_s - last_detection_s());
   return std::min(widened, std::max(base_m, params_.max_radius_m));
 }
+
+extern const FilterEntry kCvFilter{
+    FilterKind::cv,
+    "cv",
+    "the paper's tracking by detection: the estimate is the detection",
+    [](const FilterParams& p, double stamp_s, const Eigen::Vector3d& position) {
+      return std::unique_ptr<Filter>(new DetectionTracker(p.get<CvParams>(), stamp_s, position));
+    },
+    [](const FilterParams&) { return 0.0; },  // no noise model
+    [] { return own_params<CvParams>("cv", FilterKind::cv, ParamsWritten::when_chosen); }};
 
 }  // namespace uavtrack

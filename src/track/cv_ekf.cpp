@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "uavtrack/track/filter_registry.hpp"
 #include "uavtrack/track/kf.hpp"
 #include "uavtrack/track/position_update.hpp"
 
@@ -54,5 +55,14 @@ Eigen::Matrix3d CvExtendedKalmanFilter::position_covariance(double stamp_s) cons
   return (F * P_ * F.transpose() + KalmanFilter::process_noise(params_.sigma_a, dt))
       .topLeftCorner<3, 3>();
 }
+
+extern const FilterEntry kCvEkfFilter{
+    FilterKind::cv_ekf, "cv-ekf",
+    "the EKF's machinery with the KF's model and parameters (equals kf)",
+    [](const FilterParams& p, double stamp_s, const Eigen::Vector3d& position) {
+      return std::unique_ptr<Filter>(
+          new CvExtendedKalmanFilter(p.get<KfParams>(), stamp_s, position));
+    },
+    [](const FilterParams& p) { return p.get<KfParams>().sigma_z; }};
 
 }  // namespace uavtrack

@@ -3,6 +3,8 @@
 
 #include <stdexcept>
 
+#include "uavtrack/track/filter_registry.hpp"
+
 namespace uavtrack {
 
 ConstantVelocityTracker::ConstantVelocityTracker(double stamp_s, const Eigen::Vector3d& position)
@@ -47,5 +49,13 @@ void ConstantVelocityTracker::miss(MissPolicy policy) {
   anchor_ = estimate_ = previous_estimate_;
   anchor_s_ = stamp_s_;
 }
+
+extern const FilterEntry kCvNaiveFilter{
+    FilterKind::cv_naive, "cv-naive",
+    "the first, literal reading of the paper's CV (a baseline: it runs away)",
+    [](const FilterParams&, double stamp_s, const Eigen::Vector3d& position) {
+      return std::unique_ptr<Filter>(new ConstantVelocityTracker(stamp_s, position));
+    },
+    [](const FilterParams&) { return 0.0; }};  // no noise model, no parameters
 
 }  // namespace uavtrack

@@ -13,9 +13,35 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "uavtrack/track/covariance_only_ekf.hpp"
+#include "uavtrack/track/filter_registry.hpp"
+#include "uavtrack/track/kf.hpp"
 #include "uavtrack/track/position_update.hpp"
 
 namespace uavtrack {
+
+inline constexpr json_io::Name<EkfModel> kEkfModelNames[] = {
+    {EkfModel::ctrv, "ctrv"}, {EkfModel::covariance_only, "covariance-only"}};
+constexpr std::span<const json_io::Name<EkfModel>> names(EkfModel) {
+  return kEkfModelNames;
+}
+
+template <class V, json_io::Either<EkfParams> S>
+void fields(V& v, S& ekf) {
+  using json_io::positive;
+  v("model", ekf.model);
+  v("sigma_a", ekf.sigma_a, positive);
+  v("sigma_cross_acc", ekf.sigma_cross_acc, positive);
+  v("heading_speed", ekf.heading_speed, positive);
+  v("sigma_yaw_acc", ekf.sigma_yaw_acc, positive);
+  v("sigma_vz_acc", ekf.sigma_vz_acc, positive);
+  v("sigma_z", ekf.sigma_z, positive);
+  v("initial_pos_sigma", ekf.initial_pos_sigma, positive);
+  v("initial_speed_sigma", ekf.initial_speed_sigma, positive);
+  v("initial_yaw_sigma", ekf.initial_yaw_sigma, positive);
+  v("initial_yaw_rate_sigma", ekf.initial_yaw_rate_sigma, positive);
+  v("initial_vz_sigma", ekf.initial_vz_sigma, positive);
+}
 namespace {
 
 constexpr double kSeriesBelow = 1e-3;  // |a| below: series (error < a^4/120 ~ 1e-14)
@@ -131,7 +157,7 @@ void ExtendedKalmanFilter::update_scaled(const Eigen::Vector3d& z, double noise_
 }
 
 ExtendedKalmanFilter::State ExtendedKalmanFilter::velocity_as_vector(const State& prior,
-                                                                      const State& linear) {
+                                                                     const State& linear) {
   // The linear update corrects (v, yaw) along the prior's Jacobian d(vx, vy)/d(v, yaw), which
   // holds for small corrections only: a heading correction of dyaw at speed v stands for a
   // velocity change of v dyaw across the heading, but added to yaw it turns the whole velocity,
@@ -186,5 +212,23 @@ Eigen::Matrix3d ExtendedKalmanFilter::position_covariance(double stamp_s) const 
 void ExtendedKalmanFilter::miss(MissPolicy policy) {
   if (policy == MissPolicy::hold) x_ = x_before_predict_;
 }
+
+extern const FilterEntry kEkfFilter{
+    FilterKind::ekf,
+    "ekf",
+    "extended Kalman filter, constant turn rate and velocity (ekf.model covariance-only: the "
+    "authors' covariance-only EKF on the KF's parameters)",
+    [](const FilterParams& p, double stamp_s, const Eigen::Vector3d& position) {
+      const EkfParams& ekf = p.get<EkfParams>();
+      if (ekf.model == EkfModel::covariance_only)
+        return std::unique_ptr<Filter>(
+            new CovarianceOnlyEkf(p.get<KfParams>(), ekf, stamp_s, position));
+      return std::unique_ptr<Filter>(new ExtendedKalmanFilter(ekf, stamp_s, position));
+    },
+    [](const FilterParams& p) {
+      const EkfParams& ekf = p.get<EkfParams>();
+      return ekf.model == EkfModel::covariance_only ? p.get<KfParams>().sigma_z : ekf.sigma_z;
+    },
+    [] { return own_params<EkfParams>("ekf", FilterKind::ekf, ParamsWritten::always); }};
 
 }  // namespace uavtrack

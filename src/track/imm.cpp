@@ -4,9 +4,23 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "uavtrack/track/filter_registry.hpp"
 #include "uavtrack/track/position_update.hpp"
 
 namespace uavtrack {
+
+template <class V, json_io::Either<ImmParams> S>
+void fields(V& v, S& imm) {
+  using json_io::positive;
+  v("sigma_a_calm", imm.sigma_a_calm, positive);
+  v("sigma_a_manoeuvre", imm.sigma_a_manoeuvre, positive);
+  v("calm_mean_s", imm.calm_mean_s, positive);
+  v("manoeuvre_mean_s", imm.manoeuvre_mean_s, positive);
+  v("sigma_z", imm.sigma_z, positive);
+  v("initial_pos_sigma", imm.initial_pos_sigma, positive);
+  v("initial_vel_sigma", imm.initial_vel_sigma, positive);
+  v("initial_calm_prob", imm.initial_calm_prob, json_io::within(0.0, 1.0));
+}
 namespace {
 
 KfParams model_params(const ImmParams& p, double sigma_a) {
@@ -59,7 +73,7 @@ InteractingMultipleModel::Model InteractingMultipleModel::mixture(const Models& 
 }
 
 InteractingMultipleModel::Prediction InteractingMultipleModel::predicted(double dt,
-                                                                      double noise_scale) const {
+                                                                         double noise_scale) const {
   const Transition T = transition(params_, dt);
   Prediction out;
   out.mu = T.transpose() * mu_;  // the modes' probabilities before the next measurement
@@ -69,7 +83,8 @@ InteractingMultipleModel::Prediction InteractingMultipleModel::predicted(double 
     Model start = models_[j];
     if (out.mu[j] > 0) start = mixture(models_, T.col(j).cwiseProduct(mu_) / out.mu[j]);
     out.models[j].x = F * start.x;
-    out.models[j].P = F * start.P * F.transpose() + KalmanFilter::process_noise(sigma_a_[j] * noise_scale, dt);
+    out.models[j].P =
+        F * start.P * F.transpose() + KalmanFilter::process_noise(sigma_a_[j] * noise_scale, dt);
   }
   return out;
 }
@@ -126,5 +141,16 @@ Eigen::Matrix3d InteractingMultipleModel::position_covariance(double stamp_s) co
   const Prediction p = predicted(stamp_s - stamp_s_);
   return mixture(p.models, p.mu).P.topLeftCorner<3, 3>();
 }
+
+extern const FilterEntry kImmFilter{
+    FilterKind::imm,
+    "imm",
+    "interacting multiple models: a calm and a manoeuvring constant-velocity KF",
+    [](const FilterParams& p, double stamp_s, const Eigen::Vector3d& position) {
+      return std::unique_ptr<Filter>(
+          new InteractingMultipleModel(p.get<ImmParams>(), stamp_s, position));
+    },
+    [](const FilterParams& p) { return p.get<ImmParams>().sigma_z; },
+    [] { return own_params<ImmParams>("imm", FilterKind::imm, ParamsWritten::always); }};
 
 }  // namespace uavtrack

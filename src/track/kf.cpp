@@ -3,9 +3,21 @@
 
 #include <stdexcept>
 
+#include "uavtrack/track/filter_registry.hpp"
 #include "uavtrack/track/position_update.hpp"
 
 namespace uavtrack {
+
+template <class V, json_io::Either<KfParams> S>
+void fields(V& v, S& kf) {
+  using json_io::positive;
+  v("sigma_a", kf.sigma_a, positive);
+  v("sigma_z", kf.sigma_z, positive);
+  v("initial_pos_sigma", kf.initial_pos_sigma, positive);
+  v("initial_vel_sigma", kf.initial_vel_sigma, positive);
+  v("initial_vel_sigma_z", kf.initial_vel_sigma_z, json_io::at_least(0));
+  v("fixed_dt_s", kf.fixed_dt_s, json_io::at_least(0));
+}
 
 KalmanFilter::KalmanFilter(const KfParams& params, double stamp_s, const Eigen::Vector3d& position)
     : params_(params), stamp_s_(stamp_s) {
@@ -72,5 +84,15 @@ Eigen::Matrix3d KalmanFilter::position_covariance(double stamp_s) const {
 void KalmanFilter::miss(MissPolicy policy) {
   if (policy == MissPolicy::hold) x_ = x_before_predict_;  // the grown covariance stays
 }
+
+extern const FilterEntry kKfFilter{
+    FilterKind::kf,
+    "kf",
+    "linear Kalman filter, constant velocity",
+    [](const FilterParams& p, double stamp_s, const Eigen::Vector3d& position) {
+      return std::unique_ptr<Filter>(new KalmanFilter(p.get<KfParams>(), stamp_s, position));
+    },
+    [](const FilterParams& p) { return p.get<KfParams>().sigma_z; },
+    [] { return own_params<KfParams>("kf", FilterKind::kf, ParamsWritten::always); }};
 
 }  // namespace uavtrack

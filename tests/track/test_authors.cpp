@@ -8,6 +8,7 @@
 #include "track/synthetic.hpp"
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/track/covariance_only_ekf.hpp"
+#include "uavtrack/track/ekf.hpp"
 #include "uavtrack/track/integration.hpp"
 #include "uavtrack/track/kf.hpp"
 #include "uavtrack/track/profile.hpp"
@@ -48,8 +49,8 @@ TEST(AuthorsWindow, FramesSeeTheExtraScan) {
     test::SyntheticTarget::push(buffers[k], {static_cast<double>(k), 0, 0}, 0);
   TrackerConfig c;
   c.integration = {2, true, 1};
-  c.radius_m = 100;     // every point
-  c.kf.sigma_z = 1e-6;  // the estimate is the measurement
+  c.radius_m = 100;                                // every point
+  c.filter_params.get<KfParams>().sigma_z = 1e-6;  // the estimate is the measurement
   const auto frames = track(test::views(buffers), {0.0, {2, 0, 0}}, c);
   ASSERT_EQ(frames.size(), 4u);
   for (std::size_t f = 0; f < frames.size(); ++f) {
@@ -68,7 +69,7 @@ TEST(RecencyWeightedMean, WeighsPointsByTheirAgeAgainstTheNewestScan) {
   TrackerConfig c;
   c.integration = {2, false};
   c.radius_m = 10;
-  c.kf.sigma_z = 1e-6;
+  c.filter_params.get<KfParams>().sigma_z = 1e-6;
   c.measurement.recency_tau_s = 0.2;
   const auto frames = track(test::views(buffers), {0.0, {0.5, 0, 0}}, c);
   ASSERT_EQ(frames.size(), 1u);
@@ -116,7 +117,8 @@ TEST(InitialCovariance, VerticalVelocitySigmaOfItsOwnWhenSet) {
 
 TEST(CovarianceOnlyEkf, PredictionNeverMovesTheStateAndAddsAConstantQ) {
   const TrackerConfig c = authors();
-  CovarianceOnlyEkf f(c.kf, c.ekf, 0.0, {1, 2, 3});
+  CovarianceOnlyEkf f(c.filter_params.get<KfParams>(), c.filter_params.get<EkfParams>(), 0.0,
+                      {1, 2, 3});
   f.update({1.5, 2, 3});
   f.predict(0.01);
   f.update({2.0, 2, 3});  // a moving target: the velocity entries become non-zero
@@ -130,9 +132,9 @@ TEST(CovarianceOnlyEkf, PredictionNeverMovesTheStateAndAddsAConstantQ) {
   Q.diagonal() << 0.0025, 0.0025, 0.0025, 0.0025, 0.0025, 0.0025;
   EXPECT_TRUE(f.covariance().isApprox(F * P * F.transpose() + Q, 1e-12));
   // Q is not scaled by dt: with the stamps' step, one second adds the same noise as 10 ms.
-  KfParams stamps = c.kf;
+  KfParams stamps = c.filter_params.get<KfParams>();
   stamps.fixed_dt_s = 0;
-  CovarianceOnlyEkf g(stamps, c.ekf, 0.0, {0, 0, 0});
+  CovarianceOnlyEkf g(stamps, c.filter_params.get<EkfParams>(), 0.0, {0, 0, 0});
   const double p55 = g.covariance()(5, 5);
   g.predict(1.0);
   EXPECT_NEAR(g.covariance()(5, 5) - p55, 0.0025, 1e-12);
@@ -156,9 +158,10 @@ TEST(AuthorsProfile, IsTheirCodesSettingsAndKeepsTheSyntheticTarget) {
   EXPECT_TRUE(c.integration.sliding);
   EXPECT_EQ(c.integration.extra_scans, 1);
   EXPECT_DOUBLE_EQ(c.radius_m, 0.2);
-  EXPECT_DOUBLE_EQ(c.kf.sigma_a * c.kf.sigma_a, 3.0);
-  EXPECT_DOUBLE_EQ(c.kf.fixed_dt_s, 0.01);
-  EXPECT_EQ(c.ekf.model, EkfModel::covariance_only);
+  EXPECT_DOUBLE_EQ(
+      c.filter_params.get<KfParams>().sigma_a * c.filter_params.get<KfParams>().sigma_a, 3.0);
+  EXPECT_DOUBLE_EQ(c.filter_params.get<KfParams>().fixed_dt_s, 0.01);
+  EXPECT_EQ(c.filter_params.get<EkfParams>().model, EkfModel::covariance_only);
   EXPECT_FALSE(c.robust());
   TrackerConfig adaptive = c;  // its window is N + 1 scans: no adaptive variant
   adaptive.integration.sliding = false;

@@ -2,6 +2,9 @@
 
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/track/config.hpp"
+#include "uavtrack/track/cv.hpp"
+#include "uavtrack/track/ekf.hpp"
+#include "uavtrack/track/kf.hpp"
 #include "uavtrack/track/tracker.hpp"
 
 namespace uavtrack {
@@ -21,8 +24,8 @@ TEST(Config, JsonRoundTrips) {
   c.filter = FilterKind::ekf;
   c.integration = {20, true};
   c.radius_m = 0.8;
-  c.kf.sigma_a = 3;
-  c.ekf.initial_yaw_sigma = 1.5;
+  c.filter_params.get<KfParams>().sigma_a = 3;
+  c.filter_params.get<EkfParams>().initial_yaw_sigma = 1.5;
   c.miss = MissPolicy::hold;
   c.backend = "nanoflann";
   json_io::read(nlohmann::json{{"kdtree_leaf_size", 16}}, "test", c.search);
@@ -34,8 +37,8 @@ TEST(Config, ReadsOnlyTheKeysGiven) {
       nlohmann::json::parse(R"({"integration": {"scans": 10}, "kf": {"sigma_z": 0.2}})"));
   EXPECT_EQ(c.integration.scans_per_frame, 10);
   EXPECT_FALSE(c.integration.sliding);
-  EXPECT_EQ(c.kf.sigma_z, 0.2);
-  EXPECT_EQ(c.kf.sigma_a, KfParams{}.sigma_a);
+  EXPECT_EQ(c.filter_params.get<KfParams>().sigma_z, 0.2);
+  EXPECT_EQ(c.filter_params.get<KfParams>().sigma_a, KfParams{}.sigma_a);
   EXPECT_EQ(c.filter, FilterKind::kf);
 }
 
@@ -49,7 +52,7 @@ TEST(Config, UnknownKeysAreNamed) {
 TEST(Config, ValidateNamesTheField) {
   TrackerConfig c;
   EXPECT_NO_THROW(validate(c));
-  c.ekf.initial_vz_sigma = 0;
+  c.filter_params.get<EkfParams>().initial_vz_sigma = 0;
   EXPECT_THROW(validate(c), UsageError);
   c = {};
   c.integration.scans_per_frame = 0;
@@ -106,12 +109,12 @@ TEST(Config, AdaptiveIntegrationAndCvParametersAreWrittenOnlyWhereTheyApply) {
   ASSERT_TRUE(c.integration.adaptive.has_value());
   EXPECT_EQ(c.integration.adaptive->max_scans, 30);
   EXPECT_EQ(c.integration.adaptive->min_scans, AdaptiveIntegration{}.min_scans);
-  EXPECT_DOUBLE_EQ(c.cv.max_speed_mps, 4);
+  EXPECT_DOUBLE_EQ(c.filter_params.get<CvParams>().max_speed_mps, 4);
   EXPECT_EQ(to_json(config_from_json(to_json(c))), to_json(c));
   EXPECT_EQ(to_json(c)["cv"]["max_speed_mps"], 4.0);
-  EXPECT_THROW(config_from_json(nlohmann::json::parse(
-                   R"({"integration": {"adaptive": {"max_scanz": 3}}})")),
-               InputError);
+  EXPECT_THROW(
+      config_from_json(nlohmann::json::parse(R"({"integration": {"adaptive": {"max_scanz": 3}}})")),
+      InputError);
   c.integration.adaptive->min_scans = 0;
   EXPECT_THROW(validate(c), UsageError);  // the optional's fields are validated too
   c.integration.adaptive->min_scans = 40;
@@ -122,9 +125,8 @@ TEST(Config, AdaptiveIntegrationAndCvParametersAreWrittenOnlyWhereTheyApply) {
 }
 
 TEST(Config, FilterNames) {
-  for (const FilterKind k :
-       {FilterKind::kf, FilterKind::ekf, FilterKind::cv, FilterKind::cv_ekf, FilterKind::imm,
-        FilterKind::cv_naive})
+  for (const FilterKind k : {FilterKind::kf, FilterKind::ekf, FilterKind::cv, FilterKind::cv_ekf,
+                             FilterKind::imm, FilterKind::cv_naive})
     EXPECT_EQ(parse_filter(to_string(k)), k);
   EXPECT_THROW(parse_filter("KF"), UsageError);
   EXPECT_THROW(parse_miss_policy("coast"), UsageError);

@@ -84,7 +84,7 @@ TEST_P(ImmEqualsKfInTheLoop, OnEveryFrame) {
   kf.integration = {GetParam().first, GetParam().second};
   TrackerConfig imm = kf;
   imm.filter = FilterKind::imm;
-  imm.imm = same_as_kf(kf.kf);
+  imm.filter_params.get<ImmParams>() = same_as_kf(kf.filter_params.get<KfParams>());
   const auto a = track(scans, start, kf);
   const auto b = track(scans, start, imm);
   ASSERT_EQ(a.size(), b.size());

@@ -147,7 +147,7 @@ TEST(PointSpread, OneReturnCountsLessThanACentroidOfMany) {
   }
   s.scans = test::views(s.buffers);
   TrackerConfig plain = profile_with("robust", 1);
-  plain.kf.sigma_z = 0.03;
+  plain.filter_params.get<KfParams>().sigma_z = 0.03;
   plain.measurement.point_spread = 0;
   plain.measurement.surface_offset = 0.5;  // the hemisphere's centroid is r / 2 in front
   TrackerConfig spread = plain;

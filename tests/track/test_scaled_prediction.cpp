@@ -4,7 +4,10 @@
 // the KF.
 #include <gtest/gtest.h>
 
+#include "uavtrack/track/ekf.hpp"
 #include "uavtrack/track/filter.hpp"
+#include "uavtrack/track/imm.hpp"
+#include "uavtrack/track/kf.hpp"
 
 namespace uavtrack {
 namespace {
@@ -13,13 +16,13 @@ namespace {
 TrackerConfig with_noise(FilterKind kind, double scale) {
   TrackerConfig c;
   c.filter = kind;
-  c.kf.sigma_a *= scale;
-  c.ekf.sigma_a *= scale;
-  c.ekf.sigma_cross_acc *= scale;
-  c.ekf.sigma_yaw_acc *= scale;
-  c.ekf.sigma_vz_acc *= scale;
-  c.imm.sigma_a_calm *= scale;
-  c.imm.sigma_a_manoeuvre *= scale;
+  c.filter_params.get<KfParams>().sigma_a *= scale;
+  c.filter_params.get<EkfParams>().sigma_a *= scale;
+  c.filter_params.get<EkfParams>().sigma_cross_acc *= scale;
+  c.filter_params.get<EkfParams>().sigma_yaw_acc *= scale;
+  c.filter_params.get<EkfParams>().sigma_vz_acc *= scale;
+  c.filter_params.get<ImmParams>().sigma_a_calm *= scale;
+  c.filter_params.get<ImmParams>().sigma_a_manoeuvre *= scale;
   return c;
 }
 
@@ -36,7 +39,8 @@ TEST_P(ScaledPrediction, IsThePredictionWithEveryMotionNoiseTimesTheScale) {
   wide->predict(0.25);
   plain->predict(0.25);
   EXPECT_TRUE(scaled->position_covariance(0.25).isApprox(wide->position_covariance(0.25), 1e-12))
-      << scaled->position_covariance(0.25) << "\n" << wide->position_covariance(0.25);
+      << scaled->position_covariance(0.25) << "\n"
+      << wide->position_covariance(0.25);
   EXPECT_GT(scaled->position_covariance(0.25).trace(),
             plain->position_covariance(0.25).trace() * 1.01);
   EXPECT_EQ(scaled->position(), plain->position());  // the state moves alike

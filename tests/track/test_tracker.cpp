@@ -6,6 +6,7 @@
 #include "track/synthetic.hpp"
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/track/integration.hpp"
+#include "uavtrack/track/kf.hpp"
 #include "uavtrack/track/tracker.hpp"
 
 namespace uavtrack {
@@ -62,7 +63,8 @@ INSTANTIATE_TEST_SUITE_P(
                     TrackerCase{FilterKind::kf, 5, true}, TrackerCase{FilterKind::ekf, 5, true},
                     TrackerCase{FilterKind::cv, 5, true}, TrackerCase{FilterKind::imm, 2, false},
                     TrackerCase{FilterKind::imm, 5, false}, TrackerCase{FilterKind::imm, 5, true},
-                    TrackerCase{FilterKind::cv_naive, 2, false}, TrackerCase{FilterKind::cv_naive, 5, true}),
+                    TrackerCase{FilterKind::cv_naive, 2, false},
+                    TrackerCase{FilterKind::cv_naive, 5, true}),
     [](const auto& info) {
       std::string name = to_string(info.param.filter);
       std::replace(name.begin(), name.end(), '-', '_');  // a test name has no '-'
@@ -136,7 +138,7 @@ TEST(Tracker, GroupEqualsSeparateRuns) {
     configs[2].filter = FilterKind::cv;
     configs[2].radius_m = 0.7;
     configs[3].miss = MissPolicy::hold;
-    configs[4].kf.sigma_a = 0.5;
+    configs[4].filter_params.get<KfParams>().sigma_a = 0.5;
     const auto group = track_group(s.scans, s.start, configs);
     ASSERT_EQ(group.size(), configs.size());
     for (std::size_t i = 0; i < configs.size(); ++i) {

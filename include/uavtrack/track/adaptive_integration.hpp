@@ -37,8 +37,7 @@ class AdaptiveScans {
   /// The frame just tracked: its window's length and the points found in it.
   void record(std::size_t scan_count, std::uint64_t points);
   /// The window after `last` (empty before the first frame); `detected`: `last` found points.
-  ScanWindow next(const ScanWindow& last, bool detected, double distance_m,
-                  double speed_mps) const;
+  ScanWindow next(const ScanWindow& last, bool detected, double distance_m, double speed_mps) const;
 
  private:
   AdaptiveIntegration p_;

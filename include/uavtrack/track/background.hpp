@@ -40,7 +40,6 @@ class VoxelTimes {
   const Entry* find(std::uint64_t key) const;
   Entry* find(std::uint64_t key) { return const_cast<Entry*>(std::as_const(*this).find(key)); }
   std::size_t size() const { return size_; }
-  void clear();
 
  private:
   void grow();

@@ -16,116 +16,33 @@
 
 #include "uavtrack/io/json_reader.hpp"
 #include "uavtrack/search/neighbor_search.hpp"
+#include "uavtrack/track/filter_kind.hpp"
+#include "uavtrack/track/filter_params.hpp"
 
 namespace uavtrack {
 
-// cv: the paper's tracking by detection (cv.hpp); cv_naive: the first reading of it, kept as a
-// baseline (cv_naive.hpp); cv_ekf: the EKF's machinery with the KF's model (equals kf);
-// imm: interacting multiple models, a calm and a manoeuvring constant-velocity KF (imm.hpp).
-enum class FilterKind { kf, ekf, cv, cv_ekf, imm, cv_naive };
-FilterKind parse_filter(const std::string& name);  // "kf" | "ekf" | "cv" | "cv-ekf" | "imm" |
-                                                  // "cv-naive", else UsageError
+FilterKind parse_filter(const std::string& name);  // a registered name, else UsageError
 std::string to_string(FilterKind kind);
-inline constexpr json_io::Name<FilterKind> kFilterNames[] = {{FilterKind::kf, "kf"},
-                                                             {FilterKind::ekf, "ekf"},
-                                                             {FilterKind::cv, "cv"},
-                                                             {FilterKind::cv_ekf, "cv-ekf"},
-                                                             {FilterKind::imm, "imm"},
-                                                             {FilterKind::cv_naive, "cv-naive"}};
-constexpr std::span<const json_io::Name<FilterKind>> names(FilterKind) {
-  return kFilterNames;
-}
-
-/// Linear KF, state [p, v], constant velocity, white-noise acceleration
-/// (Q = sigma_a^2 [[dt^4/4, dt^3/2], [dt^3/2, dt^2]] per axis).
-struct KfParams {
-  double sigma_a = 5.0;            // m/s^2, process noise (white acceleration): a quadrotor
-                                   // tilting 30 deg accelerates at g tan(30 deg) = 5.7 m/s^2
-  double sigma_z = 0.1;            // m, measurement noise per axis: centroid of a few surface
-                                   // points of a 0.5 m target, smeared by the window's motion
-  double initial_pos_sigma = 0.1;  // m (the start position is known)
-  double initial_vel_sigma = 1.0;  // m/s (starts at rest)
-  double initial_vel_sigma_z = 0;  // m/s, vertical; 0: as initial_vel_sigma
-  /// > 0: every prediction moves the state by this step whatever the stamps say (the authors'
-  /// code predicts a fixed 10 ms per scan); 0: by the time between stamps.
-  double fixed_dt_s = 0;
-};
-
-/// ctrv: the EKF of ekf.hpp. covariance_only: the authors' public code's "EKF"
-/// (covariance_only_ekf.hpp): a CTRV Jacobian propagates the covariance of the KF's state, the
-/// state itself is never moved by the prediction.
-enum class EkfModel { ctrv, covariance_only };
-inline constexpr json_io::Name<EkfModel> kEkfModelNames[] = {
-    {EkfModel::ctrv, "ctrv"}, {EkfModel::covariance_only, "covariance-only"}};
-constexpr std::span<const json_io::Name<EkfModel>> names(EkfModel) {
-  return kEkfModelNames;
-}
-
-/// EKF over a CTRV state [px, py, pz, v, yaw, yaw_rate, vz] (v: signed horizontal speed along
-/// the heading yaw).
-struct EkfParams {
-  EkfModel model = EkfModel::ctrv;
-  double sigma_a = 5.0;                 // m/s^2, longitudinal acceleration noise (as KfParams)
-  double sigma_cross_acc = 5.0;         // m/s^2, cross-track acceleration noise: a quadrotor
-                                        // tilts as hard sideways as forwards (as sigma_a)
-  double heading_speed = 0.5;           // m/s, below this speed the heading is undetermined:
-                                        // cross-track noise turns it by a dt v / (v^2 + this^2)
-                                        // and a measurement may re-align it (ekf.cpp)
-  double sigma_yaw_acc = 1.0;           // rad/s^2
-  double sigma_vz_acc = 1.0;            // m/s^2
-  double sigma_z = 0.1;                 // m, as KfParams::sigma_z
-  double initial_pos_sigma = 0.1;       // m
-  double initial_speed_sigma = 1.0;     // m/s (starts at rest)
-  double initial_yaw_sigma = 3.14;      // rad (heading unknown at start)
-  double initial_yaw_rate_sigma = 0.5;  // rad/s
-  double initial_vz_sigma = 0.5;        // m/s
-};
-
-/// IMM of two constant-velocity KFs (KfParams' model) that differ in their white acceleration:
-/// `calm` (hover, cruise) and `manoeuvre` (hard turns, stops). The mode is a continuous-time
-/// Markov chain with these mean durations, so the switching probability over a frame follows
-/// from dt and the same defaults hold at every N.
-struct ImmParams {
-  double sigma_a_calm = 1.0;       // m/s^2: a quadrotor holding a line or a point against gusts
-  double sigma_a_manoeuvre = 8.0;  // m/s^2: tilting 40 deg, g tan(40 deg) = 8.2 m/s^2
-  double calm_mean_s = 2.0;        // s, mean time in the calm mode before a manoeuvre
-  double manoeuvre_mean_s = 1.0;   // s, mean duration of a manoeuvre
-  double sigma_z = 0.1;            // m, as KfParams::sigma_z
-  double initial_pos_sigma = 0.1;  // m (the start position is known)
-  double initial_vel_sigma = 1.0;  // m/s (starts at rest)
-  double initial_calm_prob = 0.5;  // the mode at the start is not known
-};
-
-/// The paper's CV ("tracking by detection", cv.hpp): no filter, the estimate is the detection.
-struct CvParams {
-  double velocity_baseline_s = 0.2;  // velocity: a least-squares fit of the detections back to
-                                     // the first one this much older (0.1 m centroid noise
-                                     // over 20 ms would be 7 m/s of velocity noise)
-  double max_speed_mps = 6.0;        // |v| clamp, the UAV's physical limit (PX4's 5 m/s cruise
-                                     // speed in position mode, plus margin)
-  double radius_growth_mps = 2.0;    // the search radius widens at this rate from the last
-                                     // detection on (how far a manoeuvre takes the target
-                                     // from the extrapolation) ...
-  double max_radius_m = 1.5;         // ... up to this
-};
+/// The registered filters' names (filter_registry.hpp), for json_io.
+std::span<const json_io::Name<FilterKind>> names(FilterKind);
 
 /// Adaptive integration (adaptive_integration.hpp): tumbling frames whose N is chosen per frame
 /// from the predicted distance, the predicted speed and the points found in the last frames.
 struct AdaptiveIntegration {
-  int min_scans = 2;            // N near the sensor ...
-  int max_scans = 20;           // ... and at max_distance_m and beyond (the authors' rule:
-  double max_distance_m = 25;   // N = min + (max - min) distance / max_distance)
-  double max_smear_m = 0.3;     // fast: N no longer than the target moves this far in the window
-  int min_points = 8;           // few points: N long enough that the last frames' points per
-  int history_frames = 5;       // scan would give this many (over this many frames)
-  bool grow_on_miss = true;     // a frame without points keeps its scans: the next window grows
-                                // from the same first scan (up to max_scans) instead of starting
-                                // afresh
+  int min_scans = 2;           // N near the sensor ...
+  int max_scans = 20;          // ... and at max_distance_m and beyond (the authors' rule:
+  double max_distance_m = 25;  // N = min + (max - min) distance / max_distance)
+  double max_smear_m = 0.3;    // fast: N no longer than the target moves this far in the window
+  int min_points = 8;          // few points: N long enough that the last frames' points per
+  int history_frames = 5;      // scan would give this many (over this many frames)
+  bool grow_on_miss = true;    // a frame without points keeps its scans: the next window grows
+                               // from the same first scan (up to max_scans) instead of starting
+                               // afresh
 };
 
 struct IntegrationConfig {
   int scans_per_frame = 2;  // N consecutive scans per frame (ignored when adaptive)
-  bool sliding = false;  // false: tumbling (paper), true: a frame at every scan over the last N
+  bool sliding = false;     // false: tumbling (paper), true: a frame at every scan over the last N
   /// The window holds N + extra_scans scans (frames still start every N, or every scan when
   /// sliding). The authors' code keeps one scan more than N (its deque loop runs to <= N).
   int extra_scans = 0;
@@ -135,10 +52,6 @@ struct IntegrationConfig {
   std::optional<AdaptiveIntegration> adaptive = std::nullopt;  // present: N chosen per frame
 };
 
-enum class MissPolicy {
-  predict,  // no points: KF/EKF predict only, CV extrapolates (the paper's behaviour)
-  hold,     // no points: the position stays where it was (KF/EKF keep the grown covariance)
-};
 MissPolicy parse_miss_policy(const std::string& name);  // "predict" | "hold", else UsageError
 std::string to_string(MissPolicy policy);
 inline constexpr json_io::Name<MissPolicy> kMissPolicyNames[] = {{MissPolicy::predict, "predict"},
@@ -265,11 +178,7 @@ struct TrackerConfig {
   FilterKind filter = FilterKind::kf;
   IntegrationConfig integration;
   double radius_m = 0.5;  // search radius around the predicted position (target 0.5 m + margin)
-  KfParams kf;
-  EkfParams ekf;
-  ImmParams imm;
-  CvParams cv;  // only for filter cv (and only written for it: other configurations keep their
-                // bytes and hashes)
+  FilterParams filter_params;  // every filter's own (filter_params.hpp): "kf", "ekf", ...
   MissPolicy miss = MissPolicy::predict;
   std::string backend{kReferenceBackend};
   SearchParams search;  // every backend's own parameters (search_params.hpp)
@@ -288,56 +197,6 @@ struct TrackerConfig {
   /// The loop needs the points found, not only their sum: only exact backends give them.
   bool needs_points() const { return robust() || measurement.recency_tau_s > 0; }
 };
-
-template <class V, json_io::Either<KfParams> S>
-void fields(V& v, S& kf) {
-  using json_io::positive;
-  v("sigma_a", kf.sigma_a, positive);
-  v("sigma_z", kf.sigma_z, positive);
-  v("initial_pos_sigma", kf.initial_pos_sigma, positive);
-  v("initial_vel_sigma", kf.initial_vel_sigma, positive);
-  v("initial_vel_sigma_z", kf.initial_vel_sigma_z, json_io::at_least(0));
-  v("fixed_dt_s", kf.fixed_dt_s, json_io::at_least(0));
-}
-
-template <class V, json_io::Either<EkfParams> S>
-void fields(V& v, S& ekf) {
-  using json_io::positive;
-  v("model", ekf.model);
-  v("sigma_a", ekf.sigma_a, positive);
-  v("sigma_cross_acc", ekf.sigma_cross_acc, positive);
-  v("heading_speed", ekf.heading_speed, positive);
-  v("sigma_yaw_acc", ekf.sigma_yaw_acc, positive);
-  v("sigma_vz_acc", ekf.sigma_vz_acc, positive);
-  v("sigma_z", ekf.sigma_z, positive);
-  v("initial_pos_sigma", ekf.initial_pos_sigma, positive);
-  v("initial_speed_sigma", ekf.initial_speed_sigma, positive);
-  v("initial_yaw_sigma", ekf.initial_yaw_sigma, positive);
-  v("initial_yaw_rate_sigma", ekf.initial_yaw_rate_sigma, positive);
-  v("initial_vz_sigma", ekf.initial_vz_sigma, positive);
-}
-
-template <class V, json_io::Either<ImmParams> S>
-void fields(V& v, S& imm) {
-  using json_io::positive;
-  v("sigma_a_calm", imm.sigma_a_calm, positive);
-  v("sigma_a_manoeuvre", imm.sigma_a_manoeuvre, positive);
-  v("calm_mean_s", imm.calm_mean_s, positive);
-  v("manoeuvre_mean_s", imm.manoeuvre_mean_s, positive);
-  v("sigma_z", imm.sigma_z, positive);
-  v("initial_pos_sigma", imm.initial_pos_sigma, positive);
-  v("initial_vel_sigma", imm.initial_vel_sigma, positive);
-  v("initial_calm_prob", imm.initial_calm_prob, json_io::within(0.0, 1.0));
-}
-
-template <class V, json_io::Either<CvParams> S>
-void fields(V& v, S& cv) {
-  using json_io::positive;
-  v("velocity_baseline_s", cv.velocity_baseline_s, positive);
-  v("max_speed_mps", cv.max_speed_mps, positive);
-  v("radius_growth_mps", cv.radius_growth_mps, json_io::at_least(0));
-  v("max_radius_m", cv.max_radius_m, positive);
-}
 
 inline constexpr int kMaxAdaptiveScans = 200;  // 2 s at 100 Hz: a bound on any window's length
 
@@ -433,10 +292,7 @@ void fields(V& v, S& c) {
   v("filter", c.filter);
   v("integration", c.integration);
   v("radius_m", c.radius_m, json_io::positive);
-  v("kf", c.kf);
-  v("ekf", c.ekf);
-  v("imm", c.imm);
-  if (!json_io::writing<V> || c.filter == FilterKind::cv) v("cv", c.cv);
+  c.filter_params.visit(v, c.filter);
   v("miss", c.miss);
   v("backend", c.backend);
   v("search", c.search);

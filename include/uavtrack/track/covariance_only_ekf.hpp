@@ -7,7 +7,9 @@
 // velocity rows never reach it. docs/tracking.md lists how this differs from a CTRV EKF.
 #include <Eigen/Core>
 
+#include "uavtrack/track/ekf.hpp"
 #include "uavtrack/track/filter.hpp"
+#include "uavtrack/track/kf.hpp"
 
 namespace uavtrack {
 

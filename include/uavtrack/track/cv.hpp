@@ -14,6 +14,20 @@
 
 namespace uavtrack {
 
+/// Its parameters (the object "cv" of a tracker config, written only for cv). The paper's CV
+/// ("tracking by detection", cv.hpp): no filter, the estimate is the detection.
+struct CvParams {
+  double velocity_baseline_s = 0.2;  // velocity: a least-squares fit of the detections back to
+                                     // the first one this much older (0.1 m centroid noise
+                                     // over 20 ms would be 7 m/s of velocity noise)
+  double max_speed_mps = 6.0;        // |v| clamp, the UAV's physical limit (PX4's 5 m/s cruise
+                                     // speed in position mode, plus margin)
+  double radius_growth_mps = 2.0;    // the search radius widens at this rate from the last
+                                     // detection on (how far a manoeuvre takes the target
+                                     // from the extrapolation) ...
+  double max_radius_m = 1.5;         // ... up to this
+};
+
 class DetectionTracker final : public Filter {
  public:
   DetectionTracker(const CvParams& params, double stamp_s, const Eigen::Vector3d& position);

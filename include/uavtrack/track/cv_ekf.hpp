@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "uavtrack/track/filter.hpp"
+#include "uavtrack/track/kf.hpp"
 
 namespace uavtrack {
 

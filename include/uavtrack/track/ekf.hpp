@@ -10,6 +10,31 @@
 
 namespace uavtrack {
 
+/// ctrv: the EKF of ekf.hpp. covariance_only: the authors' public code's "EKF"
+/// (covariance_only_ekf.hpp): a CTRV Jacobian propagates the covariance of the KF's state, the
+/// state itself is never moved by the prediction.
+enum class EkfModel { ctrv, covariance_only };
+
+/// Its parameters (the object "ekf" of a tracker config): EKF over a CTRV state [px, py, pz, v,
+/// yaw, yaw_rate, vz] (v: signed horizontal speed along the heading yaw).
+struct EkfParams {
+  EkfModel model = EkfModel::ctrv;
+  double sigma_a = 5.0;                 // m/s^2, longitudinal acceleration noise (as KfParams)
+  double sigma_cross_acc = 5.0;         // m/s^2, cross-track acceleration noise: a quadrotor
+                                        // tilts as hard sideways as forwards (as sigma_a)
+  double heading_speed = 0.5;           // m/s, below this speed the heading is undetermined:
+                                        // cross-track noise turns it by a dt v / (v^2 + this^2)
+                                        // and a measurement may re-align it (ekf.cpp)
+  double sigma_yaw_acc = 1.0;           // rad/s^2
+  double sigma_vz_acc = 1.0;            // m/s^2
+  double sigma_z = 0.1;                 // m, as KfParams::sigma_z
+  double initial_pos_sigma = 0.1;       // m
+  double initial_speed_sigma = 1.0;     // m/s (starts at rest)
+  double initial_yaw_sigma = 3.14;      // rad (heading unknown at start)
+  double initial_yaw_rate_sigma = 0.5;  // rad/s
+  double initial_vz_sigma = 0.5;        // m/s
+};
+
 class ExtendedKalmanFilter final : public Filter {
  public:
   using State = Eigen::Matrix<double, 7, 1>;

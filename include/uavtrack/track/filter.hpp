@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <memory>
 
-#include "uavtrack/track/config.hpp"
+#include "uavtrack/track/filter_kind.hpp"
 
 namespace uavtrack {
 
@@ -47,23 +47,15 @@ class Filter {
   virtual double search_radius(double /*stamp_s*/, double base_m) const { return base_m; }
 };
 
+struct TrackerConfig;
+
 /// The measurement noise (sigma_z, m) of the filter `config.filter`; 0 for the filters without
 /// one (cv, cv-naive).
 double measurement_sigma(const TrackerConfig& config);
 
-/// The filter `config.filter` with its parameters, at rest at `position` at `stamp_s`.
+/// The filter `config.filter` with its parameters, at rest at `position` at `stamp_s`
+/// (filter_registry.hpp).
 std::unique_ptr<Filter> make_filter(const TrackerConfig& config, double stamp_s,
                                     const Eigen::Vector3d& position);
-
-// Individual factories (config.filter ignored), for tests and for code that wants one directly.
-std::unique_ptr<Filter> make_kf(const KfParams& params, double stamp_s,
-                                const Eigen::Vector3d& position);
-std::unique_ptr<Filter> make_ekf(const EkfParams& params, double stamp_s,
-                                 const Eigen::Vector3d& position);
-std::unique_ptr<Filter> make_imm(const ImmParams& params, double stamp_s,
-                                 const Eigen::Vector3d& position);
-std::unique_ptr<Filter> make_cv(const CvParams& params, double stamp_s,
-                                const Eigen::Vector3d& position);
-std::unique_ptr<Filter> make_cv_naive(double stamp_s, const Eigen::Vector3d& position);
 
 }  // namespace uavtrack

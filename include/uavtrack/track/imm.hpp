@@ -14,6 +14,22 @@
 
 namespace uavtrack {
 
+/// Its parameters (the object "imm" of a tracker config): IMM of two constant-velocity KFs
+/// (KfParams' model) that differ in their white acceleration: `calm` (hover, cruise) and
+/// `manoeuvre` (hard turns, stops). The mode is a continuous-time Markov chain with these mean
+/// durations, so the switching probability over a frame follows from dt and the same defaults hold
+/// at every N.
+struct ImmParams {
+  double sigma_a_calm = 1.0;       // m/s^2: a quadrotor holding a line or a point against gusts
+  double sigma_a_manoeuvre = 8.0;  // m/s^2: tilting 40 deg, g tan(40 deg) = 8.2 m/s^2
+  double calm_mean_s = 2.0;        // s, mean time in the calm mode before a manoeuvre
+  double manoeuvre_mean_s = 1.0;   // s, mean duration of a manoeuvre
+  double sigma_z = 0.1;            // m, as KfParams::sigma_z
+  double initial_pos_sigma = 0.1;  // m (the start position is known)
+  double initial_vel_sigma = 1.0;  // m/s (starts at rest)
+  double initial_calm_prob = 0.5;  // the mode at the start is not known
+};
+
 class InteractingMultipleModel final : public Filter {
  public:
   static constexpr int kModes = 2;

@@ -7,6 +7,22 @@
 
 namespace uavtrack {
 
+/// Its parameters (the object "kf" of a tracker config; cv-ekf and the covariance-only EKF
+/// read them too). Linear KF, state [p, v], constant velocity, white-noise acceleration
+/// (Q = sigma_a^2 [[dt^4/4, dt^3/2], [dt^3/2, dt^2]] per axis).
+struct KfParams {
+  double sigma_a = 5.0;            // m/s^2, process noise (white acceleration): a quadrotor
+                                   // tilting 30 deg accelerates at g tan(30 deg) = 5.7 m/s^2
+  double sigma_z = 0.1;            // m, measurement noise per axis: centroid of a few surface
+                                   // points of a 0.5 m target, smeared by the window's motion
+  double initial_pos_sigma = 0.1;  // m (the start position is known)
+  double initial_vel_sigma = 1.0;  // m/s (starts at rest)
+  double initial_vel_sigma_z = 0;  // m/s, vertical; 0: as initial_vel_sigma
+  /// > 0: every prediction moves the state by this step whatever the stamps say (the authors'
+  /// code predicts a fixed 10 ms per scan); 0: by the time between stamps.
+  double fixed_dt_s = 0;
+};
+
 class KalmanFilter final : public Filter {
  public:
   using State = Eigen::Matrix<double, 6, 1>;

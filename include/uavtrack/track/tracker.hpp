@@ -19,7 +19,7 @@ struct FrameResult {
   Eigen::Vector3d estimate = Eigen::Vector3d::Zero();       // sensor frame
   Eigen::Vector3d search_centre = Eigen::Vector3d::Zero();  // the prediction searched around
   bool detected = false;                                    // at least one point found
-  bool tracked = true;       // false: the track is lost and the frame outputs no estimate
+  bool tracked = true;  // false: the track is lost and the frame outputs no estimate
   /// An output between frames (output.every_scan): the prediction to a scan's end from the
   /// frames before; no search, no measurement (detected false, no points, no times).
   bool predicted = false;

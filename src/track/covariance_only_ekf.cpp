@@ -51,10 +51,6 @@ void CovarianceOnlyEkf::update_scaled(const Eigen::Vector3d& z, double noise_sca
   position_update(x_, P_, z, kf_.sigma_z * noise_scale);
 }
 
-void CovarianceOnlyEkf::miss(MissPolicy) {
-  // The prediction never moved the state: predicting and holding are the same.
-}
-
 Eigen::Vector3d CovarianceOnlyEkf::extrapolate(double) const {
   return position();
 }

@@ -79,9 +79,15 @@ Eigen::Matrix3d DetectionTracker::position_covariance(double stamp_s) const {
   return Eigen::Matrix3d::Identity() * sigma * sigma;
 }
 
-double DetectionTracker::search_radius(double stamp_s, double base_m) const {
-  const double widened = base_m + params_.radius_growth_mps * (stamp_s - last_detection_s());
-  return std::min(widened, std::max(base_m, params_.max_radius_m));
+Eigen::VectorXd DetectionTracker::state_vector() const {
+  Eigen::VectorXd v(6);
+  v << detections_[newest_].p, velocity_;
+  return v;
+}
+
+void DetectionTracker::set_state_vector(const Eigen::VectorXd& v) {
+  detections_[newest_].p = v.head<3>();
+  velocity_ = v.tail<3>();
 }
 
 extern const FilterEntry kCvFilter{
@@ -92,6 +98,10 @@ extern const FilterEntry kCvFilter{
       return std::unique_ptr<Filter>(new DetectionTracker(p.get<CvParams>(), stamp_s, position));
     },
     [](const FilterParams&) { return 0.0; },  // no noise model
-    [] { return own_params<CvParams>("cv", FilterKind::cv, ParamsWritten::when_chosen); }};
+    [] { return own_params<CvParams>("cv", FilterKind::cv, ParamsWritten::when_chosen); },
+    [](const FilterParams& p) {
+      const CvParams& cv = p.get<CvParams>();
+      return SearchWidening{cv.radius_growth_mps, cv.max_radius_m};
+    }};
 
 }  // namespace uavtrack

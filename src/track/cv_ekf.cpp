@@ -13,7 +13,6 @@ CvExtendedKalmanFilter::CvExtendedKalmanFilter(const KfParams& params, double st
                                                const Eigen::Vector3d& position)
     : params_(params), stamp_s_(stamp_s) {
   x_ << position, Eigen::Vector3d::Zero();
-  x_before_predict_ = x_;
   P_ = KalmanFilter::initial_covariance(params);
 }
 
@@ -29,7 +28,6 @@ CvExtendedKalmanFilter::Matrix CvExtendedKalmanFilter::jacobian(double dt) {
 
 Eigen::Vector3d CvExtendedKalmanFilter::predict_scaled(double stamp_s, double noise_scale) {
   const double dt = KalmanFilter::motion_step(params_, stamp_s_, stamp_s);
-  x_before_predict_ = x_;
   const Matrix F = jacobian(dt);
   P_ = F * P_ * F.transpose() + KalmanFilter::process_noise(params_.sigma_a * noise_scale, dt);
   x_ = motion(x_, dt);
@@ -39,10 +37,6 @@ Eigen::Vector3d CvExtendedKalmanFilter::predict_scaled(double stamp_s, double no
 
 void CvExtendedKalmanFilter::update_scaled(const Eigen::Vector3d& z, double noise_scale) {
   position_update(x_, P_, z, params_.sigma_z * noise_scale);
-}
-
-void CvExtendedKalmanFilter::miss(MissPolicy policy) {
-  if (policy == MissPolicy::hold) x_ = x_before_predict_;
 }
 
 Eigen::Vector3d CvExtendedKalmanFilter::extrapolate(double stamp_s) const {

@@ -13,13 +13,11 @@ ConstantVelocityTracker::ConstantVelocityTracker(double stamp_s, const Eigen::Ve
       measured_(position),
       anchor_s_(stamp_s),
       anchor_(position),
-      estimate_(position),
-      previous_estimate_(position) {}
+      estimate_(position) {}
 
 Eigen::Vector3d ConstantVelocityTracker::predict(double stamp_s) {
   if (stamp_s < stamp_s_)
     throw std::logic_error("ConstantVelocityTracker::predict: stamp goes back in time");
-  previous_estimate_ = estimate_;
   stamp_s_ = stamp_s;
   estimate_ = anchor_ + velocity_ * (stamp_s - anchor_s_);
   return estimate_;
@@ -43,10 +41,16 @@ Eigen::Matrix3d ConstantVelocityTracker::position_covariance(double stamp_s) con
   return Eigen::Matrix3d::Identity() * sigma * sigma;
 }
 
-void ConstantVelocityTracker::miss(MissPolicy policy) {
-  if (policy == MissPolicy::predict) return;  // the extrapolation is the estimate
-  // hold: the centre stays where it was and the next extrapolation starts from there.
-  anchor_ = estimate_ = previous_estimate_;
+Eigen::VectorXd ConstantVelocityTracker::state_vector() const {
+  Eigen::VectorXd v(6);
+  v << estimate_, velocity_;
+  return v;
+}
+
+void ConstantVelocityTracker::set_state_vector(const Eigen::VectorXd& v) {
+  // The next extrapolation starts from here, now.
+  anchor_ = estimate_ = v.head<3>();
+  velocity_ = v.tail<3>();
   anchor_s_ = stamp_s_;
 }
 

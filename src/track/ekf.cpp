@@ -71,7 +71,6 @@ ExtendedKalmanFilter::ExtendedKalmanFilter(const EkfParams& params, double stamp
     : params_(params), stamp_s_(stamp_s) {
   x_.setZero();
   x_.head<3>() = position;
-  x_before_predict_ = x_;
   start_ = position;
   auto sq = [](double v) { return v * v; };
   P_.setZero();
@@ -139,7 +138,6 @@ ExtendedKalmanFilter::Matrix ExtendedKalmanFilter::process_noise(const EkfParams
 Eigen::Vector3d ExtendedKalmanFilter::predict_scaled(double stamp_s, double noise_scale) {
   const double dt = stamp_s - stamp_s_;
   if (dt < 0) throw std::logic_error("ExtendedKalmanFilter::predict: stamp goes back in time");
-  x_before_predict_ = x_;
   const Matrix F = jacobian(x_, dt);
   // Every noise input's sigma times the scale: Q = G diag(sigma^2) G' times its square.
   P_ = F * P_ * F.transpose() + noise_scale * noise_scale * process_noise(params_, x_, dt);
@@ -207,10 +205,6 @@ Eigen::Matrix3d ExtendedKalmanFilter::position_covariance(double stamp_s) const 
   const double dt = stamp_s - stamp_s_;
   const Matrix F = jacobian(x_, dt);
   return (F * P_ * F.transpose() + process_noise(params_, x_, dt)).topLeftCorner<3, 3>();
-}
-
-void ExtendedKalmanFilter::miss(MissPolicy policy) {
-  if (policy == MissPolicy::hold) x_ = x_before_predict_;
 }
 
 extern const FilterEntry kEkfFilter{

@@ -15,10 +15,9 @@ Eigen::Vector3d predicted_velocity(const Filter& filter, double stamp_s) {
   return filter.extrapolate(stamp_s + 1.0) - filter.extrapolate(stamp_s);
 }
 
-Gate make_gate(const Filter& filter, const GateSize& size, double stamp_s, std::size_t scans) {
-  Gate g{filter.extrapolate(stamp_s),
-         static_cast<float>(filter.search_radius(stamp_s, size.radius_m)),
-         Eigen::Matrix3d::Identity()};
+Gate make_gate(const Filter& filter, const GateSize& size, double stamp_s, std::size_t scans,
+               double radius_m) {
+  Gate g{filter.extrapolate(stamp_s), static_cast<float>(radius_m), Eigen::Matrix3d::Identity()};
   const GateConfig& c = size.config;
   if (!c.adaptive) return g;
   const Eigen::Matrix3d P = filter.position_covariance(stamp_s);

@@ -37,8 +37,10 @@ double clamp_radius(const GateSize& size, double r);
 Eigen::Vector3d predicted_velocity(const Filter& filter, double stamp_s);
 
 /// The gate around `filter`'s prediction to `stamp_s` (>= its stamp) for a window of `scans`
-/// scans: the filter's search radius, or with config.adaptive the target's radius + k sigma +
-/// the smear (speed x scans x 10 ms / 2), clamped.
-Gate make_gate(const Filter& filter, const GateSize& size, double stamp_s, std::size_t scans);
+/// scans: `radius_m` (the loop's search radius, SearchRadius in lane.hpp), or with
+/// config.adaptive the target's radius + k sigma + the smear (speed x scans x 10 ms / 2),
+/// clamped.
+Gate make_gate(const Filter& filter, const GateSize& size, double stamp_s, std::size_t scans,
+               double radius_m);
 
 }  // namespace uavtrack::detail

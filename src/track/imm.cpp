@@ -40,8 +40,6 @@ InteractingMultipleModel::InteractingMultipleModel(const ImmParams& params, doub
     models_[m].P = KalmanFilter::initial_covariance(model_params(params, sigma_a_[m]));
   }
   mu_ << params.initial_calm_prob, 1 - params.initial_calm_prob;
-  before_predict_ = models_;
-  mu_before_predict_ = mu_;
 }
 
 InteractingMultipleModel::Transition InteractingMultipleModel::transition(const ImmParams& p,
@@ -92,8 +90,6 @@ InteractingMultipleModel::Prediction InteractingMultipleModel::predicted(double 
 Eigen::Vector3d InteractingMultipleModel::predict_scaled(double stamp_s, double noise_scale) {
   const double dt = stamp_s - stamp_s_;
   if (dt < 0) throw std::logic_error("InteractingMultipleModel::predict: stamp goes back in time");
-  before_predict_ = models_;
-  mu_before_predict_ = mu_;
   Prediction p = predicted(dt, noise_scale);
   models_ = p.models;
   mu_ = p.mu;
@@ -114,12 +110,16 @@ void InteractingMultipleModel::update_scaled(const Eigen::Vector3d& z, double no
   mu_ = w / w.sum();
 }
 
-void InteractingMultipleModel::miss(MissPolicy policy) {
-  // predict: the predicted modes and probabilities stand. hold: the previous position, the
-  // covariances grown over the interval.
-  if (policy != MissPolicy::hold) return;
-  for (int m = 0; m < kModes; ++m) models_[m].x = before_predict_[m].x;
-  mu_ = mu_before_predict_;
+Eigen::VectorXd InteractingMultipleModel::state_vector() const {
+  Eigen::VectorXd v(kModes * 6 + kModes);
+  for (int m = 0; m < kModes; ++m) v.segment<6>(6 * m) = models_[m].x;
+  v.tail<kModes>() = mu_;
+  return v;
+}
+
+void InteractingMultipleModel::set_state_vector(const Eigen::VectorXd& v) {
+  for (int m = 0; m < kModes; ++m) models_[m].x = v.segment<6>(6 * m);
+  mu_ = v.tail<kModes>();
 }
 
 InteractingMultipleModel::State InteractingMultipleModel::mean() const {

@@ -22,7 +22,6 @@ void fields(V& v, S& kf) {
 KalmanFilter::KalmanFilter(const KfParams& params, double stamp_s, const Eigen::Vector3d& position)
     : params_(params), stamp_s_(stamp_s) {
   x_ << position, Eigen::Vector3d::Zero();
-  x_before_predict_ = x_;
   P_ = initial_covariance(params);
 }
 
@@ -59,7 +58,6 @@ double KalmanFilter::motion_step(const KfParams& params, double from_s, double t
 
 Eigen::Vector3d KalmanFilter::predict_scaled(double stamp_s, double noise_scale) {
   const double dt = motion_step(params_, stamp_s_, stamp_s);
-  x_before_predict_ = x_;
   const Matrix F = transition(dt);
   x_ = F * x_;
   P_ = F * P_ * F.transpose() + process_noise(params_.sigma_a * noise_scale, dt);
@@ -79,10 +77,6 @@ Eigen::Matrix3d KalmanFilter::position_covariance(double stamp_s) const {
   const double dt = stamp_s - stamp_s_;
   const Matrix F = transition(dt);
   return (F * P_ * F.transpose() + process_noise(params_.sigma_a, dt)).topLeftCorner<3, 3>();
-}
-
-void KalmanFilter::miss(MissPolicy policy) {
-  if (policy == MissPolicy::hold) x_ = x_before_predict_;  // the grown covariance stays
 }
 
 extern const FilterEntry kKfFilter{

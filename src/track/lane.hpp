@@ -6,11 +6,13 @@
 //                    the adaptive gate, mode seeking, measurement time and loss handling.
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "uavtrack/search/neighbor_search.hpp"
 #include "uavtrack/track/filter.hpp"
+#include "uavtrack/track/filter_registry.hpp"
 #include "uavtrack/track/tracker.hpp"
 
 namespace uavtrack::detail {
@@ -49,6 +51,37 @@ class Lane {
 
 /// The predicted result of output_between: `filter`'s motion to `stamp_s`.
 FrameResult prediction_between(const Filter& filter, double stamp_s);
+
+/// The search radius the loop uses around a prediction: the configured (or gated) one, widened
+/// with the time since the filter's last update when the filter's entry says so (cv).
+class SearchRadius {
+ public:
+  explicit SearchRadius(const TrackerConfig& config);
+  /// The filter was made, or updated, at `stamp_s` (its stamp).
+  void updated(double stamp_s) { last_update_s_ = stamp_s; }
+  double at(double stamp_s, double base_m) const;
+
+ private:
+  std::optional<SearchWidening> widening_;
+  double last_update_s_ = 0;
+};
+
+/// miss "hold", for every filter: the estimate before the prediction, put back when the frame
+/// finds nothing (the grown uncertainty stays). Off under miss "predict".
+class MissHold {
+ public:
+  explicit MissHold(MissPolicy policy) : on_(policy == MissPolicy::hold) {}
+  void before_predict(const Filter& filter) {
+    if (on_) saved_ = filter.state_vector();
+  }
+  void missed(Filter& filter) const {
+    if (on_) filter.set_state_vector(saved_);
+  }
+
+ private:
+  bool on_;
+  Eigen::VectorXd saved_;
+};
 
 /// Throws UsageError when `config` needs the points found (needs_points()) and `search` does
 /// not return them exactly.

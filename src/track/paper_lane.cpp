@@ -48,30 +48,32 @@ class PaperLane final : public Lane {
   PaperLane(const TrackerConfig& config, const TrackStart& start, FrameResults& out)
       : filter_(make_filter(config, start.stamp_s, start.position_sensor)),
         radius_m_(config.radius_m),
-        radius_(static_cast<float>(config.radius_m)),
         recency_tau_s_(config.measurement.recency_tau_s),
-        widens_(config.filter == FilterKind::cv),
-        miss_(config.miss),
-        out_(out) {}
+        radius_at_(config),
+        hold_(config.miss),
+        out_(out) {
+    radius_at_.updated(start.stamp_s);
+  }
 
   void step(const NeighborSearch& search, const FrameInput& frame) override {
     FrameResult& r = out_.emplace_back();  // reserved: no allocation
     r.stamp_s = frame.stamp_s;
     r.integrate_s = frame.integrate_s;
     const auto t0 = Clock::now();
+    hold_.before_predict(*filter_);
     r.search_centre = filter_->predict(frame.stamp_s);
     const auto t1 = Clock::now();
     const Eigen::Vector3f centre = r.search_centre.cast<float>();
-    const float radius =
-        widens_ ? static_cast<float>(filter_->search_radius(frame.stamp_s, radius_m_)) : radius_;
+    const float radius = static_cast<float>(radius_at_.at(frame.stamp_s, radius_m_));
     const Measured m = recency_tau_s_ > 0
                            ? recency_weighted_mean(search, frame, centre, radius, recency_tau_s_)
                            : plain_mean(search, centre, radius);
     const auto t2 = Clock::now();
     if (m.found) {
       filter_->update(m.mean);
+      radius_at_.updated(filter_->stamp());
     } else {
-      filter_->miss(miss_);
+      hold_.missed(*filter_);
     }
     r.estimate = filter_->position();
     const auto t3 = Clock::now();
@@ -89,40 +91,13 @@ class PaperLane final : public Lane {
  private:
   std::unique_ptr<Filter> filter_;
   double radius_m_;
-  float radius_;
   double recency_tau_s_;
-  bool widens_;  // the paper's CV: the radius grows with the time since the last detection
-  MissPolicy miss_;
+  SearchRadius radius_at_;  // the paper's CV: it grows with the time since the last detection
+  MissHold hold_;
   FrameResults& out_;
 };
 
 }  // namespace
-
-void require_points(const TrackerConfig& config, const NeighborSearch& search) {
-  if (config.needs_points() && !search.exact())
-    throw UsageError(
-        "the robust tracker's parts and the recency-weighted mean work on the points found, "
-        "which backend '" +
-        std::string(search.name()) +
-        "' does not return exactly: use an exact backend (brute, pcl-kdtree, nanoflann, "
-        "pcl-octree, voxel-hash)");
-}
-
-FrameResult prediction_between(const Filter& filter, double stamp_s) {
-  FrameResult r;
-  r.stamp_s = stamp_s;
-  r.predicted = true;
-  r.estimate = filter.extrapolate(std::max(stamp_s, filter.stamp()));
-  r.search_centre = r.estimate;
-  r.detected = false;
-  return r;
-}
-
-Motion motion_of(const Filter& filter) {
-  const double t = filter.stamp();
-  const Eigen::Vector3d p = filter.extrapolate(t);
-  return {p, (filter.extrapolate(t + 1.0) - p).norm()};
-}
 
 std::unique_ptr<Lane> make_paper_lane(const TrackerConfig& config, const TrackStart& start,
                                       const NeighborSearch& search, FrameResults& out) {

@@ -53,7 +53,8 @@ class RobustLane final : public Lane {
         start_(start),
         out_(out),
         target_radius_(start.target_radius_m),
-        gate_size_{config.radius_m, config.gate, start.target_radius_m} {
+        gate_size_{config.radius_m, config.gate, start.target_radius_m},
+        radius_at_(config) {
     if (c_.background.enabled) {
       background_.emplace(c_.background.voxel_m, c_.background.persist_s);
       if (c_.background.store == SceneStore::octomap)
@@ -64,6 +65,7 @@ class RobustLane final : public Lane {
     }
     if (start.position_known) {
       filter_ = make_filter(c_, start.stamp_s, start.position_sensor);
+      radius_at_.updated(filter_->stamp());
       last_detection_s_ = start.stamp_s;
       last_position_ = start.position_sensor;
       acquired_ = true;
@@ -232,7 +234,8 @@ class RobustLane final : public Lane {
     const double window_start = frame.window.front().start_s();
     const double query_t =
         std::max(c_.measurement.point_time ? (window_start + end) / 2 : end, filter_->stamp());
-    const Gate gate = make_gate(*filter_, gate_size_, query_t, frame.window.size());
+    const Gate gate = make_gate(*filter_, gate_size_, query_t, frame.window.size(),
+                                radius_at_.at(query_t, gate_size_.radius_m));
     const Eigen::Vector3d& centre = gate.centre;
     const auto t0 = Clock::now();
     std::vector<TimedPoint> points = foreground(search, frame, gate);
@@ -250,6 +253,7 @@ class RobustLane final : public Lane {
     if (!r.detected && resting_unseen()) {
       // At rest where it is known to be: the start again, not a prediction drifting from it.
       filter_ = make_filter(c_, std::max(end, filter_->stamp()), start_.position_sensor);
+      radius_at_.updated(filter_->stamp());
       last_detection_s_ = filter_->stamp();
       last_update_s_.reset();
     } else if (!r.detected && early_search_due(end)) {
@@ -276,6 +280,7 @@ class RobustLane final : public Lane {
     if (!repeated(measured_s)) {
       filter_->predict_scaled(t, process_scale);
       filter_->update_scaled(found.position, noise_scale(found.points));
+      radius_at_.updated(filter_->stamp());
       last_update_s_ = measured_s;
     }
     last_detection_s_ = t;
@@ -384,6 +389,7 @@ class RobustLane final : public Lane {
   void start_track(const Candidate& best, const FrameInput& frame, FrameResult& r) {
     const double t = c_.measurement.point_time ? best.mean_time_s : frame.stamp_s;
     filter_ = make_filter(c_, std::min(t, frame.stamp_s), centre_of(best.centroid));
+    radius_at_.updated(filter_->stamp());
     last_update_s_ = t;  // the candidate's returns are the filter's first measurement
     acquired_ = true;
     last_detection_s_ = filter_->stamp();
@@ -399,6 +405,7 @@ class RobustLane final : public Lane {
   FrameResults& out_;
   double target_radius_;
   GateSize gate_size_;
+  SearchRadius radius_at_;          // the filter's own widening (cv) of the gate's radius
   std::unique_ptr<Filter> filter_;  // null while there is no track
   std::optional<BackgroundModel> background_;
   bool acquired_ = false;  // a track has existed (the start position counts)

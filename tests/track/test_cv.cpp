@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "lane.hpp"
 #include "uavtrack/track/cv.hpp"
 #include "uavtrack/track/cv_naive.hpp"
 
@@ -53,8 +54,10 @@ TEST(Cv, AnEmptyFrameHoldsTheLastDetection) {
   cv.predict(0.2);
   cv.update({0.4, 0, 0});  // 2 m/s
   for (MissPolicy policy : {MissPolicy::predict, MissPolicy::hold}) {
+    detail::MissHold hold(policy);  // the loop's (lane.hpp)
+    hold.before_predict(cv);
     cv.predict(0.3 + (policy == MissPolicy::hold ? 0.1 : 0));
-    cv.miss(policy);
+    hold.missed(cv);
     EXPECT_EQ(cv.position(), Eigen::Vector3d(0.4, 0, 0));  // whatever the policy
   }
   // The search centre still follows the motion from the detection.
@@ -62,21 +65,23 @@ TEST(Cv, AnEmptyFrameHoldsTheLastDetection) {
   EXPECT_EQ(cv.last_detection_s(), 0.2);
 }
 
-TEST(Cv, TheRadiusWidensWithTheTimeSinceTheDetectionUpToTheCap) {
-  CvParams p;
+TEST(Cv, TheLoopWidensItsRadiusWithTheTimeSinceTheDetectionUpToTheCap) {
+  TrackerConfig c;
+  c.filter = FilterKind::cv;
+  CvParams& p = c.filter_params.get<CvParams>();
   p.radius_growth_mps = 2.0;
   p.max_radius_m = 1.5;
-  DetectionTracker cv(p, 0.0, {0, 0, 0});
-  cv.predict(1.0);
-  cv.update({1, 0, 0});
-  EXPECT_DOUBLE_EQ(cv.search_radius(1.0, 0.5), 0.5);
-  EXPECT_NEAR(cv.search_radius(1.1, 0.5), 0.7, 1e-12);
-  EXPECT_NEAR(cv.search_radius(1.25, 0.5), 1.0, 1e-12);
-  EXPECT_DOUBLE_EQ(cv.search_radius(3.0, 0.5), 1.5);  // capped
-  EXPECT_DOUBLE_EQ(cv.search_radius(3.0, 2.0), 2.0);  // never below the configured radius
-  cv.predict(3.0);
-  cv.update({1.2, 0, 0});  // a detection resets it
-  EXPECT_DOUBLE_EQ(cv.search_radius(3.0, 0.5), 0.5);
+  detail::SearchRadius radius(c);  // the loop's (lane.hpp), from cv's registry entry
+  radius.updated(1.0);
+  EXPECT_DOUBLE_EQ(radius.at(1.0, 0.5), 0.5);
+  EXPECT_NEAR(radius.at(1.1, 0.5), 0.7, 1e-12);
+  EXPECT_NEAR(radius.at(1.25, 0.5), 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(radius.at(3.0, 0.5), 1.5);  // capped
+  EXPECT_DOUBLE_EQ(radius.at(3.0, 2.0), 2.0);  // never below the configured radius
+  radius.updated(3.0);                         // a detection resets it
+  EXPECT_DOUBLE_EQ(radius.at(3.0, 0.5), 0.5);
+  c.filter = FilterKind::kf;  // a filter whose entry does not widen: the radius as given
+  EXPECT_DOUBLE_EQ(detail::SearchRadius(c).at(3.0, 0.5), 0.5);
 }
 
 TEST(Cv, SpeedIsClampedToThePhysicalLimit) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "lane.hpp"
 #include "uavtrack/track/cv_naive.hpp"
 
 namespace uavtrack {
@@ -25,9 +26,8 @@ TEST(ConstantVelocity, ExtrapolatesTheLastMeasuredVelocity) {
 TEST(ConstantVelocity, MissesExtrapolateFromTheLastMeasurement) {
   ConstantVelocityTracker cv(0.0, {0, 0, 0});
   cv.predict(0.1);
-  cv.update({1, 0, 0});  // velocity (10, 0, 0)
-  EXPECT_TRUE(cv.predict(0.3).isApprox(Eigen::Vector3d(3, 0, 0)));
-  cv.miss(MissPolicy::predict);
+  cv.update({1, 0, 0});                                             // velocity (10, 0, 0)
+  EXPECT_TRUE(cv.predict(0.3).isApprox(Eigen::Vector3d(3, 0, 0)));  // no measurement
   EXPECT_TRUE(cv.position().isApprox(Eigen::Vector3d(3, 0, 0)));
   EXPECT_TRUE(cv.predict(0.4).isApprox(Eigen::Vector3d(4, 0, 0)));
   cv.update({4.2, 0, 0});  // velocity over the whole gap since the last measurement
@@ -38,8 +38,10 @@ TEST(ConstantVelocity, HoldKeepsTheCentre) {
   ConstantVelocityTracker cv(0.0, {0, 0, 0});
   cv.predict(0.1);
   cv.update({1, 0, 0});
+  detail::MissHold hold(MissPolicy::hold);  // the loop's (lane.hpp)
+  hold.before_predict(cv);
   cv.predict(0.2);
-  cv.miss(MissPolicy::hold);
+  hold.missed(cv);
   EXPECT_EQ(cv.position(), Eigen::Vector3d(1, 0, 0));
   // The next extrapolation starts from the held position.
   EXPECT_TRUE(cv.predict(0.3).isApprox(Eigen::Vector3d(2, 0, 0)));

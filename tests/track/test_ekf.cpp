@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "lane.hpp"
 #include "uavtrack/track/ekf.hpp"
 
 namespace uavtrack {
@@ -125,8 +126,7 @@ TEST(Ekf, LateralCovarianceGrowsAtHover) {
   Ekf ekf({}, 0.0, {0, 0, 0});  // at rest, heading 0: y is cross-track
   const double start = ekf.covariance()(Ekf::kPy, Ekf::kPy);
   for (int k = 1; k <= 50; ++k) {
-    ekf.predict(0.02 * k);
-    ekf.miss(MissPolicy::predict);
+    ekf.predict(0.02 * k);  // no measurement: the prediction stands
   }
   EXPECT_GT(ekf.covariance()(Ekf::kPy, Ekf::kPy), start);
   // Over one long interval the gate widens sideways by the cross-track acceleration.
@@ -258,8 +258,10 @@ TEST(Ekf, MissHoldKeepsThePosition) {
   }
   const Eigen::Vector3d before = ekf.position();
   const double var_before = ekf.covariance()(0, 0);
+  detail::MissHold hold(MissPolicy::hold);  // the loop's (lane.hpp)
+  hold.before_predict(ekf);
   ekf.predict(1.1);
-  ekf.miss(MissPolicy::hold);
+  hold.missed(ekf);
   EXPECT_EQ(ekf.position(), before);
   EXPECT_GT(ekf.covariance()(0, 0), var_before);
 }

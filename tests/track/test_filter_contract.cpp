@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "lane.hpp"
 #include "uavtrack/track/config.hpp"
 #include "uavtrack/track/filter_registry.hpp"
 
@@ -104,6 +105,23 @@ TEST_P(FilterContract, ALargerNoiseScaleNeverShrinksTheUncertainty) {
   plain->predict(0.1);
   EXPECT_GE(wide->position_covariance(0.1).trace(), plain->position_covariance(0.1).trace());
   EXPECT_EQ(wide->position(), plain->position());  // the scale moves no state
+}
+
+TEST_P(FilterContract, TheLoopsHoldPutsThePositionBackAndKeepsTheGrownUncertainty) {
+  auto filter = make({0, 0, 0});
+  const Flight f = flight(20);
+  for (std::size_t k = 0; k < f.stamps.size(); ++k) {
+    filter->predict(f.stamps[k]);
+    filter->update(f.measured[k]);
+  }
+  const Eigen::Vector3d before = filter->position();
+  const double variance = filter->position_covariance(filter->stamp()).trace();
+  detail::MissHold hold(MissPolicy::hold);  // lane.hpp: miss "hold", the same for every filter
+  hold.before_predict(*filter);
+  filter->predict(f.stamps.back() + 0.5);
+  hold.missed(*filter);
+  EXPECT_EQ(filter->position(), before);
+  EXPECT_GE(filter->position_covariance(filter->stamp()).trace(), variance);
 }
 
 TEST_P(FilterContract, LongRunsWithGapsStayFinite) {

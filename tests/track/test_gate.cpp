@@ -12,14 +12,15 @@ namespace uavtrack::detail {
 namespace {
 
 // A filter whose motion is a straight line and whose covariance is given: the gate sees only
-// extrapolate(), position_covariance() and search_radius().
+// extrapolate() and position_covariance().
 class LineFilter final : public Filter {
  public:
   LineFilter(const Eigen::Vector3d& p, const Eigen::Vector3d& v, const Eigen::Matrix3d& P)
       : p_(p), v_(v), P_(P) {}
   Eigen::Vector3d predict(double) override { return p_; }
   void update(const Eigen::Vector3d&) override {}
-  void miss(MissPolicy) override {}
+  Eigen::VectorXd state_vector() const override { return p_; }
+  void set_state_vector(const Eigen::VectorXd& v) override { p_ = v; }
   Eigen::Vector3d position() const override { return p_; }
   double stamp() const override { return 0; }
   Eigen::Vector3d extrapolate(double t) const override { return p_ + v_ * t; }
@@ -56,15 +57,15 @@ TEST(Gate, ClampsTheRadiusToTheConfiguredRange) {
   EXPECT_EQ(clamp_radius(size, 0.7), 0.7);
   EXPECT_EQ(clamp_radius(size, 9.0), 1.5);
   const LineFilter sure(kGateCentre, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity() * 1e-6);
-  EXPECT_FLOAT_EQ(make_gate(sure, size, 0.0, 2).radius, 0.3f);
+  EXPECT_FLOAT_EQ(make_gate(sure, size, 0.0, 2, 0.3).radius, 0.3f);
   const LineFilter lost(kGateCentre, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity() * 4.0);
-  EXPECT_FLOAT_EQ(make_gate(lost, size, 0.0, 2).radius, 1.5f);
+  EXPECT_FLOAT_EQ(make_gate(lost, size, 0.0, 2, 0.3).radius, 1.5f);
 }
 
 TEST(Gate, IsTheTargetPlusKSigmaOfTheLargestAxisPlusTheSmear) {
   Eigen::Vector3d tight, loose;
   const LineFilter moving(kGateCentre, {4.0, 0, 0}, oblique_covariance(tight, loose));
-  const Gate g = make_gate(moving, adaptive_gate(false), 0.5, 10);
+  const Gate g = make_gate(moving, adaptive_gate(false), 0.5, 10, 0.3);
   EXPECT_TRUE(g.centre.isApprox(kGateCentre + Eigen::Vector3d(2.0, 0, 0)));
   // The largest diagonal entry is 0.09 (x): 0.2 + 3 x 0.3 + 4 m/s x 10 scans x 10 ms / 2.
   EXPECT_NEAR(g.radius, 0.2 + 0.9 + 0.2, 1e-6);
@@ -72,19 +73,19 @@ TEST(Gate, IsTheTargetPlusKSigmaOfTheLargestAxisPlusTheSmear) {
   EXPECT_TRUE(g.admits(g.centre + tight * 1.2));  // the sphere: every direction alike
 }
 
-TEST(Gate, WithoutAdaptiveIsTheFiltersSearchRadius) {
+TEST(Gate, WithoutAdaptiveIsTheLoopsSearchRadius) {
   GateSize size = adaptive_gate(true);
   size.config.adaptive = false;
   const LineFilter f(kGateCentre, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity());
-  const Gate g = make_gate(f, size, 0.0, 50);
-  EXPECT_FLOAT_EQ(g.radius, 0.3f);
+  const Gate g = make_gate(f, size, 0.0, 50, 0.7);
+  EXPECT_FLOAT_EQ(g.radius, 0.7f);
   EXPECT_FALSE(g.per_axis);
 }
 
 TEST(Gate, PerAxisRejectsAlongTheTightAxisWhatItTakesAlongTheLooseOne) {
   Eigen::Vector3d tight, loose;
   const LineFilter f(kGateCentre, Eigen::Vector3d::Zero(), oblique_covariance(tight, loose));
-  const Gate g = make_gate(f, adaptive_gate(true), 0.0, 2);
+  const Gate g = make_gate(f, adaptive_gate(true), 0.0, 2, 0.3);
   ASSERT_TRUE(g.per_axis);
   EXPECT_NEAR(g.radius, 1.1, 1e-6);  // the sphere searched: the loose axis's 0.2 + 3 x 0.3
   // 0.6 m is well inside that sphere; the tight axis's semi-axis is 0.2 + 3 x 0.05 = 0.35 m.
@@ -100,7 +101,7 @@ TEST(Gate, PerAxisOfAnIsotropicKfIsExactlyTheSphere) {
   TrackerConfig c;
   c.filter = FilterKind::kf;
   const auto kf = make_filter(c, 0.0, kGateCentre);
-  const Gate g = make_gate(*kf, adaptive_gate(true), 0.1, 2);
+  const Gate g = make_gate(*kf, adaptive_gate(true), 0.1, 2, 0.3);
   ASSERT_TRUE(g.per_axis);
   const double sigma = std::sqrt(kf->position_covariance(0.1)(0, 0));
   ASSERT_NEAR(g.radius, 0.2 + 3 * sigma, 1e-6);
@@ -120,7 +121,7 @@ TEST(Gate, PerAxisOfAnEkfIsTighterVerticallyThanAcross) {
   c.filter = FilterKind::ekf;
   const auto ekf = make_filter(c, 0.0, kGateCentre);
   const Eigen::Matrix3d P = ekf->position_covariance(0.5);
-  const Gate g = make_gate(*ekf, adaptive_gate(true), 0.5, 2);
+  const Gate g = make_gate(*ekf, adaptive_gate(true), 0.5, 2, 0.3);
   ASSERT_TRUE(g.per_axis);
   const double vertical = 0.2 + 3 * std::sqrt(P(2, 2));
   const double d = (vertical + g.radius) / 2;  // beyond the vertical semi-axis, inside the sphere

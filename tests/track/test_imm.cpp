@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "lane.hpp"
 #include "track/synthetic.hpp"
 #include "uavtrack/track/imm.hpp"
 #include "uavtrack/track/kf.hpp"
@@ -54,10 +55,14 @@ TEST(Imm, WithTwoIdenticalModelsItIsTheKf) {
   double t = 0;
   for (int k = 1; k <= 200; ++k) {
     t += k % 7 == 0 ? 0.07 : 0.02;  // frames of uneven length
+    const MissPolicy policy = k % 2 == 0 ? MissPolicy::hold : MissPolicy::predict;
+    detail::MissHold kf_hold(policy), imm_hold(policy);  // the loop's (lane.hpp)
+    kf_hold.before_predict(kf);
+    imm_hold.before_predict(imm);
     EXPECT_LT((kf.predict(t) - imm.predict(t)).norm(), 1e-9) << k;
     if (k % 3 == 0) {
-      kf.miss(k % 2 == 0 ? MissPolicy::hold : MissPolicy::predict);
-      imm.miss(k % 2 == 0 ? MissPolicy::hold : MissPolicy::predict);
+      kf_hold.missed(kf);
+      imm_hold.missed(imm);
     } else {
       const Eigen::Vector3d z(1 + std::sin(0.1 * k) + noise(rng), 2 + 0.05 * k + noise(rng),
                               3 + noise(rng));
@@ -178,8 +183,10 @@ TEST(Imm, MissHoldKeepsThePosition) {
   }
   const Eigen::Vector3d before = imm.position();
   const double var_before = imm.covariance()(0, 0);
+  detail::MissHold hold(MissPolicy::hold);
+  hold.before_predict(imm);
   imm.predict(1.1);
-  imm.miss(MissPolicy::hold);
+  hold.missed(imm);
   EXPECT_EQ(imm.position(), before);
   EXPECT_GT(imm.covariance()(0, 0), var_before);
   EXPECT_THROW(imm.predict(1.0), std::logic_error);

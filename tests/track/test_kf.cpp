@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "lane.hpp"
 #include "uavtrack/track/kf.hpp"
 
 namespace uavtrack {
@@ -97,13 +98,14 @@ TEST(KalmanFilter, MissPredictKeepsThePredictionHoldKeepsThePosition) {
   KalmanFilter held = moving;
   const Eigen::Vector3d before = moving.position();
 
-  const Eigen::Vector3d predicted = moving.predict(0.2);
-  moving.miss(MissPolicy::predict);
+  const Eigen::Vector3d predicted = moving.predict(0.2);  // miss "predict": it stands
   EXPECT_EQ(moving.position(), predicted);
   EXPECT_GT(predicted.x(), before.x());
 
+  detail::MissHold hold(MissPolicy::hold);  // the loop's (lane.hpp)
+  hold.before_predict(held);
   held.predict(0.2);
-  held.miss(MissPolicy::hold);
+  hold.missed(held);
   EXPECT_EQ(held.position(), before);
   // Either way the uncertainty grew over the unobserved interval.
   EXPECT_EQ(held.covariance(), moving.covariance());

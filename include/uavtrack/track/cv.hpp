@@ -4,7 +4,8 @@
 // centre extrapolates it with a velocity fitted to the detections over a baseline of at least
 // `velocity_baseline_s` (a 20 ms difference of two centroids is mostly noise), clamped to the
 // UAV's speed limit. A frame without points holds the last detection (whatever the miss policy:
-// that is the method) while the search radius widens with the time since it, up to a cap. With
+// that is the method) while the loop widens the search radius with the time since it, up to a
+// cap (CvParams; the registry entry's SearchWidening). With
 // `--scans adaptive` the window also keeps growing over empty frames (adaptive_integration.hpp).
 #include <Eigen/Core>
 #include <array>
@@ -34,14 +35,14 @@ class DetectionTracker final : public Filter {
 
   Eigen::Vector3d predict(double stamp_s) override;
   void update(const Eigen::Vector3d& measurement) override;
-  void miss(MissPolicy) override {}  // the last detection stands
   Eigen::Vector3d position() const override { return detections_[newest_].p; }
+  /// The last detection and the velocity: a prediction moves neither.
+  Eigen::VectorXd state_vector() const override;
+  void set_state_vector(const Eigen::VectorXd& v) override;
   double stamp() const override { return stamp_s_; }
   Eigen::Vector3d extrapolate(double stamp_s) const override;
   /// The detection's noise growing at radius_growth_mps since the last detection.
   Eigen::Matrix3d position_covariance(double stamp_s) const override;
-  /// base + radius_growth_mps x (time since the last detection), at most max(base, max_radius_m).
-  double search_radius(double stamp_s, double base_m) const override;
 
   const Eigen::Vector3d& velocity() const { return velocity_; }
   double last_detection_s() const { return detections_[newest_].t; }

@@ -16,8 +16,10 @@ class ConstantVelocityTracker final : public Filter {
 
   Eigen::Vector3d predict(double stamp_s) override;
   void update(const Eigen::Vector3d& measurement) override;
-  void miss(MissPolicy policy) override;
   Eigen::Vector3d position() const override { return estimate_; }
+  /// The estimate and the velocity; setting them anchors the extrapolation there at the stamp.
+  Eigen::VectorXd state_vector() const override;
+  void set_state_vector(const Eigen::VectorXd& v) override;
   double stamp() const override { return stamp_s_; }
   Eigen::Vector3d extrapolate(double stamp_s) const override;
   /// No filter, so no covariance: an uncertainty that grows from the detection's noise at the
@@ -35,7 +37,6 @@ class ConstantVelocityTracker final : public Filter {
   Eigen::Vector3d anchor_;
   Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d estimate_;
-  Eigen::Vector3d previous_estimate_;
 };
 
 }  // namespace uavtrack

@@ -1,8 +1,9 @@
 #pragma once
 // The filters behind the tracking loop, one per file (kf.cpp, ekf.cpp, cv.cpp, cv_ekf.cpp,
-// imm.cpp, cv_naive.cpp, covariance_only_ekf.cpp). Per frame the loop calls predict(stamp) for the
-// search centre, then update(measurement) when points were found or miss(policy) when none were;
-// position() is the frame's estimate.
+// imm.cpp, cv_naive.cpp, covariance_only_ekf.cpp). A filter is an estimator only: per frame the
+// loop calls predict(stamp) for the search centre, then update(measurement) when points were
+// found; position() is the frame's estimate. What a frame without points does (miss "hold") and
+// how far the loop searches are the loop's (src/track/lane.hpp), the same for every filter.
 #include <Eigen/Core>
 #include <memory>
 
@@ -29,10 +30,13 @@ class Filter {
   virtual void update_scaled(const Eigen::Vector3d& measurement, double /*noise_scale*/) {
     update(measurement);
   }
-  /// No measurement at the current stamp. predict: the prediction stands (KF/EKF) or the
-  /// extrapolation does (CV); hold: the position of the previous stamp is kept.
-  virtual void miss(MissPolicy policy) = 0;
   virtual Eigen::Vector3d position() const = 0;
+  /// The estimate without its uncertainty (the KF's and EKF's state; the IMM's models' states
+  /// and mode probabilities; cv's last detection and velocity). set_state_vector() of one taken
+  /// before a prediction puts the estimate back where it was at the new stamp and keeps the
+  /// grown uncertainty: the loop's miss "hold" (src/track/lane.hpp).
+  virtual Eigen::VectorXd state_vector() const = 0;
+  virtual void set_state_vector(const Eigen::VectorXd& v) = 0;
 
   // For the robust tracker (the paper's loop uses only the four above).
   /// The stamp the state is at.
@@ -42,9 +46,6 @@ class Filter {
   virtual Eigen::Vector3d extrapolate(double stamp_s) const = 0;
   /// The position's covariance the motion model gives at `stamp_s` (>= stamp()): the gate.
   virtual Eigen::Matrix3d position_covariance(double stamp_s) const = 0;
-  /// The radius to search at `stamp_s` given the configured one. Only `cv` widens it (with the
-  /// time since its last detection); a Kalman filter's search region is the gate's business.
-  virtual double search_radius(double /*stamp_s*/, double base_m) const { return base_m; }
 };
 
 struct TrackerConfig;

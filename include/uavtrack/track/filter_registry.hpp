@@ -16,6 +16,13 @@
 
 namespace uavtrack {
 
+/// A search radius that widens while the target is unseen: base + growth_mps x (the time since
+/// the filter's last update), at most max(base, max_radius_m). The loop applies it (lane.hpp).
+struct SearchWidening {
+  double growth_mps = 0;
+  double max_radius_m = 0;
+};
+
 struct FilterEntry {
   FilterKind kind;
   std::string_view name;  // as --filter and a config's "filter" spell it
@@ -27,6 +34,9 @@ struct FilterEntry {
   double (*measurement_sigma)(const FilterParams& params);
   /// Its own parameters' defaults (filter_params<P>), nullptr: it has none of its own.
   std::unique_ptr<detail::FilterParamsBase> (*params)() = nullptr;
+  /// The loop widens the search radius of this filter while the target is unseen (cv, the
+  /// paper's method); nullptr: the configured radius (or the gate's) whatever the time.
+  SearchWidening (*widening)(const FilterParams& params) = nullptr;
 };
 
 /// For a filter's registry entry: the defaults of its parameters P, the object `key` of a

@@ -51,8 +51,10 @@ class InteractingMultipleModel final : public Filter {
   Eigen::Vector3d predict_scaled(double stamp_s, double noise_scale) override;
   void update(const Eigen::Vector3d& measurement) override { update_scaled(measurement, 1.0); }
   void update_scaled(const Eigen::Vector3d& measurement, double noise_scale) override;
-  void miss(MissPolicy policy) override;
   Eigen::Vector3d position() const override { return mean().head<3>(); }
+  /// Each model's state, then the mode probabilities.
+  Eigen::VectorXd state_vector() const override;
+  void set_state_vector(const Eigen::VectorXd& v) override;
   double stamp() const override { return stamp_s_; }
   Eigen::Vector3d extrapolate(double stamp_s) const override;
   Eigen::Matrix3d position_covariance(double stamp_s) const override;
@@ -85,8 +87,6 @@ class InteractingMultipleModel final : public Filter {
   double stamp_s_;
   Models models_;
   Probabilities mu_;
-  Models before_predict_;
-  Probabilities mu_before_predict_;
 };
 
 }  // namespace uavtrack

@@ -34,8 +34,9 @@ class KalmanFilter final : public Filter {
   Eigen::Vector3d predict_scaled(double stamp_s, double noise_scale) override;
   void update(const Eigen::Vector3d& measurement) override { update_scaled(measurement, 1.0); }
   void update_scaled(const Eigen::Vector3d& measurement, double noise_scale) override;
-  void miss(MissPolicy policy) override;
   Eigen::Vector3d position() const override { return x_.head<3>(); }
+  Eigen::VectorXd state_vector() const override { return x_; }
+  void set_state_vector(const Eigen::VectorXd& v) override { x_ = v; }
   double stamp() const override { return stamp_s_; }
   Eigen::Vector3d extrapolate(double stamp_s) const override;
   Eigen::Matrix3d position_covariance(double stamp_s) const override;
@@ -57,7 +58,6 @@ class KalmanFilter final : public Filter {
   KfParams params_;
   double stamp_s_;
   State x_;
-  State x_before_predict_;
   Matrix P_;
 };
 

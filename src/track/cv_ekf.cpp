@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "uavtrack/track/filter_registry.hpp"
 #include "uavtrack/track/kf.hpp"
 #include "uavtrack/track/position_update.hpp"
 
@@ -12,7 +13,6 @@ CvExtendedKalmanFilter::CvExtendedKalmanFilter(const KfParams& params, double st
                                                const Eigen::Vector3d& position)
     : params_(params), stamp_s_(stamp_s) {
   x_ << position, Eigen::Vector3d::Zero();
-  x_before_predict_ = x_;
   P_ = KalmanFilter::initial_covariance(params);
 }
 
@@ -28,7 +28,6 @@ CvExtendedKalmanFilter::Matrix CvExtendedKalmanFilter::jacobian(double dt) {
 
 Eigen::Vector3d CvExtendedKalmanFilter::predict_scaled(double stamp_s, double noise_scale) {
   const double dt = KalmanFilter::motion_step(params_, stamp_s_, stamp_s);
-  x_before_predict_ = x_;
   const Matrix F = jacobian(dt);
   P_ = F * P_ * F.transpose() + KalmanFilter::process_noise(params_.sigma_a * noise_scale, dt);
   x_ = motion(x_, dt);
@@ -38,10 +37,6 @@ Eigen::Vector3d CvExtendedKalmanFilter::predict_scaled(double stamp_s, double no
 
 void CvExtendedKalmanFilter::update_scaled(const Eigen::Vector3d& z, double noise_scale) {
   position_update(x_, P_, z, params_.sigma_z * noise_scale);
-}
-
-void CvExtendedKalmanFilter::miss(MissPolicy policy) {
-  if (policy == MissPolicy::hold) x_ = x_before_predict_;
 }
 
 Eigen::Vector3d CvExtendedKalmanFilter::extrapolate(double stamp_s) const {
@@ -54,5 +49,14 @@ Eigen::Matrix3d CvExtendedKalmanFilter::position_covariance(double stamp_s) cons
   return (F * P_ * F.transpose() + KalmanFilter::process_noise(params_.sigma_a, dt))
       .topLeftCorner<3, 3>();
 }
+
+extern const FilterEntry kCvEkfFilter{
+    FilterKind::cv_ekf, "cv-ekf",
+    "the EKF's machinery with the KF's model and parameters (equals kf)",
+    [](const FilterParams& p, double stamp_s, const Eigen::Vector3d& position) {
+      return std::unique_ptr<Filter>(
+          new CvExtendedKalmanFilter(p.get<KfParams>(), stamp_s, position));
+    },
+    [](const FilterParams& p) { return p.get<KfParams>().sigma_z; }};
 
 }  // namespace uavtrack

@@ -3,14 +3,25 @@
 
 #include <stdexcept>
 
+#include "uavtrack/track/filter_registry.hpp"
 #include "uavtrack/track/position_update.hpp"
 
 namespace uavtrack {
 
+template <class V, json_io::Either<KfParams> S>
+void fields(V& v, S& kf) {
+  using json_io::positive;
+  v("sigma_a", kf.sigma_a, positive);
+  v("sigma_z", kf.sigma_z, positive);
+  v("initial_pos_sigma", kf.initial_pos_sigma, positive);
+  v("initial_vel_sigma", kf.initial_vel_sigma, positive);
+  v("initial_vel_sigma_z", kf.initial_vel_sigma_z, json_io::at_least(0));
+  v("fixed_dt_s", kf.fixed_dt_s, json_io::at_least(0));
+}
+
 KalmanFilter::KalmanFilter(const KfParams& params, double stamp_s, const Eigen::Vector3d& position)
     : params_(params), stamp_s_(stamp_s) {
   x_ << position, Eigen::Vector3d::Zero();
-  x_before_predict_ = x_;
   P_ = initial_covariance(params);
 }
 
@@ -47,7 +58,6 @@ double KalmanFilter::motion_step(const KfParams& params, double from_s, double t
 
 Eigen::Vector3d KalmanFilter::predict_scaled(double stamp_s, double noise_scale) {
   const double dt = motion_step(params_, stamp_s_, stamp_s);
-  x_before_predict_ = x_;
   const Matrix F = transition(dt);
   x_ = F * x_;
   P_ = F * P_ * F.transpose() + process_noise(params_.sigma_a * noise_scale, dt);
@@ -69,8 +79,14 @@ Eigen::Matrix3d KalmanFilter::position_covariance(double stamp_s) const {
   return (F * P_ * F.transpose() + process_noise(params_.sigma_a, dt)).topLeftCorner<3, 3>();
 }
 
-void KalmanFilter::miss(MissPolicy policy) {
-  if (policy == MissPolicy::hold) x_ = x_before_predict_;  // the grown covariance stays
-}
+extern const FilterEntry kKfFilter{
+    FilterKind::kf,
+    "kf",
+    "linear Kalman filter, constant velocity",
+    [](const FilterParams& p, double stamp_s, const Eigen::Vector3d& position) {
+      return std::unique_ptr<Filter>(new KalmanFilter(p.get<KfParams>(), stamp_s, position));
+    },
+    [](const FilterParams& p) { return p.get<KfParams>().sigma_z; },
+    [] { return own_params<KfParams>("kf", FilterKind::kf, ParamsWritten::always); }};
 
 }  // namespace uavtrack

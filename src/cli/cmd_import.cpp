@@ -3,8 +3,11 @@
 #include <memory>
 #include <optional>
 
+#include "calibrate.hpp"
 #include "command.hpp"
 #include "uavtrack/core/error.hpp"
+#include "uavtrack/eval/preflight.hpp"
+#include "uavtrack/io/atomic_file.hpp"
 #include "uavtrack/io/importers.hpp"
 
 namespace uavtrack::cli {
@@ -13,6 +16,7 @@ namespace {
 struct CommonOptions {
   std::string input, output, extrinsic, ground_truth;
   std::optional<double> target_size, scan_period;
+  bool calibrate = false;
 };
 
 void add_common(CLI::App* sub, CommonOptions& o, const char* input_name, const char* input_help) {
@@ -23,6 +27,9 @@ void add_common(CLI::App* sub, CommonOptions& o, const char* input_name, const c
   sub->add_option("--target-size", o.target_size, "Target's largest dimension, m");
   sub->add_option("--scan-period", o.scan_period,
                   "Re-cut frames into scans of this period, s (by per-point time)");
+  sub->add_flag("--calibrate", o.calibrate,
+                "Find the ground truth's clock offset and sensor_to_world from the data "
+                "(uavtrack calibrate) instead of taking them as given");
 }
 
 ImportSettings settings_of(const CommonOptions& o) {
@@ -44,12 +51,37 @@ std::optional<std::filesystem::path> optional_path(const std::string& s) {
   return s;
 }
 
+// What would make tracking on the imported recording meaningless, as warnings.
+void warn_before_tracking(const std::filesystem::path& output) {
+  for (const PreflightProblem& p : preflight(Recording::open(output, Verify::lazy)))
+    std::cerr << "uavtrack: warning: " << output.string() << ": " << p.where << ": " << p.what
+              << "\n";
+}
+
 /// Runs an importer and prints its summary; `flags`: the importer's own settings' flags.
+/// `import(path)` writes the recording to `path`. With --calibrate it is written beside the
+/// output first, then calibrated into the output.
 template <typename Import>
 int run_import(const CommonOptions& o, Import&& import, FlagOfField flags = {}) {
   flags.emplace("scan_period_s", "--scan-period");
-  const ImportSummary summary = naming_flags(flags, import);
-  std::cout << o.output << ": " << summary.summary() << "\n";
+  if (!o.calibrate) {
+    const ImportSummary summary = naming_flags(flags, [&] { return import(o.output); });
+    std::cout << o.output << ": " << summary.summary() << "\n";
+    warn_before_tracking(o.output);
+    return 0;
+  }
+  const std::filesystem::path staged = temporary_sibling(o.output);
+  try {
+    const ImportSummary summary = naming_flags(flags, [&] { return import(staged); });
+    std::cout << o.output << ": " << summary.summary() << "\n";
+    const Calibration c = calibrate_recording(staged, o.output, "robust");
+    std::cout << o.output << ": " << describe(c) << "\n";
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove_all(staged, ignored);
+    throw;
+  }
+  std::filesystem::remove_all(staged);
   return 0;
 }
 
@@ -71,9 +103,9 @@ CommandRegistration register_import{
           BagImportOptions options{topics->first, topics->second, settings_of(*o)};
           return run_import(
               *o,
-              [&] {
-                return is_rosbag2(o->input) ? import_rosbag2(o->input, o->output, options)
-                                            : import_bag(o->input, o->output, options);
+              [&](const std::filesystem::path& out) {
+                return is_rosbag2(o->input) ? import_rosbag2(o->input, out, options)
+                                            : import_bag(o->input, out, options);
               },
               {{"lidar_topic", "--lidar-topic"}, {"gt_topic", "--gt-topic"}});
         });
@@ -87,7 +119,9 @@ CommandRegistration register_import{
         sub->add_option("--device", *device, "Keep one device's points (index in the file)");
         on_run(sub, [o, device] {
           LvxImportOptions options{settings_of(*o), optional_path(o->ground_truth), *device};
-          return run_import(*o, [&] { return import_lvx(o->input, o->output, options); });
+          return run_import(*o, [&](const std::filesystem::path& out) {
+            return import_lvx(o->input, out, options);
+          });
         });
       }
       {
@@ -101,7 +135,9 @@ CommandRegistration register_import{
         on_run(sub, [o, stamps] {
           PcdImportOptions options{settings_of(*o), optional_path(o->ground_truth),
                                    optional_path(*stamps)};
-          return run_import(*o, [&] { return import_pcd(o->input, o->output, options); });
+          return run_import(*o, [&](const std::filesystem::path& out) {
+            return import_pcd(o->input, out, options);
+          });
         });
       }
     }};

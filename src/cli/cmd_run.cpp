@@ -16,6 +16,7 @@
 #include "command.hpp"
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/engine/plan.hpp"
+#include "uavtrack/eval/preflight.hpp"
 #include "uavtrack/eval/trackable_recording.hpp"
 #include "uavtrack/io/atomic_file.hpp"
 #include "uavtrack/sim/preset.hpp"
@@ -149,6 +150,8 @@ int run(const RunOptions& o) {
   if (rec.ground_truth().empty())
     throw InputError(o.recording, "ground truth",
                      "the recording has none (groundtruth.tum), so the run cannot be evaluated");
+  // Tracking would run, and its figures would mean nothing.
+  for (const PreflightProblem& p : preflight(rec)) throw InputError(o.recording, p.where, p.what);
   // Fewer scans than N give no frame in either integration mode.
   const std::size_t scans = tracked.scans().size();
   const int fewest = config.integration.adaptive ? config.integration.adaptive->min_scans

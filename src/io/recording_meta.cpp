@@ -37,6 +37,7 @@ void fields(V& v, S& meta) {
   // source file and its hash) differs per producer and is only ever shown, never interpreted.
   v("provenance", meta.provenance);
   v("notes", meta.notes);
+  v("calibration", meta.calibration);
 }
 
 nlohmann::json to_json(const RecordingMeta& meta) {

@@ -91,16 +91,22 @@ void VoxelTimes::grow() {
   }
 }
 
+PointMoments point_moments(std::span<const Eigen::Vector3d> points) {
+  PointMoments m;
+  if (points.empty()) return m;
+  for (const auto& p : points) m.mean += p;
+  m.mean /= static_cast<double>(points.size());
+  for (const auto& p : points) m.covariance += (p - m.mean) * (p - m.mean).transpose();
+  m.covariance /= static_cast<double>(points.size());
+  return m;
+}
+
 std::optional<Plane> fit_plane(const std::vector<Eigen::Vector3d>& points, std::size_t min_points,
                                double max_rms_m) {
   if (points.size() < std::max<std::size_t>(min_points, 3)) return std::nullopt;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& p : points) mean += p;
-  mean /= static_cast<double>(points.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& p : points) cov += (p - mean) * (p - mean).transpose();
-  cov /= static_cast<double>(points.size());
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+  const PointMoments moments = point_moments(points);
+  const Eigen::Vector3d& mean = moments.mean;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(moments.covariance);
   // The smallest eigenvalue is the mean squared distance to the best plane.
   if (std::sqrt(std::max(0.0, solver.eigenvalues()[0])) > max_rms_m) return std::nullopt;
   Plane plane;

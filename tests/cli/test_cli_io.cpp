@@ -13,6 +13,7 @@
 #include <set>
 
 #include "engine/synthetic_recording.hpp"
+#include "engine/calibration_flights.hpp"
 #include "uavtrack/io/recording.hpp"
 
 namespace uavtrack {
@@ -349,6 +350,116 @@ TEST_F(UnknownKeys, SweepSpec) {
                       "' -q -o '" + (dir / "sweep").string() + "'",
                   config, "tracker.radius");
   EXPECT_FALSE(fs::exists(dir / "sweep"));
+}
+
+
+// Points in front of the sensor (x 5..54 m) for 0.1 s from t = 1 s, and a ground truth of
+// `poses` from `t0` at `start`.
+fs::path recording_with_truth(const fs::path& rec, double t0, const Eigen::Vector3d& start) {
+  RecordingMeta meta;
+  meta.initial_time_s = t0;
+  meta.initial_position_world = start;
+  RecordingWriter writer(rec, meta);
+  for (int k = 0; k < 10; ++k) {
+    ScanBuffer scan;
+    scan.start_ns = 1'000'000'000 + k * 10'000'000;
+    for (int i = 0; i < 50; ++i)
+      scan.push_back({5.0f + i, -2.0f + 0.1f * i, 0.5f, 7, 0, static_cast<std::uint8_t>(i % 6),
+                      1000u * i});
+    writer.write_scan(scan.view());
+  }
+  Trajectory gt;
+  for (int i = 0; i <= 10; ++i) gt.push_back(t0 + 0.01 * i, start);
+  writer.set_ground_truth(gt);
+  writer.finish();
+  return rec;
+}
+
+TEST(CliPreflight, ClocksApartRunRefusesImportWarns) {
+  const fs::path dir = scratch("preflight_clocks");
+  const fs::path rec = recording_with_truth(dir / "rec", 1690467001.0, {10, 0, 0.5});
+  const CliRun run = run_cli("run '" + rec.string() + "' -o '" + (dir / "out").string() + "'", dir);
+  EXPECT_EQ(run.code, 2);
+  EXPECT_THAT(run.err, StartsWith("uavtrack: " + rec.string() + ": ground truth: "));
+  EXPECT_THAT(run.err, HasSubstr("the clocks differ by about 1690467000.000 s: run `uavtrack calibrate`"));
+  EXPECT_EQ(lines(run.err), 1u);
+  EXPECT_FALSE(fs::exists(dir / "out"));
+
+  const fs::path bag = dir / "rec.mcap", imported = dir / "imported";
+  ASSERT_EQ(run_cli("export bag '" + rec.string() + "' -o '" + bag.string() + "'", dir).code, 0);
+  const CliRun import =
+      run_cli("import bag '" + bag.string() + "' -o '" + imported.string() + "'", dir);
+  EXPECT_EQ(import.code, 0);
+  EXPECT_THAT(import.err, StartsWith("uavtrack: warning: " + imported.string() + ": ground truth:"));
+  EXPECT_THAT(import.err, HasSubstr("the clocks differ by about 1690467000.000 s"));
+  EXPECT_TRUE(fs::exists(imported / "recording.json"));
+}
+
+TEST(CliPreflight, StartOutsideTheViewAndThePointsRunRefuses) {
+  const fs::path dir = scratch("preflight_start");
+  const fs::path rec = recording_with_truth(dir / "rec", 1.0, {3.3, 13.2, 0.2});
+  const CliRun run = run_cli("run '" + rec.string() + "' -o '" + (dir / "out").string() + "'", dir);
+  EXPECT_EQ(run.code, 2);
+  EXPECT_THAT(run.err, StartsWith("uavtrack: " + rec.string() + ": initial_position_world: "));
+  EXPECT_THAT(run.err, HasSubstr("(3.3, 13.2, 0.2) in the sensor frame"));
+  EXPECT_THAT(run.err, HasSubstr("is sensor_to_world missing?"));
+  EXPECT_EQ(lines(run.err), 1u);
+  // In view: tracked (then judged) as before.
+  const fs::path seen = recording_with_truth(dir / "seen", 1.0, {10, 0, 0.5});
+  EXPECT_EQ(run_cli("run '" + seen.string() + "' -o '" + (dir / "out").string() + "'", dir).code, 0);
+}
+
+double coverage_of(const fs::path& run_dir) {
+  return nlohmann::json::parse(slurp(run_dir / "summary.json")).at("quality").at("coverage").get<double>();
+}
+
+// export bag of a flight with its calibration hidden, import bag --calibrate, run: as tracking
+// the original.
+TEST(CliCalibrate, HallFlightThroughItsBag) {
+  const fs::path dir = scratch("calibrate_hall");
+  const fs::path original = testing_support::simulate_flight(dir, testing_support::kHallFlight, 10.0);
+  const fs::path hidden =
+      testing_support::hide_calibration(Recording::open(original), dir / "hidden");
+  const fs::path bag = dir / "flight.mcap", calibrated = dir / "calibrated";
+  ASSERT_EQ(run_cli("export bag '" + hidden.string() + "' -o '" + bag.string() + "'", dir).code, 0);
+  const CliRun import =
+      run_cli("import bag '" + bag.string() + "' --calibrate -o '" + calibrated.string() + "'", dir);
+  ASSERT_EQ(import.code, 0) << import.err;
+  EXPECT_THAT(import.out, HasSubstr("clock offset 1690467000.12"));
+  EXPECT_EQ(import.err, "");
+  const auto meta = nlohmann::json::parse(slurp(calibrated / "recording.json"));
+  EXPECT_NEAR(meta.at("calibration").at("clock_offset_s").get<double>(),
+              testing_support::kHiddenClockOffset, 0.005);
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_EQ(entry.path().filename().string().find(".partial-"), std::string::npos);
+
+  const std::string robust = " --tracker robust -o '";
+  ASSERT_EQ(run_cli("run '" + calibrated.string() + "'" + robust + (dir / "a").string() + "'", dir).code, 0);
+  ASSERT_EQ(run_cli("run '" + original.string() + "'" + robust + (dir / "b").string() + "'", dir).code, 0);
+  EXPECT_NEAR(coverage_of(dir / "a"), coverage_of(dir / "b"), 0.02);
+
+  const CliRun json = run_cli("calibrate '" + calibrated.string() + "' --json -o '" +
+                                  (dir / "again").string() + "'", dir);
+  ASSERT_EQ(json.code, 0) << json.err;
+  const auto j = nlohmann::json::parse(json.out);
+  EXPECT_NEAR(j.at("clock_offset_s").get<double>(), 0.0, 0.005);  // already on the LiDAR's clock
+  EXPECT_GT(j.at("inlier_share").get<double>(), 0.8);
+}
+
+TEST(CliCalibrate, AStraightLineIsRefusedWithTheReason) {
+  const fs::path dir = scratch("calibrate_line");
+  testing_support::FlightSetup line = testing_support::kOpenFieldFlight;
+  line.amplitude = {0.0, 3.0, 0.0};  // across the view and back
+  const fs::path hidden = testing_support::hide_calibration(
+      Recording::open(testing_support::simulate_flight(dir, line, 8.0)), dir / "hidden");
+  const CliRun r =
+      run_cli("calibrate '" + hidden.string() + "' -o '" + (dir / "out").string() + "'", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, StartsWith("uavtrack: " + hidden.string() + ": calibration: "));
+  // Which reason depends on how much of the line the tracker kept (too few frames, or a line:
+  // the hand-made cases of Calibration.RefusesHoverLineAndTooFew check each); never a guess.
+  EXPECT_EQ(lines(r.err), 1u);
+  EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
 }  // namespace

@@ -75,6 +75,27 @@ void fields(V& v, S& p) {
   v("false_alarm_rate", p.false_alarm_rate, json_io::within(0, 1));
 }
 
+/// How `uavtrack calibrate` found sensor_to_world and the ground truth's clock from the data
+/// (eval/calibration.hpp); absent when both were given.
+struct CalibrationInfo {
+  std::string method;         // e.g. "robust-track+speed-xcorr+umeyama-trimmed"
+  double clock_offset_s = 0;  // subtracted from the source's ground-truth stamps
+  double residual_rms_m = 0;  // over the inliers, after the fit
+  double inlier_share = 0;    // inliers / samples
+  std::uint64_t samples = 0;  // tracked positions associated with the ground truth
+  std::uint64_t inliers = 0;
+};
+
+template <class V, json_io::Either<CalibrationInfo> S>
+void fields(V& v, S& c) {
+  v("method", c.method);
+  v("clock_offset_s", c.clock_offset_s);
+  v("residual_rms_m", c.residual_rms_m, json_io::at_least(0));
+  v("inlier_share", c.inlier_share, json_io::within(0, 1));
+  v("samples", c.samples);
+  v("inliers", c.inliers);
+}
+
 struct RecordingMeta {
   int format_version = kRecordingFormatVersion;
   SensorInfo sensor;
@@ -87,6 +108,7 @@ struct RecordingMeta {
   nlohmann::json provenance =
       nlohmann::json::object();  // simulator preset/seed/trajectory, or importer/source/hash
   std::string notes;
+  std::optional<CalibrationInfo> calibration;
 };
 
 nlohmann::json to_json(const RecordingMeta& meta);

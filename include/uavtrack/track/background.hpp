@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -53,6 +54,13 @@ struct Plane {
   double offset = 0;  // normal . p = offset
   double distance(const Eigen::Vector3d& p) const { return normal.dot(p) - offset; }
 };
+
+/// The points' mean and covariance (divided by their count); zeros for none.
+struct PointMoments {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+};
+PointMoments point_moments(std::span<const Eigen::Vector3d> points);
 
 /// Least-squares plane through the points (smallest eigenvector of their covariance); nullopt
 /// with fewer than `min_points` or an RMS residual above `max_rms_m` (not a surface).

@@ -1,0 +1,65 @@
+#pragma once
+// The steps of calibrate() (calibration.hpp), apart so each can be checked on hand-made data:
+// the frame-free speed profiles and their cross-correlation (the coarse clock offset), the
+// association at an offset, and the trimmed rigid fit.
+#include <Eigen/Core>
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "uavtrack/eval/ape.hpp"
+#include "uavtrack/eval/calibration.hpp"
+
+namespace uavtrack::detail {
+
+/// Speed sampled every `dt` seconds from `t0`; valid[i] false where the positions have a gap.
+struct SpeedProfile {
+  double t0 = 0, dt = 0.05;
+  std::vector<double> speed;
+  std::vector<char> valid;
+};
+
+/// Positions at times `t` (increasing), interpolated onto the grid (never across a gap longer
+/// than max_gap_s); the speed by a central difference over two grid steps either side.
+SpeedProfile speed_profile(std::span<const double> t, std::span<const Eigen::Vector3d> p,
+                           double dt, double max_gap_s);
+
+/// The offsets (b's clock minus a's) at which the profiles correlate best, best first: local
+/// maxima of the Pearson correlation over lags with at least `min_overlap` valid pairs, at least
+/// one second apart, `count` at most.
+std::vector<double> coarse_offsets(const SpeedProfile& a, const SpeedProfile& b,
+                                   std::size_t min_overlap, std::size_t count);
+
+/// Track samples paired with the ground truth at t + offset (interpolated, not across a gap
+/// longer than max_gap_s).
+struct Pairs {
+  std::vector<Eigen::Vector3d> sensor, world;
+};
+Pairs associate_at(std::span<const TrackSample> track, const Trajectory& ground_truth,
+                   double offset_s, double max_gap_s);
+
+/// Umeyama (SE(3)) refitted on the samples within a threshold of the previous fit: 3 robust
+/// sigmas (1.4826 MAD) of the residuals, clamped to [floor, cap]. Fails (ok false) when the
+/// inliers leave the alignment degenerate.
+struct TrimmedFit {
+  bool ok = false;
+  Alignment alignment;
+  std::vector<char> inlier;
+  std::size_t inliers = 0;
+  double threshold_m = 0;
+  double rms_m = 0;  // over the inliers
+};
+TrimmedFit trimmed_fit(const Pairs& pairs, double floor_m, double cap_m);
+
+/// Where and when the UAV is first seen moving in `scans`: returns outside the static scene
+/// (0.2 m voxels hit in at least 40 % of the recording's 2 s bins, and their neighbours),
+/// clustered per window of 10 scans; the largest cluster of the first 5 windows in a row whose
+/// largest clusters move coherently (under 1 m apart, not standing still). None when never.
+std::optional<TrackSample> first_moving_target(std::span<const ScanView> scans,
+                                               double target_radius_m);
+
+/// Standard deviations of `points` along their principal axes, largest first.
+Eigen::Vector3d principal_spread(std::span<const Eigen::Vector3d> points);
+
+}  // namespace uavtrack::detail

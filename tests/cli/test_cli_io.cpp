@@ -329,7 +329,7 @@ fs::path recording_with_truth(const fs::path& rec, double t0, const Eigen::Vecto
 }
 
 TEST(CliPreflight, ClocksApartRunRefusesImportWarns) {
-  const fs::path dir = scratch("preflight_clocks");
+  const fs::path dir = scratch_dir("preflight_clocks");
   const fs::path rec = recording_with_truth(dir / "rec", 1690467001.0, {10, 0, 0.5});
   const CliRun run = run_cli("run '" + rec.string() + "' -o '" + (dir / "out").string() + "'", dir);
   EXPECT_EQ(run.code, 2);
@@ -349,7 +349,7 @@ TEST(CliPreflight, ClocksApartRunRefusesImportWarns) {
 }
 
 TEST(CliPreflight, StartOutsideTheViewAndThePointsRunRefuses) {
-  const fs::path dir = scratch("preflight_start");
+  const fs::path dir = scratch_dir("preflight_start");
   const fs::path rec = recording_with_truth(dir / "rec", 1.0, {3.3, 13.2, 0.2});
   const CliRun run = run_cli("run '" + rec.string() + "' -o '" + (dir / "out").string() + "'", dir);
   EXPECT_EQ(run.code, 2);
@@ -369,7 +369,7 @@ double coverage_of(const fs::path& run_dir) {
 // export bag of a flight with its calibration hidden, import bag --calibrate, run: as tracking
 // the original.
 TEST(CliCalibrate, HallFlightThroughItsBag) {
-  const fs::path dir = scratch("calibrate_hall");
+  const fs::path dir = scratch_dir("calibrate_hall");
   const fs::path original = testing_support::simulate_flight(dir, testing_support::kHallFlight, 10.0);
   const fs::path hidden =
       testing_support::hide_calibration(Recording::open(original), dir / "hidden");
@@ -400,7 +400,7 @@ TEST(CliCalibrate, HallFlightThroughItsBag) {
 }
 
 TEST(CliCalibrate, AStraightLineIsRefusedWithTheReason) {
-  const fs::path dir = scratch("calibrate_line");
+  const fs::path dir = scratch_dir("calibrate_line");
   testing_support::FlightSetup line = testing_support::kOpenFieldFlight;
   line.amplitude = {0.0, 3.0, 0.0};  // across the view and back
   const fs::path hidden = testing_support::hide_calibration(

@@ -11,6 +11,7 @@
 
 #include "calibration_steps.hpp"
 #include "uavtrack/core/error.hpp"
+#include "uavtrack/track/kf.hpp"
 
 namespace uavtrack {
 namespace {
@@ -206,7 +207,7 @@ Calibration calibrate(std::span<const TrackSample> track, const Trajectory& grou
 Calibration calibrate(const TrackableRecording& recording, const TrackerConfig& config,
                       const CalibrationOptions& options) {
   TrackerConfig stiff = config;
-  stiff.kf.sigma_a = options.tracker_sigma_a;
+  stiff.filter_params.get<KfParams>().sigma_a = options.tracker_sigma_a;
   return calibrate(track_samples(recording, stiff), recording.recording().ground_truth(),
                    recording.recording().path(), options);
 }

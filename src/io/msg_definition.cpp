@@ -49,21 +49,18 @@ bool is_separator(std::string_view line) {
   return line.size() >= 3 && line.find_first_not_of('=') == std::string_view::npos;
 }
 
+std::string_view short_type_name(std::string_view name) {
+  const std::size_t slash = name.rfind('/');
+  return slash == std::string_view::npos ? name : name.substr(slash + 1);
+}
+
 }  // namespace
 
 const MsgType* MsgDefinition::find(std::string_view name) const {
-  for (const MsgType& t : types)
-    if (t.name == name) return &t;
+  if (const auto it = by_name.find(name); it != by_name.end()) return &types[it->second];
   // Some writers name embedded types without their package; match on the short name then.
-  const std::size_t slash = name.rfind('/');
-  const std::string_view short_name =
-      slash == std::string_view::npos ? name : name.substr(slash + 1);
-  for (const MsgType& t : types) {
-    const std::size_t s = t.name.rfind('/');
-    if ((s == std::string::npos ? std::string_view(t.name)
-                                : std::string_view(t.name).substr(s + 1)) == short_name)
-      return &t;
-  }
+  if (const auto it = by_short_name.find(short_type_name(name)); it != by_short_name.end())
+    return &types[it->second];
   return nullptr;
 }
 
@@ -117,6 +114,10 @@ MsgDefinition parse_msg_definition(std::string_view text, std::string_view datat
     field.name = std::string(name);
     def.types.back().fields.push_back(std::move(field));
   });
+  for (std::size_t i = 0; i < def.types.size(); ++i) {
+    def.by_name.try_emplace(def.types[i].name, i);
+    def.by_short_name.try_emplace(std::string(short_type_name(def.types[i].name)), i);
+  }
   return def;
 }
 

@@ -2,6 +2,7 @@
 // SQLite; little- and big-endian CDR) written by the tests' own writers, imported, and compared
 // byte for byte with the recording the ROS 1 importer makes from the same data.
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <fstream>
 #include <sstream>
@@ -285,6 +286,154 @@ TEST(ExportBag, RoundTripsThroughImport) {
   options.gt_topic = "/ground_truth/pose";
   import_rosbag2(mcap, back, options);
   expect_same_recording(back, original);
+}
+
+/// An InputError from importing `bag`, containing every one of `needles`; no recording left.
+void expect_import_error(const fs::path& bag, const std::vector<std::string>& needles) {
+  const fs::path out = fresh_dir("rec");
+  try {
+    import_rosbag2(bag, out, {});
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    for (const std::string& needle : needles)
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+/// A .db3 made by `sql` alone (rosbag2's schema or a hostile one), with a CustomMsg topic.
+fs::path db3_by_sql(const std::string& sql) {
+  const fs::path file = fresh_dir("db3") / "bag_0.db3";
+  fs::create_directories(file.parent_path());
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+  char* error = nullptr;
+  const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &error);
+  EXPECT_EQ(rc, SQLITE_OK) << (error ? error : "");
+  sqlite3_free(error);
+  sqlite3_close(db);
+  return file;
+}
+
+const std::string kTopicsTable =
+    "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT NOT NULL, type TEXT NOT NULL,"
+    " serialization_format TEXT NOT NULL, offered_qos_profiles TEXT NOT NULL);"
+    "INSERT INTO topics VALUES (1, '/livox/lidar', 'livox_ros_driver2/msg/CustomMsg', 'cdr', '');";
+const std::string kForever =
+    "WITH RECURSIVE r(i) AS (SELECT 1 UNION ALL SELECT i + 1 FROM r) SELECT i AS id,"
+    " 1 AS topic_id, i AS timestamp, zeroblob(999000000) AS data FROM r";
+
+TEST(SqliteHostile, TablesMustBeRealTables) {
+  // Each ran for ever while growing to gigabytes when SQLite queried the views as the file said.
+  expect_import_error(db3_by_sql(kTopicsTable + "CREATE VIEW messages AS " + kForever + ";"),
+                      {"bag_0.db3: messages table: is a view, not a table"});
+  expect_import_error(
+      db3_by_sql("CREATE VIEW topics AS WITH RECURSIVE r(i) AS (SELECT 1 UNION ALL SELECT i + 1"
+                 " FROM r) SELECT i AS id, 'x' AS name, 'y' AS type, 'cdr' AS"
+                 " serialization_format FROM r;"),
+      {"bag_0.db3: topics table: is a view, not a table"});
+  expect_import_error(db3_by_sql(kTopicsTable), {"messages table: no such table"});
+}
+
+TEST(SqliteHostile, GeneratedColumnsAreRejected) {
+  expect_import_error(
+      db3_by_sql(kTopicsTable +
+                 "CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER, timestamp"
+                 " INTEGER, data BLOB AS (zeroblob(999000000)));"
+                 "INSERT INTO messages (id, topic_id, timestamp) VALUES (1, 1, 5);"),
+      {"messages table: column 'data' is generated or hidden"});
+}
+
+TEST(SqliteHostile, ColumnsOfTheWrongTypeAreNamed) {
+  expect_import_error(
+      db3_by_sql(kTopicsTable +
+                 "CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER, timestamp"
+                 " INTEGER, data TEXT); INSERT INTO messages VALUES (7, 1, 5, 'not cdr');"),
+      {"bag_0.db3: message id 7 on /livox/lidar: data is not a blob"});
+  expect_import_error(
+      db3_by_sql("CREATE TABLE topics(id, name, type, serialization_format);"
+                 "INSERT INTO topics VALUES (1, x'00', 'livox_ros_driver2/msg/CustomMsg', 'cdr');"
+                 "CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id, timestamp, data);"),
+      {"bag_0.db3: topics table: name is not text"});
+}
+
+TEST(SqliteHostile, TriggersNeverRunAndNothingIsWrittenBesideTheBag) {
+  const Data d;
+  const fs::path file = fresh_dir("db3") / "bag_0.db3";
+  r2::write_db3(file, kCustomTopics, custom_and_pose(d, false));
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db,
+                         "CREATE TABLE log(x); CREATE TRIGGER t AFTER DELETE ON messages BEGIN"
+                         " INSERT INTO log VALUES (1); END;",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  const fs::path out = fresh_dir("rec");
+  import_rosbag2(file, out, {});
+  expect_same_recording(out, ros1_recording(d));
+  EXPECT_EQ(std::distance(fs::directory_iterator(file.parent_path()), {}), 1);
+}
+
+TEST(ImportRosbag2, AStampBeforeTheEpochIsAnErrorNotARecordingIn2106) {
+  const Data d;
+  auto msgs = custom_and_pose(d, false);
+  ASSERT_EQ(msgs[0].topic, kPose);
+  msgs[0].cdr = r2::pose_stamped(-1'000'000'000, d.gt.positions[0], d.gt.orientations[0], false);
+  const fs::path file = fresh_dir("db3") / "bag_0.db3";
+  r2::write_db3(file, kCustomTopics, msgs);
+  const fs::path out = fresh_dir("rec");
+  std::string log;
+  EXPECT_EQ(testing_support::run_cli("import bag " + file.string() + " -o " + out.string(), &log),
+            2);
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
+  EXPECT_NE(log.find(file.string() + ": message id 1 on /mocap/pose, byte 4: time.sec 4294967295"
+                                     " (-1 as ROS 2's int32)"),
+            std::string::npos)
+      << log;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+/// A bag directory whose metadata.yaml lists `entry`, beside a bag it must not read.
+fs::path bag_dir_listing(const std::string& entry) {
+  const Data d;
+  const fs::path root = fresh_dir("escape");
+  testing_support::write_bytes(root / "outside.mcap",
+                               r2::mcap_file(kCustomTopics, custom_and_pose(d, false)));
+  fs::create_directories(root / "bag");
+  std::ofstream(root / "bag" / "metadata.yaml")
+      << "rosbag2_bagfile_information:\n  version: 5\n  storage_identifier: mcap\n"
+         "  relative_file_paths:\n    - "
+      << entry << "\n";
+  return root / "bag";
+}
+
+TEST(BagDirectoryHostile, MetadataEntriesStayInsideTheBagDirectory) {
+  expect_import_error(bag_dir_listing("../outside.mcap"),
+                      {"bag/metadata.yaml: line 5: '../outside.mcap' is not a path inside the bag"
+                       " directory"});
+  const fs::path bag = bag_dir_listing("x");
+  const std::string absolute = (bag.parent_path() / "outside.mcap").string();
+  expect_import_error(bag_dir_listing(absolute),
+                      {"line 5: '" + absolute + "' is not a path inside the bag directory"});
+}
+
+TEST(BagDirectoryHostile, NoLinkLeadsOutOfTheBagDirectory) {
+  for (const bool listed : {true, false}) {
+    const fs::path bag = bag_dir_listing("in.mcap");
+    if (!listed) fs::remove(bag / "metadata.yaml");
+    fs::create_symlink(bag.parent_path() / "outside.mcap", bag / "in.mcap");
+    expect_import_error(bag, {"bag/in.mcap: bag directory: a link out of the bag directory"});
+  }
+  // A link inside the directory is a file of the bag.
+  const Data d;
+  const fs::path bag = bag_dir_listing("in.mcap");
+  testing_support::write_bytes(bag / "real.mcap",
+                               r2::mcap_file(kCustomTopics, custom_and_pose(d, false)));
+  fs::create_symlink("real.mcap", bag / "in.mcap");
+  const fs::path out = fresh_dir("rec");
+  import_rosbag2(bag, out, {});
+  expect_same_recording(out, ros1_recording(d));
 }
 
 }  // namespace

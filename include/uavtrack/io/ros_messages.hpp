@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -34,7 +35,12 @@ struct MsgType {
 /// The main type and every embedded type after the '====' separators ("MSG: pkg/Type").
 struct MsgDefinition {
   std::vector<MsgType> types;  // types[0] is the main one
+  /// By full name, else by the name without its package (the first type of each name).
   const MsgType* find(std::string_view name) const;
+  /// Indexes into `types` by full and by short name, filled by parse_msg_definition, so that a
+  /// lookup is a search, not a scan of every type (10^5 types used by 10^5 fields were 10^10
+  /// string compares).
+  std::map<std::string, std::size_t, std::less<>> by_name, by_short_name;
 };
 
 /// Parses definition text; `datatype` ("livox_ros_driver/CustomMsg") names the main type and

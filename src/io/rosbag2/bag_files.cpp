@@ -1,6 +1,7 @@
 // Which files make up a rosbag2 bag: a directory's metadata.yaml lists them (read for
 // relative_file_paths only: the rest is summary the files carry themselves), a single file is
-// the bag. Each file's format is told by its magic, else its extension.
+// the bag. Each file's format is told by its magic, else its extension. Every file of a
+// directory stays inside it: metadata.yaml is input too, and may name ../x or /etc/x.
 #include "bag_files.hpp"
 
 #include <algorithm>
@@ -16,6 +17,8 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string magic_of(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return {};  // reading a FIFO would block
   char bytes[16] = {};
   std::ifstream(path, std::ios::binary).read(bytes, sizeof bytes);
   if (std::memcmp(bytes, kMcapMagic, 8) == 0) return "mcap";
@@ -29,16 +32,41 @@ std::string_view trim(std::string_view s) {
   return s.substr(b, s.find_last_not_of(" \t\"'") - b + 1);
 }
 
+/// Whether `path` is `root` or below it (both canonical), compared by components.
+bool is_within(const fs::path& root, const fs::path& path) {
+  return std::mismatch(root.begin(), root.end(), path.begin(), path.end()).first == root.end();
+}
+
+/// `file` of the bag directory `dir`, unless a link (the file or a folder on its way) leads out.
+void check_inside(const fs::path& dir, const fs::path& file) {
+  std::error_code ec;
+  const fs::path real = fs::weakly_canonical(file, ec);
+  if (ec || !is_within(fs::canonical(dir), real))
+    throw InputError(file, "bag directory",
+                     "a link out of the bag directory (to " + real.string() + ")");
+}
+
+/// A relative_file_paths entry as a path in `dir`: relative and without "..".
+fs::path listed_file(const fs::path& dir, std::string_view entry, std::size_t line_no) {
+  const fs::path relative{std::string(entry)};
+  const bool climbs = std::any_of(relative.begin(), relative.end(),
+                                  [](const fs::path& part) { return part == ".."; });
+  if (relative.has_root_path() || climbs)
+    throw InputError(dir / "metadata.yaml", at_line(line_no),
+                     "'" + std::string(entry) + "' is not a path inside the bag directory");
+  return dir / relative;
+}
+
 /// The relative_file_paths list of metadata.yaml (block style, as rosbag2 writes it).
 std::vector<fs::path> listed_files(const fs::path& dir) {
   std::vector<fs::path> files;
   bool in_list = false;
-  for_each_line(read_text(dir / "metadata.yaml"), [&](std::string_view line, std::size_t) {
+  for_each_line(read_text(dir / "metadata.yaml"), [&](std::string_view line, std::size_t line_no) {
     const std::string_view t = trim(line);
     if (t == "relative_file_paths:") {
       in_list = true;
     } else if (in_list && t.starts_with("- ")) {
-      files.push_back(dir / std::string(trim(t.substr(2))));
+      files.push_back(listed_file(dir, trim(t.substr(2)), line_no));
     } else if (in_list) {
       in_list = false;
     }
@@ -68,6 +96,7 @@ std::vector<fs::path> rosbag2_files(const fs::path& bag) {
   if (files.empty())
     throw InputError(bag, "bag directory",
                      "no .mcap or .db3 file (and no metadata.yaml listing one)");
+  for (const fs::path& file : files) check_inside(bag, file);
   return files;
 }
 

@@ -2,6 +2,9 @@
 // encapsulation header, then every primitive aligned to its size (8 at most) counted from after
 // the header; strings and sequences a u32 length (strings with their NUL). ROS 1 packs the same
 // values unaligned, little-endian, strings without the NUL, and Header with a leading seq.
+// Work and output are linear in the input: every element takes at least one byte (an empty type
+// is rosidl's one placeholder byte), so each count is checked against the bytes left, and the
+// type tree is at most kMaxDepth deep below the main type on every path, so the recursion is too.
 #include <algorithm>
 #include <limits>
 #include <map>
@@ -31,7 +34,8 @@ struct Field {
 struct Type {
   std::vector<Field> fields;
   bool header = false;       // std_msgs/Header: ROS 1 has a seq first
-  std::size_t min_size = 0;  // least CDR bytes (saturated), to bound counts and skip empties
+  std::size_t min_size = 1;  // least CDR bytes (saturated, at least 1), to bound counts
+  int nesting = 0;           // levels of nested types below this one
 };
 
 std::size_t saturating_mul(std::size_t a, std::size_t b) {
@@ -62,17 +66,24 @@ class Compiler {
   Compiler(const MsgDefinition& def, const std::filesystem::path& source, CdrTranscoder::Plan& plan)
       : def_(def), source_(source), plan_(plan) {}
 
+  /// The index of `type` compiled, reached `depth` levels below the main type. Each type is
+  /// compiled once; a type compiled before is checked again for the depth it is reached at.
   std::size_t compile(const MsgType& type, int depth) {
-    if (depth > kMaxDepth) fail("types nest deeper than " + std::to_string(kMaxDepth));
+    if (depth > kMaxDepth) fail_depth();
     if (const auto it = index_.find(type.name); it != index_.end()) {
       if (it->second == kInProgress) fail("type '" + type.name + "' contains itself");
+      if (depth + plan_.types[it->second].nesting > kMaxDepth) fail_depth();
       return it->second;
     }
     index_[type.name] = kInProgress;
     Type t;
     t.header = type.name == "std_msgs/Header";
     for (const MsgField& f : type.fields) t.fields.push_back(field(f, depth));
-    for (const Field& f : t.fields) t.min_size = std::min(t.min_size + min_size(f), kSaturated);
+    if (!t.fields.empty()) t.min_size = 0;  // else rosidl's placeholder byte
+    for (const Field& f : t.fields) {
+      t.min_size = std::min(t.min_size + min_size(f), kSaturated);
+      if (f.kind == Kind::nested) t.nesting = std::max(t.nesting, 1 + plan_.types[f.type].nesting);
+    }
     plan_.types.push_back(std::move(t));
     return index_[type.name] = plan_.types.size() - 1;
   }
@@ -115,6 +126,9 @@ class Compiler {
   [[noreturn]] void fail(const std::string& what) const {
     throw InputError(source_, "message definition", what);
   }
+  [[noreturn]] void fail_depth() const {
+    fail("types nest deeper than " + std::to_string(kMaxDepth));
+  }
 };
 
 /// Reads CDR, writes ROS 1.
@@ -126,6 +140,7 @@ class Transcode {
 
   void type(const Type& t) {
     if (t.header) put_u32(0);
+    if (t.fields.empty()) in_.skip(1, "placeholder byte of an empty type");  // none in ROS 1
     for (const Field& f : t.fields) field(f);
   }
 
@@ -185,12 +200,9 @@ class Transcode {
       case Kind::string:
         for (std::size_t i = 0; i < n; ++i) string(what);
         return;
-      case Kind::nested: {
-        const Type& t = types_[f.type];
-        if (t.min_size == 0 && !t.header) return;  // nothing on the wire
-        for (std::size_t i = 0; i < n; ++i) type(t);
+      case Kind::nested:
+        for (std::size_t i = 0; i < n; ++i) type(types_[f.type]);
         return;
-      }
     }
   }
 
@@ -202,7 +214,7 @@ class Transcode {
                               : f.kind == Kind::string ? 4
                               : f.kind == Kind::time   ? 8
                                                        : types_[f.type].min_size;
-    if (least > 0 && n > in_.remaining() / least)
+    if (n > in_.remaining() / least)
       in_.fail_at(at, f.name + ": " + std::to_string(n) + " items of at least " +
                           std::to_string(least) + " bytes do not fit in the " +
                           std::to_string(in_.remaining()) + " bytes left");

@@ -359,7 +359,7 @@ function(uavtrack_fuzz_link target name)
     target_link_libraries(${target} PRIVATE uavtrack_sim)
   elseif(name STREQUAL "fuzz_bag")
     target_link_libraries(${target} PRIVATE uavtrack_io_rosbag)
-  elseif(name MATCHES "^fuzz_(mcap|cdr)$")
+  elseif(name MATCHES "^fuzz_(mcap|cdr|cdr_tree|msg_tree|sqlite|bag_dir)$")
     target_link_libraries(${target} PRIVATE uavtrack_io_rosbag2)
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src/io/rosbag2
                                                  ${PROJECT_SOURCE_DIR}/src/io)

@@ -16,6 +16,6 @@ UAVTRACK_FUZZ_TARGET(cdr) {
                          ros1, "message 0");
     const CustomMsgDecoder decoder(transcoder.ros1_definition(), "livox_ros_driver2/CustomMsg",
                                    "fuzz.mcap");
-    (void)decoder.decode(ros1, "message 0");
+    fuzz::check_stamp(decoder.decode(ros1, "message 0"));
   });
 }

@@ -8,7 +8,7 @@ UAVTRACK_FUZZ_TARGET(custom_msg) {
   const auto [definition, message] = fuzz::split_at_nul(fuzz::as_text(data, size));
   return fuzz::guarded([&, definition = definition, message = message] {
     const CustomMsgDecoder decoder(definition, "livox_ros_driver/CustomMsg", "fuzz.bag");
-    (void)decoder.decode({reinterpret_cast<const std::uint8_t*>(message.data()), message.size()},
-                         "message 0");
+    fuzz::check_stamp(decoder.decode(
+        {reinterpret_cast<const std::uint8_t*>(message.data()), message.size()}, "message 0"));
   });
 }

@@ -17,6 +17,7 @@
 
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/io/importers.hpp"
+#include "uavtrack/io/ros_messages.hpp"
 
 namespace uavtrack::fuzz {
 
@@ -68,6 +69,17 @@ int guarded(F&& f) {
     std::abort();
   }
   return 0;
+}
+
+/// A decoded cloud's start is a time after 1970 and before 2038 (ROS 2's Time.sec is an int32:
+/// -1 read as unsigned was a recording in 2106); anything else aborts the run.
+inline void check_stamp(const CloudMessage& cloud) {
+  constexpr std::int64_t kLast = (std::int64_t{1} << 31) * 1'000'000'000;
+  if (cloud.scan.start_ns >= kLast) {
+    std::fprintf(stderr, "decoded a stamp past 2038: %lld ns\n",
+                 static_cast<long long>(cloud.scan.start_ns));
+    std::abort();
+  }
 }
 
 inline std::string_view as_text(const std::uint8_t* data, std::size_t size) {

@@ -40,8 +40,25 @@ std::string utc_now() {
   return buffer;
 }
 
+namespace {
+
+// Clang defines __GNUC__ too (as 4.2.1), so it is asked first.
+std::string compiler() {
+#if defined(__clang__)
+  std::string version = __clang_version__;  // "14.0.6 ": a trailing space
+  while (!version.empty() && version.back() == ' ') version.pop_back();
+  return "Clang " + version;
+#elif defined(__GNUC__)
+  return "GCC " __VERSION__;
+#else
+  return "unknown compiler";
+#endif
+}
+
+}  // namespace
+
 Machine this_machine() {
-  Machine m{cpu_model(), std::thread::hardware_concurrency(), "GCC " __VERSION__, "", ""};
+  Machine m{cpu_model(), std::thread::hardware_concurrency(), compiler(), "", ""};
   utsname u{};
   if (uname(&u) == 0) {
     m.host = u.nodename;

@@ -9,16 +9,13 @@
 #include <vector>
 
 #include "streamed_json.hpp"
+#include "uavtrack/engine/machine.hpp"
 
 namespace uavtrack::engine {
 namespace {
 
 double rounded(double v, double scale) {
   return std::round(v * scale) / scale;
-}
-
-nlohmann::json percentiles(const Percentiles& p) {
-  return {{"p50", p.p50}, {"p95", p.p95}, {"p99", p.p99}, {"max", p.max}};
 }
 
 // The error of each estimate from the association (estimates without a ground-truth match: NaN).
@@ -84,8 +81,7 @@ void write_frames_member(std::ostream& out, const FrameResults& frames, const Ru
 // Everything of a run's record but its "frames" member.
 nlohmann::json run_summary(const Combination& c, const RecordingInfo& recording,
                            const RunEvaluation& ev, const std::string& code) {
-  const ApeStats& a = ev.ape;
-  const TrackQuality& q = ev.quality;
+  using results::Form;
   nlohmann::json record = {{"hash", c.hash},
                            {"identity", c.identity},
                            {"code", code},
@@ -96,21 +92,8 @@ nlohmann::json run_summary(const Combination& c, const RecordingInfo& recording,
                            {"backend", c.config.backend},
                            {"radius_m", c.config.radius_m},
                            {"config", to_json(c.config)},
-                           {"ape",
-                            {{"rmse", a.rmse},
-                             {"mean", a.mean},
-                             {"median", a.median},
-                             {"std", a.std},
-                             {"min", a.min},
-                             {"max", a.max},
-                             {"matched", a.matched}}},
-                           {"quality",
-                            {{"coverage", q.coverage},
-                             {"loss_events", q.loss_events},
-                             {"time_to_first_loss_s", q.time_to_first_loss_s},
-                             {"detection_rate", q.detection_rate},
-                             {"points_per_detection", q.points_per_detection},
-                             {"observable", to_json(q.observable)}}}};
+                           {"ape", results::write<ApeFigures>(ev.ape, Form::run_file)},
+                           {"quality", results::write(ev.quality, Form::run_file)}};
   if (!c.tracker.empty()) record["tracker"] = c.tracker;
   return record;
 }
@@ -142,9 +125,18 @@ void write_recording_record(std::ostream& out, const RecordingInfo& info,
                                }}});
 }
 
+nlohmann::json timing_conditions(std::size_t min_frames, std::size_t max_frames, double budget_s) {
+  const Machine machine = this_machine();
+  return {{"min_frames", min_frames},
+          {"max_frames", max_frames},
+          {"budget_s", budget_s},
+          {"machine", {{"cpu", machine.cpu}, {"cpus", machine.cpus}, {"host", machine.host}}}};
+}
+
 nlohmann::json timing_record(const Group& g, const RecordingInfo& recording,
                              const Combination& timed, std::size_t frames,
-                             const LatencyStats& latency, const std::string& code) {
+                             const LatencyStats& latency, const std::string& code,
+                             const nlohmann::json& conditions) {
   const TrackerConfig& config = timed.config;
   nlohmann::json record = {
       {"group", g.hash},
@@ -156,14 +148,11 @@ nlohmann::json timing_record(const Group& g, const RecordingInfo& recording,
       {"filter", to_string(config.filter)},
       {"radius_m", config.radius_m},
       {"frames_timed", frames},
+      {"measured_with", conditions},
       {"method",
        "single-threaded timing pass after the parallel accuracy pass; steady-clock wall time "
        "per frame over a prefix of the recording"},
-      {"latency_s",
-       {{"integrate", percentiles(latency.integrate)},
-        {"search", percentiles(latency.search)},
-        {"filter", percentiles(latency.filter)},
-        {"total", percentiles(latency.total)}}}};
+      {"latency_s", json_io::write(latency)}};
   if (g.extra_scans != 0) record["extra_scans"] = g.extra_scans;
   if (g.scans_per_frame == kAdaptiveScans) record["run"] = timed.hash;
   return record;

@@ -33,10 +33,10 @@ void fields(V& v, S& t) {
   v("yaw_deg", t.yaw_deg);
 }
 
-// One of waypoints (a datasets/trajectories name or file), shared_mocap (a file of
-// ../shared/data/mocap) or file (TUM or mocap CSV beside the preset).
+// One of waypoints (a datasets/trajectories name or file), mocap (a file of datasets/mocap,
+// the shipped motion-capture flights) or file (TUM or mocap CSV beside the preset).
 struct TrajectoryFile {
-  std::optional<std::string> waypoints, shared_mocap, file;
+  std::optional<std::string> waypoints, mocap, file;
   TransformFile transform;
   double skip_s = 0.0;
   double bridge_gap_s = GapPolicy{}.bridge_s;
@@ -45,7 +45,7 @@ struct TrajectoryFile {
 template <class V, json_io::Either<TrajectoryFile> S>
 void fields(V& v, S& t) {
   v("waypoints", t.waypoints);
-  v("shared_mocap", t.shared_mocap);
+  v("mocap", t.mocap);
   v("file", t.file);
   v("transform", t.transform);
   v("skip_s", t.skip_s);
@@ -74,6 +74,7 @@ struct SensorMountFile {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   double pitch_deg = 0.0;  // up: x towards +z
   double yaw_deg = 0.0;
+  std::optional<ReturnMode> return_mode;  // absent: ReturnModelConfig's (first)
 };
 
 template <class V, json_io::Either<SensorMountFile> S>
@@ -81,6 +82,7 @@ void fields(V& v, S& m) {
   v("position_m", m.position_m, json_io::required);
   v("pitch_deg", m.pitch_deg);
   v("yaw_deg", m.yaw_deg);
+  v("return_mode", m.return_mode);
 }
 
 struct PresetFile {
@@ -222,11 +224,9 @@ PreparedSimulation prepare_simulation(const fs::path& preset_file,
                                       const PresetOverrides& overrides) {
   const Source preset = read_source(preset_file, preset_file, "open");
   const auto root = detail::read_as<PresetFile>(preset.text, preset_file);
-  // datasets/presets/<file>: the datasets directory is the preset's grandparent, and the
-  // repository root (beside which ../shared lives) is the datasets directory's parent.
+  // datasets/presets/<file>: the datasets directory is the preset's grandparent.
   const fs::path base = fs::absolute(preset_file).parent_path();
   const fs::path datasets = base.parent_path();
-  const fs::path repo_root = datasets.parent_path();
 
   const std::string& name = root.name;
   const Source scene_file =
@@ -251,20 +251,14 @@ PreparedSimulation prepare_simulation(const fs::path& preset_file,
   } else if (t.waypoints) {
     const fs::path path = resolve(*t.waypoints, datasets, "trajectories", base);
     flight = flight_from_file(path, preset_file, "trajectory.waypoints", placement, gaps);
-  } else if (t.shared_mocap) {
-    const fs::path shared = repo_root / ".." / "shared";
-    if (!fs::is_directory(shared))
-      throw InputError(preset_file, "trajectory.shared_mocap",
-                       "needs the shared motion-capture flights in ../shared beside the "
-                       "repository (" +
-                           shared.lexically_normal().string() + " is absent)");
-    const fs::path path = shared / "data" / "mocap" / *t.shared_mocap;
-    flight = flight_from_file(path, preset_file, "trajectory.shared_mocap", placement, gaps);
+  } else if (t.mocap) {
+    const fs::path path = datasets / "mocap" / *t.mocap;
+    flight = flight_from_file(path, preset_file, "trajectory.mocap", placement, gaps);
   } else if (t.file) {
     flight = flight_from_file(base / *t.file, preset_file, "trajectory.file", placement, gaps);
   } else {
     throw InputError(preset_file, "trajectory",
-                     "expected \"waypoints\", \"shared_mocap\" or \"file\"");
+                     "expected \"waypoints\", \"mocap\" or \"file\"");
   }
 
   World world;
@@ -292,6 +286,7 @@ PreparedSimulation prepare_simulation(const fs::path& preset_file,
                      std::to_string(config.duration_s));
   config.clock_start_s = root.clock_start_s;
   if (root.no_return) config.no_return = *root.no_return;
+  if (root.sensor.return_mode) config.returns.mode = *root.sensor.return_mode;
 
   // What the recording depends on, by content: a changed file changes the hash.
   const std::string seed_text = std::to_string(config.seed);
@@ -328,7 +323,8 @@ PreparedSimulation prepare_simulation(const fs::path& preset_file,
                                        {r.divergence_vertical_deg, r.divergence_horizontal_deg},
                                        r.footprint_samples,
                                        r.min_range_m,
-                                       r.false_alarm_rate});
+                                       r.false_alarm_rate,
+                                       r.mode});
   const std::string hash = content_hash(all);
   return {Simulator(std::move(world), config), std::move(meta), hash};
 }

@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string_view>
+#include <typeinfo>
 #include <utility>
 #include <vector>
 
@@ -34,6 +35,11 @@ class FilterParamsBase {
   virtual void visit(json_io::Reader& v) = 0;
   virtual void visit(json_io::Writer& v) const = 0;
   virtual void visit(json_io::Validator& v) const = 0;
+  /// The parameters if they are a `type`, else null. FilterParams::get asks through this
+  /// rather than a dynamic_cast to FilterParamsOf<P>: naming that class instantiates its
+  /// visitors, which need P's field list, and only the filter's own source has it (clang
+  /// instantiates them at the cast, GCC did not).
+  virtual const void* value_if(const std::type_info& type) const = 0;
 
   /// The writer leaves out the object of a filter not chosen unless it is always written.
   bool written_for(FilterKind chosen) const {
@@ -60,6 +66,9 @@ class FilterParamsOf final : public FilterParamsBase {
   void visit(json_io::Reader& v) override { v(key_.data(), value); }
   void visit(json_io::Writer& v) const override { v(key_.data(), value); }
   void visit(json_io::Validator& v) const override { v(key_.data(), value); }
+  const void* value_if(const std::type_info& type) const override {
+    return type == typeid(P) ? &value : nullptr;
+  }
 };
 
 }  // namespace detail
@@ -77,8 +86,7 @@ class FilterParams {
   template <class P>
   const P& get() const {
     for (const auto& p : params_)
-      if (const auto* of = dynamic_cast<const detail::FilterParamsOf<P>*>(p.get()))
-        return of->value;
+      if (const void* value = p->value_if(typeid(P))) return *static_cast<const P*>(value);
     throw std::logic_error("FilterParams: no registered filter declares these parameters");
   }
   template <class P>

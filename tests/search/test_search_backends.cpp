@@ -176,7 +176,7 @@ class SearchBackend : public testing::TestWithParam<std::string> {
   }
 
   SearchParams params_;
-  const ScanBuffer empty_;
+  const ScanBuffer empty_{};
   std::unique_ptr<NeighborSearch> search_;
   Reference reference_;
   int approximate_queries_ = 0;

@@ -15,23 +15,29 @@
 namespace uavtrack::cli {
 
 Calibration calibrate_recording(const std::filesystem::path& input,
-                                const std::filesystem::path& output, const std::string& tracker) {
+                                const std::filesystem::path& output, const std::string& tracker,
+                                const std::filesystem::path& shown) {
   const TrackerConfig config = tracker_profile(tracker, sim::default_datasets_dir());
   const TrackableRecording recording(Recording::open(input));
   const Calibration c = calibrate(recording, config);
   write_calibrated(recording.recording(), c, output);
+  if (!c.caveat.empty())
+    std::cerr << "uavtrack: warning: " << shown.string() << ": calibration: " << c.caveat << "\n";
   return c;
 }
 
 std::string describe(const Calibration& c) {
   const Eigen::AngleAxisd r(Eigen::Matrix3d(c.sensor_to_world.topLeftCorner<3, 3>()));
   const Eigen::Vector3d t = c.sensor_to_world.topRightCorner<3, 1>();
-  char line[400];
+  const CalibrationUncertainty& e = c.standard_error;
+  char line[480];
   std::snprintf(line, sizeof line,
-                "clock offset %.4f s, sensor_to_world rotation %.2f deg about (%.3f, %.3f, %.3f), "
-                "translation (%.3f, %.3f, %.3f) m; residual RMS %.3f m, %zu of %zu samples inliers",
-                c.clock_offset_s, r.angle() * 180 / std::numbers::pi, r.axis().x(), r.axis().y(),
-                r.axis().z(), t.x(), t.y(), t.z(), c.residual_rms_m, c.inliers, c.samples);
+                "clock offset %.4f s +- %.1f ms, sensor_to_world rotation %.2f deg about (%.3f, "
+                "%.3f, %.3f) +- %.2f deg, translation (%.3f, %.3f, %.3f) m +- %.1f cm; residual "
+                "RMS %.3f m, %zu of %zu samples inliers",
+                c.clock_offset_s, 1e3 * e.clock_offset_s, r.angle() * 180 / std::numbers::pi,
+                r.axis().x(), r.axis().y(), r.axis().z(), e.rotation_deg, t.x(), t.y(), t.z(),
+                1e2 * e.translation_m, c.residual_rms_m, c.inliers, c.samples);
   return line;
 }
 
@@ -47,6 +53,7 @@ nlohmann::json to_json(const Calibration& c, const std::string& output) {
   j["output"] = output;
   j["sensor_to_world"] = json_io::Writer::to_value(c.sensor_to_world);
   j["spread_m"] = json_io::Writer::to_value(c.spread_m);
+  if (!c.caveat.empty()) j["caveat"] = c.caveat;
   return j;
 }
 
@@ -66,7 +73,7 @@ CommandRegistration register_calibrate{
           ->capture_default_str();
       sub->add_flag("--json", o->json, "The result as one JSON object");
       on_run(sub, [o] {
-        const Calibration c = calibrate_recording(o->recording, o->output, o->tracker);
+        const Calibration c = calibrate_recording(o->recording, o->output, o->tracker, o->recording);
         if (o->json)
           std::cout << to_json(c, o->output).dump(2) << "\n";
         else

@@ -108,7 +108,7 @@ int run_import(const CommonOptions& o, Import&& import, FlagOfField flags = {}) 
   try {
     const ImportSummary summary = naming_flags(flags, [&] { return import(staged); });
     std::cout << o.output << ": " << summary.summary() << "\n";
-    const Calibration c = calibrate_recording(staged, o.output, "robust");
+    const Calibration c = calibrate_recording(staged, o.output, "robust", o.output);
     std::cout << o.output << ": " << describe(c) << "\n";
   } catch (...) {
     std::error_code ignored;

@@ -36,62 +36,34 @@ void check_spread(const Eigen::Vector3d& spread, const CalibrationOptions& o,
                        " at most: the UAV hovers, so the clock offset and the rotation are "
                        "unobservable (fly it around)");
   if (spread(1) < o.min_spread_m)
-    refuse(source, std::string(whose) + " lie along a line (" + metres(spread(0)) +
-                       " along it, " + metres(spread(1)) +
+    refuse(source, std::string(whose) + " lie along a line (" + metres(spread(0)) + " along it, " +
+                       metres(spread(1)) +
                        " across): the rotation about it is unobservable (fly a curve)");
 }
 
-// Every pair's squared residual under `a`, capped at threshold^2, per pair: outliers count
-// alike however far off they are.
-double truncated_loss(const Pairs& pairs, const Alignment& a, double threshold) {
-  double loss = 0;
-  for (std::size_t i = 0; i < pairs.sensor.size(); ++i) {
-    const double r = (a.rotation * pairs.sensor[i] + a.translation - pairs.world[i]).norm();
-    loss += std::min(r * r, threshold * threshold);
+// The 90th percentile of the ground truth's speed between consecutive poses within [t0, t1].
+double speed_p90(const Trajectory& gt, double t0, double t1) {
+  std::vector<double> speeds;
+  for (std::size_t i = 1; i < gt.size(); ++i) {
+    const double dt = gt.stamps[i] - gt.stamps[i - 1];
+    if (gt.stamps[i - 1] >= t0 && gt.stamps[i] <= t1 && dt > 0)
+      speeds.push_back((gt.positions[i] - gt.positions[i - 1]).norm() / dt);
   }
-  return loss / static_cast<double>(pairs.sensor.size());
+  if (speeds.empty()) return 0;
+  const auto at = speeds.begin() + static_cast<long>(0.9 * static_cast<double>(speeds.size() - 1));
+  std::nth_element(speeds.begin(), at, speeds.end());
+  return *at;
 }
 
-// The truncated quadratic loss at `offset`: pairs within `threshold` of `start` refitted, then
-// truncated_loss.
-double loss_at(std::span<const TrackSample> track, const Trajectory& gt, double offset,
-               const Alignment& start, double threshold, double max_gap_s,
-               Alignment* refitted = nullptr) {
-  const Pairs pairs = detail::associate_at(track, gt, offset, max_gap_s);
-  std::vector<Eigen::Vector3d> from, to;
-  for (std::size_t i = 0; i < pairs.sensor.size(); ++i)
-    if ((start.rotation * pairs.sensor[i] + start.translation - pairs.world[i]).norm() < threshold)
-      from.push_back(pairs.sensor[i]), to.push_back(pairs.world[i]);
-  if (from.size() < 3) return std::numeric_limits<double>::infinity();
-  Alignment a;
-  try {
-    a = umeyama(from, to, false);
-  } catch (const std::invalid_argument&) {
-    return std::numeric_limits<double>::infinity();
-  }
-  if (refitted) *refitted = a;
-  return truncated_loss(pairs, a, threshold);
-}
-
-// The offset minimising the loss within centre +- half_width, by a grid of `steps` then a
-// parabola through the best point and its neighbours.
-double refine_offset(std::span<const TrackSample> track, const Trajectory& gt, double centre,
-                     double half_width, int steps, Alignment& alignment, double threshold,
-                     double max_gap_s) {
-  const double h = 2 * half_width / steps;
-  std::vector<double> loss(static_cast<std::size_t>(steps) + 1);
-  for (int k = 0; k <= steps; ++k)
-    loss[static_cast<std::size_t>(k)] =
-        loss_at(track, gt, centre - half_width + k * h, alignment, threshold, max_gap_s);
-  const auto best = static_cast<std::size_t>(std::min_element(loss.begin(), loss.end()) - loss.begin());
-  double offset = centre - half_width + static_cast<double>(best) * h;
-  if (best > 0 && best < loss.size() - 1) {
-    const double l = loss[best - 1], m = loss[best], r = loss[best + 1];
-    const double curvature = l - 2 * m + r;
-    if (curvature > 0) offset += 0.5 * h * (l - r) / curvature;
-  }
-  loss_at(track, gt, offset, alignment, threshold, max_gap_s, &alignment);
-  return offset;
+std::string offset_caveat(double sigma_s, double speed_mps) {
+  char s[360];
+  std::snprintf(s, sizeof s,
+                "the clock offset is determined to +-%.1f ms only (95 %%, two standard errors): "
+                "the flight constrains it no better (a speed that barely changes lets an offset "
+                "trade against a rotation); at its 90th-percentile speed of %.2f m/s that moves "
+                "a position by %.1f mm",
+                2e3 * sigma_s, speed_mps, 2e3 * sigma_s * speed_mps);
+  return s;
 }
 
 struct OffsetCandidate {
@@ -111,23 +83,24 @@ std::size_t least_loss(const std::vector<OffsetCandidate>& fitted, const std::ve
   for (std::size_t k = 0; k < fitted.size(); ++k) {
     const auto covered = static_cast<double>(pairs[k].sensor.size());
     const double uncovered = static_cast<double>(track_size) - covered;
-    const double loss =
-        covered * truncated_loss(pairs[k], fitted[k].fit.alignment, threshold) +
-        uncovered * threshold * threshold;
+    const double loss = covered * truncated_loss(pairs[k], fitted[k].fit.alignment, threshold) +
+                        uncovered * threshold * threshold;
     if (loss < best_loss) best = k, best_loss = loss;
   }
   return best;
 }
 
 OffsetCandidate best_coarse(std::span<const TrackSample> track, const Trajectory& gt,
-                      const std::filesystem::path& source, const CalibrationOptions& o) {
+                            const std::filesystem::path& source, const CalibrationOptions& o) {
   std::vector<double> tt, gt_t;
   std::vector<Eigen::Vector3d> tp, gt_p;
   for (const TrackSample& s : track) tt.push_back(s.t), tp.push_back(s.p);
   for (std::size_t i = 0; i < gt.size(); ++i)
     gt_t.push_back(gt.stamps[i]), gt_p.push_back(gt.positions[i]);
-  const detail::SpeedProfile a = detail::speed_profile(tt, tp, o.grid_s, o.speed_window_s, o.max_gap_s);
-  const detail::SpeedProfile b = detail::speed_profile(gt_t, gt_p, o.grid_s, o.speed_window_s, o.max_gap_s);
+  const detail::SpeedProfile a =
+      detail::speed_profile(tt, tp, o.grid_s, o.speed_window_s, o.max_gap_s);
+  const detail::SpeedProfile b =
+      detail::speed_profile(gt_t, gt_p, o.grid_s, o.speed_window_s, o.max_gap_s);
   const auto valid = static_cast<std::size_t>(std::count(a.valid.begin(), a.valid.end(), 1));
   const auto overlap = std::max<std::size_t>(
       20, static_cast<std::size_t>(o.min_overlap_share * static_cast<double>(valid)));
@@ -162,6 +135,7 @@ CalibrationInfo Calibration::info() const {
   c.inlier_share = samples > 0 ? static_cast<double>(inliers) / static_cast<double>(samples) : 0;
   c.samples = samples;
   c.inliers = inliers;
+  c.standard_error = standard_error;
   return c;
 }
 
@@ -204,9 +178,10 @@ Calibration calibrate(std::span<const TrackSample> track, const Trajectory& grou
   const double threshold = coarse.fit.threshold_m;
   // Coarse: within coarse_tolerance_s, searched at 5 ms; then to a fraction of a millisecond.
   const int steps = std::max(2, static_cast<int>(std::lround(2 * o.coarse_tolerance_s / 0.005)));
-  double offset = refine_offset(track, ground_truth, coarse.offset, o.coarse_tolerance_s, steps,
-                                alignment, threshold, o.max_gap_s);
-  offset = refine_offset(track, ground_truth, offset, 0.005, 20, alignment, threshold, o.max_gap_s);
+  double offset = detail::refine_offset(track, ground_truth, coarse.offset, o.coarse_tolerance_s,
+                                        steps, alignment, threshold, o.max_gap_s);
+  offset = detail::refine_offset(track, ground_truth, offset, 0.005, 20, alignment, threshold,
+                                 o.max_gap_s);
 
   const Pairs pairs = detail::associate_at(track, ground_truth, offset, o.max_gap_s);
   const TrimmedFit fit = detail::trimmed_fit(pairs, o.inlier_floor_m, o.inlier_cap_m);
@@ -231,6 +206,12 @@ Calibration calibrate(std::span<const TrackSample> track, const Trajectory& grou
                        metres(fit.threshold_m) + "): the track followed something else");
   Eigen::Affine3d t = Eigen::Translation3d(fit.alignment.translation) * fit.alignment.rotation;
   c.sensor_to_world = t.matrix();
+  c.standard_error = detail::jackknife(track, ground_truth, offset, fit.alignment, threshold,
+                                       o.jackknife_blocks, o);
+  if (2 * c.standard_error.clock_offset_s > o.offset_error_caveat_s)
+    c.caveat =
+        offset_caveat(c.standard_error.clock_offset_s,
+                      speed_p90(ground_truth, track.front().t + offset, track.back().t + offset));
   return c;
 }
 

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "uavtrack/track/background.hpp"
@@ -29,7 +30,8 @@ Correlation pearson(const SpeedProfile& a, const SpeedProfile& b, long lag) {
   double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
   std::size_t n = 0;
   const long first = std::max(0L, -lag);
-  const long last = std::min(static_cast<long>(a.speed.size()), static_cast<long>(b.speed.size()) - lag);
+  const long last =
+      std::min(static_cast<long>(a.speed.size()), static_cast<long>(b.speed.size()) - lag);
   for (long i = first; i < last; ++i) {
     const auto ia = static_cast<std::size_t>(i), ib = static_cast<std::size_t>(i + lag);
     if (!a.valid[ia] || !b.valid[ib]) continue;
@@ -44,10 +46,31 @@ Correlation pearson(const SpeedProfile& a, const SpeedProfile& b, long lag) {
   return {(sab - sa * sb / nn) / std::sqrt(va * vb), n};
 }
 
+// The truncated quadratic loss at `offset`: pairs within `threshold` of `start` refitted, then
+// truncated_loss.
+double loss_at(std::span<const TrackSample> track, const Trajectory& gt, double offset,
+               const Alignment& start, double threshold, double max_gap_s,
+               Alignment* refitted = nullptr) {
+  const Pairs pairs = detail::associate_at(track, gt, offset, max_gap_s);
+  std::vector<Eigen::Vector3d> from, to;
+  for (std::size_t i = 0; i < pairs.sensor.size(); ++i)
+    if ((start.rotation * pairs.sensor[i] + start.translation - pairs.world[i]).norm() < threshold)
+      from.push_back(pairs.sensor[i]), to.push_back(pairs.world[i]);
+  if (from.size() < 3) return std::numeric_limits<double>::infinity();
+  Alignment a;
+  try {
+    a = umeyama(from, to, false);
+  } catch (const std::invalid_argument&) {
+    return std::numeric_limits<double>::infinity();
+  }
+  if (refitted) *refitted = a;
+  return truncated_loss(pairs, a, threshold);
+}
+
 }  // namespace
 
-SpeedProfile speed_profile(std::span<const double> t, std::span<const Eigen::Vector3d> p,
-                           double dt, double half_window_s, double max_gap_s) {
+SpeedProfile speed_profile(std::span<const double> t, std::span<const Eigen::Vector3d> p, double dt,
+                           double half_window_s, double max_gap_s) {
   SpeedProfile out;
   out.dt = dt;
   if (t.size() < 2) return out;
@@ -109,9 +132,8 @@ std::vector<double> coarse_offsets(const SpeedProfile& a, const SpeedProfile& b,
   std::vector<std::size_t> kept;
   for (const std::size_t k : peaks) {
     if (kept.size() >= count) break;
-    if (std::none_of(kept.begin(), kept.end(), [&](std::size_t q) {
-          return (k > q ? k - q : q - k) < apart;
-        }))
+    if (std::none_of(kept.begin(), kept.end(),
+                     [&](std::size_t q) { return (k > q ? k - q : q - k) < apart; }))
       kept.push_back(k);
   }
   std::vector<double> offsets;
@@ -156,8 +178,9 @@ TrimmedFit trimmed_fit(const Pairs& pairs, double floor_m, double cap_m) {
       return fit;
     }
     for (std::size_t i = 0; i < n; ++i)
-      residual[i] = (fit.alignment.rotation * pairs.sensor[i] + fit.alignment.translation -
-                     pairs.world[i]).norm();
+      residual[i] =
+          (fit.alignment.rotation * pairs.sensor[i] + fit.alignment.translation - pairs.world[i])
+              .norm();
     std::vector<double> sorted = residual;
     const auto mid = sorted.begin() + static_cast<long>(n / 2);
     std::nth_element(sorted.begin(), mid, sorted.end());
@@ -181,6 +204,35 @@ Eigen::Vector3d principal_spread(std::span<const Eigen::Vector3d> points) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(point_moments(points).covariance);
   const Eigen::Vector3d ev = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();  // ascending
   return {ev(2), ev(1), ev(0)};
+}
+
+double truncated_loss(const Pairs& pairs, const Alignment& a, double threshold) {
+  double loss = 0;
+  for (std::size_t i = 0; i < pairs.sensor.size(); ++i) {
+    const double r = (a.rotation * pairs.sensor[i] + a.translation - pairs.world[i]).norm();
+    loss += std::min(r * r, threshold * threshold);
+  }
+  return loss / static_cast<double>(pairs.sensor.size());
+}
+
+double refine_offset(std::span<const TrackSample> track, const Trajectory& gt, double centre,
+                     double half_width, int steps, Alignment& alignment, double threshold,
+                     double max_gap_s) {
+  const double h = 2 * half_width / steps;
+  std::vector<double> loss(static_cast<std::size_t>(steps) + 1);
+  for (int k = 0; k <= steps; ++k)
+    loss[static_cast<std::size_t>(k)] =
+        loss_at(track, gt, centre - half_width + k * h, alignment, threshold, max_gap_s);
+  const auto best =
+      static_cast<std::size_t>(std::min_element(loss.begin(), loss.end()) - loss.begin());
+  double offset = centre - half_width + static_cast<double>(best) * h;
+  if (best > 0 && best < loss.size() - 1) {
+    const double l = loss[best - 1], m = loss[best], r = loss[best + 1];
+    const double curvature = l - 2 * m + r;
+    if (curvature > 0) offset += 0.5 * h * (l - r) / curvature;
+  }
+  loss_at(track, gt, offset, alignment, threshold, max_gap_s, &alignment);
+  return offset;
 }
 
 }  // namespace uavtrack::detail

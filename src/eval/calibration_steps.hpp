@@ -56,6 +56,27 @@ struct TrimmedFit {
 };
 TrimmedFit trimmed_fit(const Pairs& pairs, double floor_m, double cap_m);
 
+/// Every pair's squared residual under `a`, capped at threshold^2, per pair (outliers count
+/// alike however far off they are), averaged.
+double truncated_loss(const Pairs& pairs, const Alignment& a, double threshold);
+
+/// The offset minimising the truncated loss within centre +- half_width: at each offset the
+/// pairs within `threshold` of `alignment` refitted (Umeyama), on a grid of `steps`, then a
+/// parabola through the best point and its neighbours. `alignment` becomes the fit there.
+double refine_offset(std::span<const TrackSample> track, const Trajectory& gt, double centre,
+                     double half_width, int steps, Alignment& alignment, double threshold,
+                     double max_gap_s);
+
+/// One standard error of `offset` and `alignment` (found on all of `track`): the fine offset
+/// refinement and the trimmed fit rerun with each of `blocks` contiguous stretches of the track
+/// left out, a delete-a-block jackknife. Blocks, not samples, because the measurement errors are
+/// correlated over the tracker's window; a refit, not a formula, because what the flight barely
+/// observes (on a circle flown at constant speed an offset is a rotation about its axis) then
+/// shows as the estimates' spread.
+CalibrationUncertainty jackknife(std::span<const TrackSample> track, const Trajectory& gt,
+                                 double offset, const Alignment& alignment, double threshold,
+                                 std::size_t blocks, const CalibrationOptions& o);
+
 /// Where and when the UAV is first seen moving in `scans`: returns outside the static scene
 /// (0.2 m voxels hit in at least 40 % of the recording's 2 s bins, and their neighbours),
 /// clustered per window of 10 scans; the largest cluster of the first 5 windows in a row whose

@@ -416,10 +416,21 @@ TEST(CliCalibrate, HallFlightThroughItsBag) {
       run_cli("import bag '" + bag.string() + "' --calibrate -o '" + calibrated.string() + "'", dir);
   ASSERT_EQ(import.code, 0) << import.err;
   EXPECT_THAT(import.out, HasSubstr("clock offset 1690467000.12"));
-  EXPECT_EQ(import.err, "");
   const auto meta = nlohmann::json::parse(slurp(calibrated / "recording.json"));
   EXPECT_NEAR(meta.at("calibration").at("clock_offset_s").get<double>(),
               testing_support::kHiddenClockOffset, 0.005);
+  // Warned exactly when the offset's 95 % interval is wider than +-5 ms (10 s of flight leave
+  // it so here), the warning naming the recording the user has, not its staged copy.
+  const double offset_se =
+      meta.at("calibration").at("standard_error").at("clock_offset_s").get<double>();
+  EXPECT_GT(offset_se, 0.0);
+  if (2 * offset_se > 0.005) {
+    EXPECT_THAT(import.err, StartsWith("uavtrack: warning: " + calibrated.string() +
+                                       ": calibration: the clock offset is determined to +-"));
+    EXPECT_EQ(std::count(import.err.begin(), import.err.end(), '\n'), 1) << import.err;
+  } else {
+    EXPECT_EQ(import.err, "");
+  }
   for (const auto& entry : fs::directory_iterator(dir))
     EXPECT_EQ(entry.path().filename().string().find(".partial-"), std::string::npos);
 
@@ -434,6 +445,8 @@ TEST(CliCalibrate, HallFlightThroughItsBag) {
   const auto j = nlohmann::json::parse(json.out);
   EXPECT_NEAR(j.at("clock_offset_s").get<double>(), 0.0, 0.005);  // already on the LiDAR's clock
   EXPECT_GT(j.at("inlier_share").get<double>(), 0.8);
+  EXPECT_EQ(j.contains("caveat"),
+            2 * j.at("standard_error").at("clock_offset_s").get<double>() > 0.005);
 }
 
 TEST(CliCalibrate, AStraightLineIsRefusedWithTheReason) {

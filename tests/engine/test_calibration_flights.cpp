@@ -77,6 +77,15 @@ struct SimulatedFlight : testing::Test {
     EXPECT_TRUE(preflight(calibrated).empty());
     ASSERT_TRUE(calibrated.meta().calibration);
     EXPECT_EQ(calibrated.meta().calibration->samples, c.samples);
+    // The offset's standard error is under the goal and covers the error made, a caveat comes
+    // with a 95 % interval wider than +-5 ms, and the file keeps the error.
+    const double offset_error = std::abs(c.clock_offset_s - testing_support::kHiddenClockOffset);
+    EXPECT_LT(c.standard_error.clock_offset_s, 0.005);
+    EXPECT_LT(offset_error, 3 * c.standard_error.clock_offset_s + 0.001);
+    ASSERT_TRUE(calibrated.meta().calibration->standard_error);
+    EXPECT_EQ(calibrated.meta().calibration->standard_error->clock_offset_s,
+              c.standard_error.clock_offset_s);
+    EXPECT_EQ(c.caveat.empty(), 2 * c.standard_error.clock_offset_s <= 0.005) << c.caveat;
     EXPECT_NEAR(calibrated.ground_truth().stamps.front(), original.ground_truth().stamps.front(),
                 0.005);
     const auto coverage = [&](const fs::path& p) {

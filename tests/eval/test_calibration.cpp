@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <utility>
 
 #include "calibration_steps.hpp"
 #include "uavtrack/core/error.hpp"
@@ -94,28 +95,75 @@ TEST(Calibration, HandMadeTrackWithOutliers) {
   EXPECT_NEAR(c.info().inlier_share, 0.75, 0.01);
 }
 
-// Single measurements of a slow flight (0.2-0.7 m/s), as calibration's samples are: 8 cm of
-// independent noise each. Differenced 0.2 s apart their speeds are mostly noise, and a wrong
-// offset's fit, loose, keeps every sample within its own threshold; neither may decide.
-TEST(Calibration, NoisyMeasurementsOfASlowFlight) {
-  std::mt19937 rng(11);  // its sequence is the standard's; normal_distribution's is not
-  const auto noise = [&rng] {
-    double sum = 0;  // 12 uniforms: unit variance, near enough normal
-    for (int i = 0; i < 12; ++i) sum += static_cast<double>(rng()) / 4294967296.0;
-    return 0.08 * (sum - 6);
-  };
-  const auto slow = [](double t) { return curve(0.25 * t); };
+// Noise as the tracker's single measurements have it: 8 cm per axis, independent.
+struct Noise {
+  std::mt19937 rng{11};  // its sequence is the standard's; normal_distribution's is not
+  Eigen::Vector3d operator()() {
+    const auto one = [this] {
+      double sum = 0;  // 12 uniforms: unit variance, near enough normal
+      for (int i = 0; i < 12; ++i) sum += static_cast<double>(rng()) / 4294967296.0;
+      return 0.08 * (sum - 6);
+    };
+    const double x = one(), y = one();
+    return {x, y, one()};
+  }
+};
+
+// `path` (sensor frame) measured with Noise at 50 Hz over [2, 62) s; its ground truth at 100 Hz
+// over [0, 64) s + kOffset, through pose().
+template <class Path>
+std::pair<std::vector<TrackSample>, Trajectory> noisy_flight(Path path) {
+  Noise noise;
   std::vector<TrackSample> track;
   Trajectory gt;
-  for (int k = 0; k < 3000; ++k) {  // 60 s at 50 Hz
+  for (int k = 0; k < 3000; ++k) {
     const double t = 2 + 0.02 * k;
-    track.push_back({t, slow(t) + Eigen::Vector3d(noise(), noise(), noise())});
+    track.push_back({t, path(t) + noise()});
   }
-  for (int k = 0; k < 6400; ++k) gt.push_back(0.01 * k + kOffset, pose() * slow(0.01 * k));
+  for (int k = 0; k < 6400; ++k) gt.push_back(0.01 * k + kOffset, pose() * path(0.01 * k));
+  return {std::move(track), std::move(gt)};
+}
+
+// A slow flight (0.2-0.7 m/s): differenced 0.2 s apart its measured speeds are mostly noise, and
+// a wrong offset's fit, loose, keeps every sample within its own threshold; neither may decide.
+// Its speed varies, so the offset is determined: a standard error under the goal's 5 ms that
+// covers the error made, and a caveat exactly when its 95 % interval is wider than +-5 ms.
+TEST(Calibration, NoisyMeasurementsOfASlowFlight) {
+  const auto [track, gt] = noisy_flight([](double t) { return curve(0.25 * t); });
   const Calibration c = calibrate(track, gt, "noisy");
   EXPECT_NEAR(c.clock_offset_s, kOffset, 0.005);
   EXPECT_LT(rotation_error_deg(c.sensor_to_world, pose().matrix()), 0.5);
   EXPECT_LT(translation_error_m(c.sensor_to_world, pose().matrix()), 0.05);
+  const CalibrationUncertainty& e = c.standard_error;
+  EXPECT_GT(e.clock_offset_s, 1e-5);
+  EXPECT_LT(e.clock_offset_s, 0.005);
+  EXPECT_LT(std::abs(c.clock_offset_s - kOffset), 3 * e.clock_offset_s);
+  EXPECT_GT(e.rotation_deg, 1e-4);
+  EXPECT_LT(rotation_error_deg(c.sensor_to_world, pose().matrix()), 3 * e.rotation_deg);
+  EXPECT_GT(e.translation_m, 1e-5);
+  EXPECT_LT(translation_error_m(c.sensor_to_world, pose().matrix()), 3 * e.translation_m);
+  EXPECT_EQ(c.caveat.empty(), 2 * e.clock_offset_s <= 0.005) << c.caveat;
+}
+
+// Circling at an almost constant 0.3 m/s (as the HolybroStdn flights do): a clock offset is
+// then nearly a rotation about the circle's axis, which the transform absorbs. The offset's
+// standard error says so, several times the varied flight's, and the result carries a caveat
+// (its 95 % interval is wider than +-5 ms) naming what it costs at the flight's speed, rather
+// than passing as a 5 ms answer.
+TEST(Calibration, ACircleAtConstantSpeedLeavesTheOffsetWeaklyDetermined) {
+  const auto circling = [](double t) {
+    const double a = 0.1 * t + 0.15 * std::sin(0.2 * t);  // 0.27-0.33 m/s on a 3 m radius
+    return Eigen::Vector3d(10 + 3 * std::cos(a), 3 * std::sin(a), 2 + 0.1 * std::sin(0.3 * t));
+  };
+  const auto [track, gt] = noisy_flight(circling);
+  const Calibration c = calibrate(track, gt, "circle");
+  const auto [varied_track, varied_gt] = noisy_flight([](double t) { return curve(0.25 * t); });
+  const Calibration varied = calibrate(varied_track, varied_gt, "varied");
+  EXPECT_GT(c.standard_error.clock_offset_s, 3 * varied.standard_error.clock_offset_s);
+  EXPECT_GT(2 * c.standard_error.clock_offset_s, 0.005);
+  EXPECT_LT(std::abs(c.clock_offset_s - kOffset), 3 * c.standard_error.clock_offset_s);
+  EXPECT_NE(c.caveat.find("the clock offset is determined to +-"), std::string::npos) << c.caveat;
+  EXPECT_NE(c.caveat.find("m/s"), std::string::npos) << c.caveat;
 }
 
 void expect_refused(const std::vector<TrackSample>& track, const Trajectory& gt,

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "uavtrack/eval/trackable_recording.hpp"
@@ -38,6 +39,12 @@ struct CalibrationOptions {
   double inlier_floor_m = 0.1;    // the inlier threshold: 3 robust sigmas, at least this,
   double inlier_cap_m = 1.0;      // at most this
   double min_inlier_share = 0.5;  // else the track and the ground truth disagree: refused
+  std::size_t jackknife_blocks = 20;  // stretches of the track left out in turn: the errors
+  /// A clock offset whose 95 % interval (two standard errors) is wider than +- this is
+  /// reported with a caveat (how far it moves a position at the flight's speeds), not refused:
+  /// a UAV circling at constant speed leaves the offset weakly determined, and its effect on
+  /// positions small alike.
+  double offset_error_caveat_s = 0.005;
 };
 
 /// A tracked position in the sensor frame at a time on the LiDAR's clock.
@@ -53,7 +60,11 @@ struct Calibration {
   std::size_t samples = 0;    // associated with the ground truth at the final offset
   std::size_t inliers = 0;
   Eigen::Vector3d spread_m = Eigen::Vector3d::Zero();  // of the inliers, principal axes
-  CalibrationInfo info() const;                         // recording.json's calibration block
+  CalibrationUncertainty standard_error;                // CalibrationOptions::jackknife_blocks
+  /// Empty, or why an estimate is weaker than the goal (the offset's 95 % interval wider than
+  /// CalibrationOptions::offset_error_caveat_s) and what that costs.
+  std::string caveat;
+  CalibrationInfo info() const;  // recording.json's calibration block
 };
 
 /// The robust tracker's measurements (FrameResult::measurement at measured_s), started where

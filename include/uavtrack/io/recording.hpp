@@ -111,6 +111,20 @@ void fields(V& v, S& p) {
   v("return_mode", p.return_mode);
 }
 
+/// One standard error of each calibrated quantity (a delete-a-block jackknife over the track).
+struct CalibrationUncertainty {
+  double clock_offset_s = 0;
+  double rotation_deg = 0;
+  double translation_m = 0;
+};
+
+template <class V, json_io::Either<CalibrationUncertainty> S>
+void fields(V& v, S& u) {
+  v("clock_offset_s", u.clock_offset_s, json_io::at_least(0));
+  v("rotation_deg", u.rotation_deg, json_io::at_least(0));
+  v("translation_m", u.translation_m, json_io::at_least(0));
+}
+
 /// How `uavtrack calibrate` found sensor_to_world and the ground truth's clock from the data
 /// (eval/calibration.hpp); absent when both were given.
 struct CalibrationInfo {
@@ -120,6 +134,7 @@ struct CalibrationInfo {
   double inlier_share = 0;    // inliers / samples
   std::uint64_t samples = 0;  // tracked positions associated with the ground truth
   std::uint64_t inliers = 0;
+  std::optional<CalibrationUncertainty> standard_error;  // absent in files written before it
 };
 
 template <class V, json_io::Either<CalibrationInfo> S>
@@ -130,6 +145,7 @@ void fields(V& v, S& c) {
   v("inlier_share", c.inlier_share, json_io::within(0, 1));
   v("samples", c.samples);
   v("inliers", c.inliers);
+  v("standard_error", c.standard_error);
 }
 
 struct RecordingMeta {

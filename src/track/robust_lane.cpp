@@ -43,13 +43,13 @@
 namespace uavtrack::detail {
 namespace {
 
-// Without a start position, the scene is learned for this long before anything is acquired.
-constexpr double kAcquireAfterS = 1.0;
+// Without a start position the scene is learned for persist_s (the soonest a voxel becomes
+// scene) and this long again before anything is acquired.
+constexpr double kAcquireMarginS = 0.7;
 
 // The track's lifecycle. A filter exists in resting_at_start and tracking only.
 //   acquiring         no track has existed (no start position): the scene is learned from every
-//                     return, and after kAcquireAfterS the detector looks for the target in the
-//                     whole view;
+//                     return, then the detector looks for the target in the whole view;
 //   resting_at_start  a known start, the target not seen since (loss handling only): held there,
 //                     not lost, until a first sight (first_sight) starts tracking;
 //   tracking          the filter follows the target's returns;
@@ -320,7 +320,7 @@ class RobustLane final : public Lane {
     r.estimate = last_position_;
     r.search_centre = last_position_;
     if (phase_ == Phase::acquiring && background_ &&
-        frame.stamp_s < start_.stamp_s + kAcquireAfterS)
+        frame.stamp_s < start_.stamp_s + c_.background.persist_s + kAcquireMarginS)
       return;
     if (const auto best = detect(frame, r)) start_track(*best, frame, r);
   }

@@ -100,7 +100,8 @@ TEST(RobustTracker, AcquiresWithoutAStartPosition) {
     return Eigen::Vector3d(7.0 + 0.4 * t, -1.0 + 0.5 * t, scene.floor_z + 1.5);
   };
   const FloorRun run{s};
-  const auto frames = track(run.scans, run.start(false), profile("robust"));
+  const TrackerConfig c = profile("robust");
+  const auto frames = track(run.scans, run.start(false), c);
   double first_tracked = -1;
   for (const FrameResult& f : frames) {
     if (f.tracked) {
@@ -109,9 +110,10 @@ TEST(RobustTracker, AcquiresWithoutAStartPosition) {
     }
   }
   ASSERT_GE(first_tracked, 0);
-  // Not before the second of scene learning, and soon after it.
-  EXPECT_GE(first_tracked, 1.0);
-  EXPECT_LT(first_tracked, 1.1);
+  // Not before the scene could be learned (persist_s, then 0.7 s of margin), and soon after.
+  const double learning_s = c.background.persist_s + 0.7;
+  EXPECT_GE(first_tracked, learning_s);
+  EXPECT_LT(first_tracked, learning_s + 0.1);
   EXPECT_LT(run.max_error_after(frames, first_tracked), 0.3);
 }
 
@@ -541,7 +543,7 @@ TEST(RobustLoss, MinPointsIsTheFewestReturnsThatMakeADetection) {
   EXPECT_EQ(detected_with(7), 0u);
   // Acquisition from nothing is held to one return of margin: at exactly six it depends on
   // rounding (the clang build's acquisition never starts at 6 while GCC's does; at 5 both do).
-  EXPECT_GT(tracked_without_start(5), 150u);  // after the second of scene learning
+  EXPECT_GT(tracked_without_start(5), 150u);  // after the scene learning
   EXPECT_EQ(tracked_without_start(7), 0u);
 }
 

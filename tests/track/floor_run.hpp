@@ -2,14 +2,24 @@
 // A FloorScene made once, to be tracked: its scans, its known start, and an estimate's error
 // against the target's centre.
 #include <algorithm>
+#include <filesystem>
 #include <utility>
 #include <vector>
 
 #include "track/floor_scene.hpp"
 #include "track/synthetic.hpp"
+#include "uavtrack/track/profile.hpp"
 #include "uavtrack/track/tracker.hpp"
 
 namespace uavtrack::test {
+
+/// The shipped robust profile at N = `scans`.
+inline TrackerConfig robust_profile(int scans) {
+  TrackerConfig c =
+      tracker_profile("robust", std::filesystem::path(UAVTRACK_SOURCE_DIR) / "datasets");
+  c.integration.scans_per_frame = scans;
+  return c;
+}
 
 struct FloorRun {
   FloorScene scene;

@@ -4,12 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <filesystem>
 
 #include "track/floor_run.hpp"
 #include "track/floor_scene.hpp"
 #include "uavtrack/track/background.hpp"
-#include "uavtrack/track/profile.hpp"
 #include "uavtrack/track/tracker.hpp"
 
 namespace uavtrack {
@@ -17,13 +15,6 @@ namespace {
 
 using test::FloorRun;
 using test::FloorScene;
-
-TrackerConfig robust(int scans) {
-  TrackerConfig c =
-      tracker_profile("robust", std::filesystem::path(UAVTRACK_SOURCE_DIR) / "datasets");
-  c.integration.scans_per_frame = scans;
-  return c;
-}
 
 // A Tello-sized target (5 cm) on the floor 8 m ahead, hidden in the floor's noise band, with a
 // crate 0.6 m beside it: outside the gate around the resting target, inside the learning guard
@@ -71,7 +62,7 @@ TEST(RestingStart, TheFloorIsFoundUnderACentreJustBelowItBesideACrate) {
   // floor is the plane the target stands on although its known centre is under the surface.
   const FloorRun run{crate_beside_start()};
   for (const int n : {5, 10}) {
-    const auto frames = track(run.scans, mocap_start(run), robust(n));
+    const auto frames = track(run.scans, mocap_start(run), test::robust_profile(n));
     // Resting: held at the start, not moved to floor returns around it.
     EXPECT_LT(worst_error(run, frames, 0, 2.5), 0.05) << n;
     // Climbing away, hidden and seen again: never taken off to the crate.
@@ -86,7 +77,7 @@ TEST(RestingStart, AWallBesideARestingTargetIsSceneOnceTheTrackLeaves) {
   // its first return once the track has left, and the early search (the target hidden right
   // after take-off) finds nothing there; without it the track moves to the crate.
   const FloorRun run{crate_beside_start()};
-  const auto frames = track(run.scans, run.start(), robust(5));
+  const auto frames = track(run.scans, run.start(), test::robust_profile(5));
   EXPECT_LT(worst_error(run, frames, 3.5, 5.9), 0.2);
 }
 

@@ -4,12 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 #include "track/floor_run.hpp"
 #include "track/floor_scene.hpp"
 #include "uavtrack/track/background.hpp"
-#include "uavtrack/track/profile.hpp"
 #include "uavtrack/track/tracker.hpp"
 
 namespace uavtrack {
@@ -17,13 +15,6 @@ namespace {
 
 using test::FloorRun;
 using test::FloorScene;
-
-TrackerConfig robust_beside_movers(int scans) {
-  TrackerConfig c =
-      tracker_profile("robust", std::filesystem::path(UAVTRACK_SOURCE_DIR) / "datasets");
-  c.integration.scans_per_frame = scans;
-  return c;
-}
 
 // The target rests on the floor for 1 s, climbs 0.9 m in 1 s and flies across the view at
 // 0.8 m/s; a leader of its size flies the same line 1.6 m ahead of it at the same speed from the
@@ -66,7 +57,7 @@ TEST(RobustAmongMovers, KeepsTheTargetFlyingBehindALeader) {
   const FloorRun run{leader_ahead()};
   for (const int scans : {2, 10}) {
     const AfterTheLeader a =
-        after_the_leader(run, track(run.scans, run.start(), robust_beside_movers(scans)));
+        after_the_leader(run, track(run.scans, run.start(), test::robust_profile(scans)));
     EXPECT_FALSE(a.lost) << "N = " << scans;
     EXPECT_LT(a.worst_error_m, 0.3) << "N = " << scans;
   }
@@ -96,7 +87,7 @@ std::size_t scene_voxels_a_pass_leaves(double persist_s) {
 TEST(RobustAmongMovers, APassingBodyBecomesSceneOnlyWithAPersistenceShorterThanItsPass) {
   EXPECT_GT(scene_voxels_a_pass_leaves(0.3), 50u);
   EXPECT_EQ(scene_voxels_a_pass_leaves(1.0), 0u);
-  const TrackerConfig c = robust_beside_movers(2);
+  const TrackerConfig c = test::robust_profile(2);
   EXPECT_EQ(scene_voxels_a_pass_leaves(c.background.persist_s), 0u);
 }
 

@@ -21,12 +21,20 @@ constexpr double kMaxPoseWeightS = 0.1;
 }  // namespace
 
 bool in_field_of_view(const RecordingMeta& meta, const Eigen::Vector3d& world_point) {
+  const SensorInfo& sensor = meta.sensor;
   const Eigen::Vector3d p = Eigen::Affine3d(meta.sensor_to_world).inverse() * world_point;
-  if (p.x() <= 0) return false;
+  // A spinning head (360 deg) sees behind it too; anything narrower looks along +x.
+  const bool all_round = sensor.fov_horizontal_deg >= 360;
+  if (!all_round && p.x() <= 0) return false;
   const double azimuth = std::atan2(p.y(), p.x());
   const double elevation = std::atan2(p.z(), std::hypot(p.x(), p.y()));
-  return std::abs(azimuth) <= radians(meta.sensor.fov_horizontal_deg) / 2 &&
-         std::abs(elevation) <= radians(meta.sensor.fov_vertical_deg) / 2;
+  const double half_height = radians(sensor.fov_vertical_deg) / 2;
+  const double low = sensor.elevation_range_deg ? radians((*sensor.elevation_range_deg)[0])
+                                                : -half_height;
+  const double high = sensor.elevation_range_deg ? radians((*sensor.elevation_range_deg)[1])
+                                                 : half_height;
+  return (all_round || std::abs(azimuth) <= radians(sensor.fov_horizontal_deg) / 2) &&
+         elevation >= low && elevation <= high;
 }
 
 TargetSightings::TargetSightings(std::vector<std::pair<double, double>> spans) {

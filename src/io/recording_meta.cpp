@@ -38,6 +38,7 @@ void fields(V& v, S& sensor) {
   // keeps its bytes.
   v("message_type", sensor.message_type, json_io::written_unless(std::string()));
   v("topic", sensor.topic, json_io::written_unless(std::string()));
+  v("elevation_range_deg", sensor.elevation_range_deg, json_io::within(-90, 90));  // if set
 }
 
 template <class V, json_io::Either<TargetInfo> S>
@@ -121,6 +122,9 @@ RecordingMeta meta_from_json(const nlohmann::json& j, const std::filesystem::pat
   json_io::read(j, source, meta);
   if (auto problem = rigid_transform_problem(meta.sensor_to_world))
     throw InputError(source, "sensor_to_world", *problem);
+  if (const auto& band = meta.sensor.elevation_range_deg; band && !((*band)[0] < (*band)[1]))
+    throw InputError(source, "sensor.elevation_range_deg",
+                     "the low end must be below the high end");
   if (meta.sensor.model == kHorizonModel && !meta.sensor.parameters.empty()) {
     HorizonParameters parameters;
     json_io::read(meta.sensor.parameters, source, parameters, "sensor.parameters");

@@ -308,6 +308,7 @@ SensorInfo sensor_info(const SensorModel& model) {
   info.fov_vertical_deg = model.published.fov_vertical_deg;
   info.point_rate_hz = model.pattern->point_rate_hz();
   info.lasers = model.pattern->lines();
+  info.elevation_range_deg = model.elevation_range_deg;
   // The Horizon's block stays what every recording of it has (version 1, measured): a version
   // is written from the next one on, and for every other model.
   if (!(model.name == kHorizonModel && model.version == 1)) info.model_version = model.version;

@@ -2,6 +2,7 @@
 // (identity extrinsic), the target flying along y across the field of view.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -43,6 +44,25 @@ TEST(InFieldOfView, FollowsTheHorizonsAngles) {
       Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   EXPECT_TRUE(in_field_of_view(turned, {0, 10, 0}));
   EXPECT_FALSE(in_field_of_view(turned, {10, 0, 0}));
+}
+
+// A Mid-360: all round, its band -7 to +52 deg above the boresight plane, not +-29.5.
+TEST(InFieldOfView, AnAllRoundSensorWithABandOffCentre) {
+  RecordingMeta meta;
+  meta.sensor.fov_horizontal_deg = 360;
+  meta.sensor.fov_vertical_deg = 59;
+  meta.sensor.elevation_range_deg = std::array<double, 2>{-7, 52};
+  EXPECT_TRUE(in_field_of_view(meta, {-10, 0, 0}));    // behind: a spinning head sees it
+  EXPECT_TRUE(in_field_of_view(meta, {0, -10, 1}));    // beside
+  const double up = 10 * std::tan(50 * M_PI / 180), down = 10 * std::tan(6 * M_PI / 180);
+  EXPECT_TRUE(in_field_of_view(meta, {10, 0, up}));     // 50 deg up: beyond +29.5
+  EXPECT_TRUE(in_field_of_view(meta, {-10, 0, -down}));  // 6 deg down
+  EXPECT_FALSE(in_field_of_view(meta, {10, 0, -10 * std::tan(8 * M_PI / 180)}));   // 8 down
+  EXPECT_FALSE(in_field_of_view(meta, {10, 0, 10 * std::tan(53 * M_PI / 180)}));  // 53 up
+  // Without the band the same height is centred: +-29.5 deg.
+  meta.sensor.elevation_range_deg.reset();
+  EXPECT_FALSE(in_field_of_view(meta, {10, 0, up}));
+  EXPECT_TRUE(in_field_of_view(meta, {10, 0, -10 * std::tan(20 * M_PI / 180)}));
 }
 
 TEST(ObservableCoverage, CountsOnlyTheTimeInView) {

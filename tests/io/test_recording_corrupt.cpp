@@ -132,6 +132,10 @@ TEST_F(CorruptRecording, NumbersOutsideTheirPhysicalRange) {
             "sensor.fov_horizontal_deg: must be within (0, 360], found 1e+308");
   EXPECT_EQ(error_with(P("/sensor/fov_vertical_deg"), -5),
             "sensor.fov_vertical_deg: must be within (0, 180], found -5.0");
+  EXPECT_EQ(error_with(P("/sensor/elevation_range_deg"), nlohmann::json::array({10, -7})),
+            "sensor.elevation_range_deg: the low end must be below the high end");
+  EXPECT_EQ(error_with(P("/sensor/elevation_range_deg"), nlohmann::json::array({-95, 7})),
+            "sensor.elevation_range_deg: must be within [-90, 90], found -95.0");
   EXPECT_EQ(error_with(P("/target/size_m"), 1e300),
             "target.size_m: must be within (0, 100], found 1e+300");
   EXPECT_EQ(error_with(P("/target/bounding_radius_m"), 0.0),

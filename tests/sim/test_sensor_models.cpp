@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -214,6 +215,9 @@ TEST(SensorModels, SimulationCarriesTheSensorBlock) {
   EXPECT_EQ(mid360.meta.sensor.model_version, 1);
   EXPECT_TRUE(mid360.meta.sensor.approximate);
   EXPECT_EQ(mid360.meta.sensor.lasers, 4);
+  // Its band is off the boresight, and the in-view test must know it (-7 to +52, not +-29.5).
+  ASSERT_TRUE(mid360.meta.sensor.elevation_range_deg);
+  EXPECT_EQ(*mid360.meta.sensor.elevation_range_deg, (std::array<double, 2>{-7, 52}));
   EXPECT_EQ(mid360.meta.provenance["sensor"]["name"], "livox-mid360");
   EXPECT_EQ(mid360.simulator.points_per_scan(), 2000u);
 
@@ -222,6 +226,7 @@ TEST(SensorModels, SimulationCarriesTheSensorBlock) {
       prepare_simulation(find_preset("open-field-paper", kSensorDatasets), o);
   EXPECT_EQ(os1.meta.sensor.model, "ouster-os1-64");
   EXPECT_FALSE(os1.meta.sensor.approximate);
+  EXPECT_FALSE(os1.meta.sensor.elevation_range_deg);  // centred: written as before
   EXPECT_NE(os1.input_hash, mid360.input_hash);
   const Simulator& sim = os1.simulator;
   EXPECT_EQ(sim.scan_count(), 2u);

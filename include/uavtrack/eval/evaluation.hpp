@@ -152,7 +152,9 @@ Trajectory estimate_in_world(const FrameResults& frames, const RecordingMeta& me
 TrackQuality track_quality(const FrameResults& frames, const Trajectory& estimate_world,
                            const Trajectory& ground_truth, const QualityOptions& options = {});
 
-/// Inside the field of view of the recording's sensor (a point in the world frame).
+/// Inside the field of view of the recording's sensor (a point in the world frame): within half
+/// its horizontal field either side of +x (anywhere round for 360 deg), and within its
+/// elevation band (sensor.elevation_range_deg, else +-half its vertical field).
 bool in_field_of_view(const RecordingMeta& meta, const Eigen::Vector3d& world_point);
 
 /// `sightings`: the recording's hits, or nullptr (field of view only).

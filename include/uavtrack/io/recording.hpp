@@ -34,6 +34,9 @@ struct SensorInfo {
   double fov_vertical_deg = 25.1;
   double point_rate_hz = 240000.0;
   int lasers = 6;
+  /// The elevation band [low, high] (degrees) when it is not centred on the boresight (the
+  /// Mid-360's -7 to +52); absent: +-fov_vertical_deg / 2.
+  std::optional<std::array<double, 2>> elevation_range_deg;
   nlohmann::json parameters = nlohmann::json::object();  // model-specific (noise, ranges, ...)
   // A simulated sensor model's version (datasets/sensors/*.json) and whether it is a documented
   // approximation (no published pattern formula); 0 / false: unstated (real data, the Horizon).

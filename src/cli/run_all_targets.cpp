@@ -1,7 +1,5 @@
 #include "run_all_targets.hpp"
 
-#include <Eigen/Geometry>
-#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <regex>
@@ -11,9 +9,7 @@
 #include "run_outputs.hpp"
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/core/shortest_text.hpp"
-#include "uavtrack/eval/mot_metrics.hpp"
-#include "uavtrack/eval/preflight.hpp"
-#include "uavtrack/eval/trackable_recording.hpp"
+#include "uavtrack/eval/all_targets.hpp"
 
 namespace uavtrack::cli {
 namespace {
@@ -33,48 +29,16 @@ void write_tracks_csv(std::ostream& out, const MultiTargetRun& run) {
         << t.detections << ',' << t.points << ',' << track_file(t.id) << '\n';
 }
 
-Trajectory world_track(const TargetTrack& t, const Eigen::Affine3d& sensor_to_world) {
-  Trajectory out;
-  for (std::size_t k = 0; k < t.stamps_s.size(); ++k)
-    out.push_back(t.stamps_s[k], sensor_to_world * t.positions[k]);
-  return out;
-}
-
-void check(const AllTargetsRun& r, const Recording& rec, const MotTargets& targets) {
-  if (rec.scan_count() == 0) throw InputError(r.recording, "scans", "the recording has no scans");
-  if (targets.ground_truths.empty() || targets.ground_truths.front().empty())
-    throw InputError(r.recording, "ground truth",
-                     "the recording has none (groundtruth.tum), so the run cannot be evaluated");
-  for (const PreflightProblem& p : preflight(rec)) throw InputError(r.recording, p.where, p.what);
-}
-
 }  // namespace
 
 int run_all_targets(AllTargetsRun r) {
-  TrackableRecording tracked(Recording::open(r.recording));
-  const Recording& rec = tracked.recording();
-  const MotTargets targets = mot_targets(rec);
-  check(r, rec, targets);
-  // The detector keeps clusters no larger than the largest target.
-  r.lifecycle.target_radius_m = 0;
-  for (const ActorInfo& a : targets_of(rec.meta()))
-    r.lifecycle.target_radius_m = std::max(r.lifecycle.target_radius_m, a.bounding_radius_m);
-  const Eigen::Affine3d sensor_to_world(rec.meta().sensor_to_world);
-  std::vector<KnownStart> starts;
-  if (r.starts_known)
-    for (const ActorInfo& a : targets_of(rec.meta()))
-      starts.push_back({a.start_time_s, sensor_to_world.inverse() * a.start_position_world});
-  const MultiTargetRun run = track_all_targets(tracked.scans(), r.config, r.lifecycle, starts);
-
-  std::vector<Trajectory> tracks;
-  for (const TargetTrack& t : run.tracks) tracks.push_back(world_track(t, sensor_to_world));
-  for (std::size_t k = 0; k < tracks.size(); ++k)
-    for (const Eigen::Vector3d& p : tracks[k].positions)
-      if (!p.allFinite())
-        throw InputError(r.recording, "track " + std::to_string(k + 1),
-                         "not finite (NaN or infinite)");
-  const MotMetrics m =
-      mot_metrics(mot_sequence(mot_frames_at(run.frame_stamps_s, targets.ground_truths, tracks)));
+  const TrackableRecording tracked(Recording::open(r.recording));
+  const AllTargetsEvaluation e =
+      evaluate_all_targets(tracked, r.config, r.lifecycle, r.starts_known);
+  const MultiTargetRun& run = e.run;
+  const std::vector<Trajectory>& tracks = e.tracks_world;
+  const MotMetrics& m = e.metrics;
+  const MotTargets& targets = e.targets;
 
   nlohmann::json summary = {{"recording", fs::path(r.recording).filename().string()},
                             {"tracker", r.tracker},

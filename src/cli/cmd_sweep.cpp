@@ -29,7 +29,7 @@ struct SweepCliOptions {
                               verify_frames = std::to_string(engine.verify_frames);
   std::vector<std::string> recordings, filters, trackers, modes, backends, scans_per_frame;
   std::vector<double> radii;
-  bool sliding = false, quiet = false, no_timing = false;
+  bool sliding = false, quiet = false, no_timing = false, all_targets = false;
   std::size_t stop_self_after = 0;  // a test's seam: see --stop-self-after
 };
 
@@ -76,6 +76,8 @@ engine::SweepSpec build_spec(const SweepCliOptions& o, const CLI::App& sub) {
   }
   if (o.sliding && std::find(spec.sliding.begin(), spec.sliding.end(), true) == spec.sliding.end())
     spec.sliding.push_back(true);
+  if (o.all_targets) spec.all_targets = true;
+  engine::default_all_targets_trackers(spec);
   return spec;
 }
 
@@ -193,6 +195,10 @@ CommandRegistration register_sweep{
                      [](bool sliding) { return std::string(engine::mode_name(sliding)); }))
           ->check(CLI::IsMember({"tumbling", "sliding"}));
       sub->add_flag("--sliding", o->sliding, "Also run the sliding mode (tumbling and sliding)");
+      sub->add_flag("--all-targets", o->all_targets,
+                    "Sweep the multi-target tracker (run --all-targets) instead: per recording "
+                    "(two targets or more), profile (default robust), N and mode, its "
+                    "multi-target metrics");
       sub->add_option("--backends", o->backends, "Search backends, or 'all'")
           ->delimiter(',')
           ->default_str(listed(defaults.backends, [](const std::string& b) { return b; }));

@@ -133,11 +133,55 @@ std::vector<std::optional<double>> radius_axis(const SweepSpec& spec) {
 
 }  // namespace
 
+nlohmann::json lifecycle_json(const MultiTargetOptions& o) {
+  return {{"confirm_hits", o.confirm_hits},       {"confirm_frames", o.confirm_frames},
+          {"confirm_motion_m", o.confirm_motion_m}, {"confirm_within_s", o.confirm_within_s},
+          {"birth_points", o.birth_points},       {"persist_s", o.persist_s},
+          {"coast_s", o.coast_s},                 {"delete_sigma_m", o.delete_sigma_m}};
+}
+
+nlohmann::json all_targets_key(const RecordingInfo& recording, const TrackerConfig& config,
+                               const MultiTargetOptions& lifecycle, const std::string& code) {
+  return {{"format", 2},
+          {"kind", "all_targets"},
+          {"code", code},
+          {"recording", recording.id},
+          {"tracker", to_json(config)},
+          {"lifecycle", lifecycle_json(lifecycle)},
+          {"starts_known", true}};
+}
+
+namespace {
+
+void plan_all_targets(Plan& plan, const SweepSpec& spec) {
+  for (std::size_t r = 0; r < plan.recordings.size(); ++r)
+    for (bool sliding : spec.sliding)
+      for (const ScanCount n : spec.scans_per_frame)
+        for (const SweepSpec::Profile& profile : swept_profiles(spec)) {
+          TrackerConfig config = profile.config;
+          config.integration.set_scan_count(n);
+          set_mode(config, sliding);
+          nlohmann::json key = all_targets_key(plan.recordings[r], config, spec.lifecycle, plan.code);
+          const std::string hash = hash_json(key);
+          key.erase("code");
+          Group group{r, n, sliding, 0, config.backend, {plan.combinations.size()}, {}};
+          group.hash = hash_json({{"all_targets", hash}});
+          plan.combinations.push_back({r, config, profile.name, hash, hash_json(key)});
+          plan.groups.push_back(std::move(group));
+        }
+}
+
+}  // namespace
+
 Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordings,
                const std::string& code) {
   Plan plan;
   plan.code = code;
   plan.recordings = recordings;
+  if (spec.all_targets) {
+    plan_all_targets(plan, spec);
+    return plan;
+  }
   for (std::size_t r = 0; r < recordings.size(); ++r)
     for (bool sliding : spec.sliding)
       for (const ScanCount n : spec.scans_per_frame)
@@ -227,6 +271,15 @@ nlohmann::json manifest(const SweepSpec& spec, const Plan& plan) {
                         {"quality", json_io::write(spec.quality)},
                         {"recordings", recordings},
                         {"runs", runs}};
+  // Only in an all-targets sweep's manifest, so every other manifest keeps its bytes.
+  if (spec.all_targets) {
+    filters = nlohmann::json::array();
+    for (const SweepSpec::Profile& p : swept_profiles(spec))
+      if (std::find(filters.begin(), filters.end(), to_string(p.config.filter)) == filters.end())
+        filters.push_back(to_string(p.config.filter));
+    out["filters"] = filters;
+    out["all_targets"] = {{"lifecycle", lifecycle_json(spec.lifecycle)}, {"starts_known", true}};
+  }
   if (!spec.trackers.empty()) {
     nlohmann::json trackers = nlohmann::json::object();
     for (const SweepSpec::Profile& p : spec.trackers) trackers[p.name] = to_json(p.config);

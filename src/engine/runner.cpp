@@ -160,7 +160,8 @@ void time_group(const Sweep& s, const Group& group, const nlohmann::json& condit
 
 void timing_pass(Sweep& s) {
   const auto t1 = Clock::now();
-  if (s.options.timing && !stop_requested(s.options)) {
+  // An all-targets sweep has no latency to time: its runs share no window stream with a filter.
+  if (s.options.timing && !s.spec.all_targets && !stop_requested(s.options)) {
     const SweepOptions& o = s.options;
     const nlohmann::json conditions =
         timing_conditions(o.timing_min_frames, o.timing_max_frames, o.timing_budget_s);
@@ -250,10 +251,14 @@ SweepOutcome run_sweep(const SweepSpec& spec, const SweepOptions& options) {
           {},
           {},
           {}};
+  if (spec.all_targets) check_all_targets_recordings(s);
   prepare_store(s);
   find_todo(s);
   if (options.reuse_other_code) take_reused(s);
-  accuracy_pass(s, threads);
+  if (spec.all_targets)
+    all_targets_pass(s, threads);
+  else
+    accuracy_pass(s, threads);
   timing_pass(s);
   ResultStore::write_json(s.store.info_path(), sweep_info(s, threads));
   s.outcome.plan = std::move(s.plan);

@@ -36,6 +36,7 @@ struct SpecFile {
   TrackerConfig tracker;
   ApeOptions ape;
   QualityOptions quality;
+  std::optional<bool> all_targets;
 };
 
 template <class V, json_io::Either<SpecFile> S>
@@ -50,6 +51,7 @@ void fields(V& v, S& f) {
   v("tracker", f.tracker);
   v("ape", f.ape);
   v("quality", f.quality);
+  v("all_targets", f.all_targets);
 }
 
 }  // namespace
@@ -66,6 +68,10 @@ void set_mode(TrackerConfig& config, bool sliding) {
 std::vector<SweepSpec::Profile> swept_profiles(const SweepSpec& spec) {
   if (spec.trackers.empty()) return {{"", spec.base}};
   return spec.trackers;
+}
+
+void default_all_targets_trackers(SweepSpec& spec) {
+  if (spec.all_targets && spec.trackers.empty()) spec.trackers = load_profiles({"robust"});
 }
 
 std::vector<SweepSpec::Profile> load_profiles(const std::vector<std::string>& names) {
@@ -100,6 +106,7 @@ SweepSpec spec_from_json(const nlohmann::json& j, const std::filesystem::path& s
       throw InputError(source, "radii", "no value given");
     spec.radii = *file.radii;
   }
+  if (file.all_targets) spec.all_targets = *file.all_targets;
   spec.base = file.tracker;
   spec.ape = file.ape;
   spec.quality = file.quality;
@@ -143,6 +150,36 @@ void require_unique(const std::vector<T>& values, const std::string& axis) {
   std::set<T> seen(values.begin(), values.end());
   if (seen.size() != values.size()) throw SettingError(axis, "duplicate value");
 }
+
+// The multi-target tracker runs each profile as it is: the single-target grid's other axes
+// would be silently left out, so one given is refused.
+void validate_all_targets(const SweepSpec& spec) {
+  const SweepSpec defaults;
+  const auto refuse = [](const std::string& axis, const std::string& why) {
+    throw SettingError(axis, "does not go with an all-targets sweep (" + why + ")");
+  };
+  if (spec.filters != defaults.filters)
+    refuse("filters", "the multi-target tracker runs each profile's own filter");
+  if (spec.backends != defaults.backends)
+    refuse("backends", "the multi-target tracker finds its targets by clustering, not by a "
+                       "neighbour search");
+  if (!spec.radii.empty())
+    refuse("radii", "the multi-target tracker's gates follow each profile's own radius");
+  for (const ScanCount n : spec.scans_per_frame)
+    if (n.is_adaptive())
+      throw SettingError("scans", "adaptive N does not go with an all-targets sweep (it "
+                                  "chooses its frames for one target)");
+  for (const SweepSpec::Profile& p : swept_profiles(spec)) {
+    TrackerConfig config = p.config;
+    config.integration.set_scan_count(spec.scans_per_frame.front());
+    try {
+      validate(config, spec.lifecycle);
+    } catch (const UsageError& e) {
+      throw SettingError("trackers", (p.name.empty() ? "the base config" : "'" + p.name + "'") +
+                                         ": " + e.what());
+    }
+  }
+}
 }  // namespace
 
 void validate(const SweepSpec& spec) {
@@ -172,6 +209,7 @@ void validate(const SweepSpec& spec) {
   uavtrack::validate(probe);
   for (const SweepSpec::Profile& p : spec.trackers) uavtrack::validate(p.config);
   refuse_same_profiles(spec.trackers);
+  if (spec.all_targets) validate_all_targets(spec);
   // The authors' dynamic method runs only at N "adaptive" with filter kf (plan.cpp): a sweep
   // without that cell would drop it without a word.
   const bool adaptive = std::find(spec.scans_per_frame.begin(), spec.scans_per_frame.end(),

@@ -77,4 +77,11 @@ void verify_recordings(Sweep& s);
 /// runs/<hash>.json at once; sets the outcome's counts, accuracy_s and interrupted.
 void accuracy_pass(Sweep& s, int threads);
 
+/// An all-targets sweep's: InputError naming the first recording with fewer than two targets
+/// (each with a ground truth), before anything is written.
+void check_all_targets_recordings(const Sweep& s);
+/// 5'. An all-targets sweep's pass instead of accuracy_pass: each planned run one task, tracking
+/// every target of its recording, stored in runs/<hash>.json at once; the same outcome fields.
+void all_targets_pass(Sweep& s, int threads);
+
 }  // namespace uavtrack::engine::sweep

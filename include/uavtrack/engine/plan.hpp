@@ -62,6 +62,16 @@ struct Plan {
 Plan make_plan(const SweepSpec& spec, const std::vector<RecordingInfo>& recordings,
                const std::string& code);
 
+/// An all-targets sweep's plan (make_plan with spec.all_targets): one combination per
+/// recording x mode x N x profile, each a group of its own (no window stream is shared: the
+/// multi-target tracker keeps its own scene per run), keyed by all_targets_key.
+/// The canonical identity of an all-targets run: the recording, the tracker config, the
+/// lifecycle options and the code; "kind" keeps it apart from every single-target key.
+nlohmann::json all_targets_key(const RecordingInfo& recording, const TrackerConfig& config,
+                               const MultiTargetOptions& lifecycle, const std::string& code);
+/// The lifecycle options a run's key and file record (target_radius_m is the recording's).
+nlohmann::json lifecycle_json(const MultiTargetOptions& lifecycle);
+
 /// The canonical identity of a combination (what its hash is taken over).
 nlohmann::json combination_key(const RecordingInfo& recording, const TrackerConfig& config,
                                const ApeOptions& ape, const QualityOptions& quality,

@@ -10,6 +10,7 @@
 #include "document.hpp"
 #include "figures.hpp"
 #include "results_files.hpp"
+#include "several_targets.hpp"
 #include "uavtrack/plot/plot.hpp"
 #include "sweep_data.hpp"
 #include "target_points.hpp"
@@ -189,6 +190,19 @@ void summary(Document& doc, const SweepData& data, const ReportOptions& options)
              {"report commit", engine::git_commit().empty() ? "—" : engine::git_commit()}});
 }
 
+// The all-targets sweeps' section (several_targets.hpp), when any ran.
+template <class Keep>
+void several_targets(Document& doc, const SweepData& data, Keep keep) {
+  if (data.all_targets_runs.empty()) return;
+  several_targets_text(doc, data);
+  if (std::optional<Png> png = idf1_figure(data)) doc.image(keep(std::move(*png)));
+}
+
+// figures/ (staged, swapped in whole), report.md, report.html and the results files.
+void write_files(const ReportOptions& options, const Document& doc,
+                 const std::vector<std::unique_ptr<Png>>& pngs, const SweepData& data,
+                 const nlohmann::json& dataset);
+
 }  // namespace
 
 ReportOutcome write_report(const ReportOptions& options) {
@@ -202,6 +216,16 @@ ReportOutcome write_report(const ReportOptions& options) {
     pngs.push_back(std::make_unique<Png>(std::move(png)));
     return *pngs.back();
   };
+  if (data.runs.empty() && !data.all_targets_runs.empty()) {
+    // Only all-targets sweeps: none of the single-target sections has anything to show.
+    Document doc;
+    doc.heading(1, "uavtrack sweep report");
+    doc.paragraph("Sweep folders: " + folders_text(options) + ".");
+    several_targets(doc, data, keep);
+    write_files(options, doc, pngs, data, nlohmann::json::object());
+    outcome.figures = pngs.size();
+    return outcome;
+  }
   const std::vector<std::string> approximate = approximate_backends(data);
   const double radius = data.radii.empty() ? kOwnRadius : data.radii.front();
 
@@ -278,9 +302,20 @@ ReportOutcome write_report(const ReportOptions& options) {
     }
   }
 
+  several_targets(doc, data, keep);
+
   doc.heading(2, "Settings");
   doc.code(data.manifest.at("base").dump(2));
+  write_files(options, doc, pngs, data, dataset_json(data, all, dataset_claimed));
+  outcome.figures = pngs.size();
+  return outcome;
+}
 
+namespace {
+
+void write_files(const ReportOptions& options, const Document& doc,
+                 const std::vector<std::unique_ptr<Png>>& pngs, const SweepData& data,
+                 const nlohmann::json& dataset) {
   // The report folder may hold other things (make bench keeps the sweep and the benchmark JSON
   // there), so it is not replaced whole: figures/ is staged and swapped in as one directory,
   // then every file beside it is written atomically.
@@ -301,9 +336,10 @@ ReportOutcome write_report(const ReportOptions& options) {
   }
   write_text_atomically(options.out_dir / "report.md", doc.markdown());
   write_text_atomically(options.out_dir / "report.html", doc.html("uavtrack sweep report"));
-  results_files(data, options.out_dir, dataset_json(data, all, dataset_claimed));
-  outcome.figures = pngs.size();
-  return outcome;
+  results_files(data, options.out_dir, dataset);
+  several_targets_csv(data, options.out_dir);
 }
+
+}  // namespace
 
 }  // namespace uavtrack::report

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "paper_boxes.hpp"
+#include "several_targets.hpp"
 #include "uavtrack/eval/result_fields.hpp"
 #include "uavtrack/io/atomic_file.hpp"
 
@@ -141,7 +142,7 @@ void results_files(const SweepData& data, const fs::path& dir, const nlohmann::j
   write_text_atomically(dir / "results.csv", csv.str());
   nlohmann::json scans_axis = nlohmann::json::array();
   for (const ScanCount n : data.scans_per_frame) scans_axis.push_back(json_io::write(n));
-  const nlohmann::json results = {{"sweep",
+  nlohmann::json results = {{"sweep",
                                    {{"filters", data.filter_labels()},
                                     {"scans", scans_axis},
                                     {"modes", data.modes},
@@ -152,6 +153,8 @@ void results_files(const SweepData& data, const fs::path& dir, const nlohmann::j
                                   {"paper_box_ape_m", paper_boxes_json()},
                                   {"dataset", dataset},
                                   {"runs", rows}};
+  // Only when an all-targets sweep ran, so every other results.json keeps its bytes.
+  if (!data.all_targets_runs.empty()) results["all_targets_runs"] = several_targets_json(data);
   write_text_atomically(dir / "results.json", results.dump(1) + "\n");
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <set>
 
 #include "uavtrack/core/error.hpp"
@@ -55,6 +56,51 @@ RunData parse_run(const nlohmann::json& j, const fs::path& file) {
   r.frames_computed = f.value("computed_by_backend", r.frames);
   r.frames_compared = f.value("compared_with_brute", std::size_t{0});
   return r;
+}
+
+AllTargetsRunData parse_all_targets_run(const nlohmann::json& j, const fs::path& file,
+                                        const std::map<std::string, std::string>& names) {
+  AllTargetsRunData r;
+  r.hash = j.at("hash");
+  r.recording = j.at("recording");
+  const auto name = names.find(r.recording);
+  r.recording_name = name == names.end() ? r.recording : name->second;
+  r.tracker = j.value("tracker", "");
+  r.filter = j.at("filter");
+  r.mode = j.at("mode");
+  read_scans(j, file, r.scans_per_frame);
+  const nlohmann::json& s = j.at("summary");
+  r.mota = s.at("MOTA");
+  r.idf1 = s.at("IDF1");
+  r.hota = s.at("HOTA");
+  r.det_a = s.at("DetA");
+  r.ass_a = s.at("AssA");
+  r.id_switches = s.at("IDSW");
+  r.fragmentations = s.at("Frag");
+  r.motp = j.at("metrics").at("CLEAR").at("MOTP");
+  r.tracks = j.at("tracks");
+  r.targets = j.at("targets").size();
+  r.frames = j.at("frames");
+  return r;
+}
+
+// An all-targets sweep's folder: its runs are multi-target ones, its recordings only name them.
+void load_all_targets_runs(SweepData& data, const ResultStore& store) {
+  std::map<std::string, std::string> names;
+  for (const auto& r : data.manifest.at("recordings")) names[r.at("id")] = r.at("name");
+  for (const auto& hash : data.manifest.at("runs")) {
+    const fs::path path = store.run_path(hash.get<std::string>());
+    if (!fs::exists(path)) {
+      ++data.missing;
+      continue;
+    }
+    try {
+      data.all_targets_runs.push_back(
+          parse_all_targets_run(ResultStore::read_json(path), path, names));
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(path, "run", e.what());
+    }
+  }
 }
 
 }  // namespace
@@ -125,6 +171,15 @@ SweepData load_sweep(const fs::path& dir) {
   SweepData data;
   data.manifest = ResultStore::read_json(manifest_path);
   const ResultStore store(dir);
+  if (data.manifest.contains("all_targets")) {
+    try {
+      load_all_targets_runs(data, store);
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(manifest_path, "manifest", e.what());
+    }
+    if (fs::exists(store.info_path())) data.info = ResultStore::read_json(store.info_path());
+    return data;
+  }
   try {
     const auto filters = data.manifest.at("filters").get<std::vector<std::string>>();
     std::vector<std::string> trackers{""};  // without --trackers: the filters alone
@@ -247,6 +302,8 @@ void add_sweep(SweepData& into, SweepData&& more) {
   for (RunData& r : more.runs)
     if (hashes.insert(r.hash).second) into.runs.push_back(std::move(r));
   std::move(more.timings.begin(), more.timings.end(), std::back_inserter(into.timings));
+  for (AllTargetsRunData& r : more.all_targets_runs)
+    if (hashes.insert(r.hash).second) into.all_targets_runs.push_back(std::move(r));
   into.missing += more.missing;
 }
 

@@ -79,6 +79,18 @@ struct TimingData {
   LatencyStats latency;
 };
 
+/// One run of an all-targets sweep (engine SweepSpec::all_targets): every target tracked at
+/// once; its headline multi-target figures (the run file's "summary", MOTP from its CLEAR
+/// metrics: TrackEval's mean similarity of the matches, not metres).
+struct AllTargetsRunData {
+  std::string hash, recording, recording_name, tracker, filter, mode;
+  ScanCount scans_per_frame;
+  double mota = 0, motp = 0, idf1 = 0, hota = 0, det_a = 0, ass_a = 0;
+  std::size_t id_switches = 0, fragmentations = 0;
+  std::size_t tracks = 0;  // confirmed tracks (identities handed out)
+  std::size_t targets = 0, frames = 0;
+};
+
 /// The radius of a sweep that kept each configuration's own (its manifest's "radii" is
 /// empty): it matches every run, since each run's profile fixes its radius.
 inline constexpr double kOwnRadius = 0;
@@ -96,6 +108,9 @@ struct SweepData {
   std::vector<RunData> runs;  // plan order, finished ones only
   std::size_t missing = 0;
   std::vector<TimingData> timings;
+  /// The runs of all-targets sweeps, plan order (their folders add no recording, run or axis
+  /// to the single-target ones above).
+  std::vector<AllTargetsRunData> all_targets_runs;
 
   /// The run of one combination, if finished.
   const RunData* find(const std::string& recording, const TrackerFilter& filter,

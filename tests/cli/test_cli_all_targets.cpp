@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_support.hpp"
-#include "track/floor_scene.hpp"
+#include "engine/two_movers_recording.hpp"
 #include "uavtrack/io/recording.hpp"
 
 namespace uavtrack {
@@ -19,45 +19,7 @@ namespace fs = std::filesystem;
 using namespace cli_test;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
-
-Eigen::Vector3d second_uav(double s) {
-  return {9.0, 1.2 - 0.5 * s, -0.2};
-}
-
-Trajectory sampled(const std::function<Eigen::Vector3d(double)>& at, double start_s, double end_s) {
-  Trajectory t;
-  for (double s = 0; start_s + s <= end_s; s += 0.01) t.push_back(start_s + s, at(s));
-  return t;
-}
-
-// 8 s of the hall: "uav" takes off at 1.5 s, "other" crosses the view from the start.
-fs::path two_movers_recording(const fs::path& dir) {
-  test::FloorScene scene;
-  scene.scans = 800;
-  scene.others.push_back(second_uav);
-  const fs::path rec = dir / "two_movers";
-  RecordingMeta meta;
-  ActorInfo a, b;
-  a.name = meta.target.name;
-  a.ground_truth = "groundtruth.tum";
-  b.name = "other";
-  b.model = "holybro";
-  b.ground_truth = "groundtruth_other.tum";
-  for (ActorInfo* actor : {&a, &b}) actor->bounding_radius_m = scene.target_radius_m;
-  meta.target.bounding_radius_m = scene.target_radius_m;
-  meta.initial_time_s = b.start_time_s = a.start_time_s = scene.start_s();
-  meta.initial_position_world = a.start_position_world = scene.centre_at(scene.start_s());
-  b.start_position_world = second_uav(0);
-  meta.targets = {a, b};
-  RecordingWriter writer(rec, meta);
-  for (const ScanBuffer& scan : scene.make()) writer.write_scan(scan.view());
-  const double end = scene.start_s() + 8.0;
-  writer.set_ground_truth(sampled([&](double s) { return scene.centre_at(scene.start_s() + s); },
-                                  scene.start_s(), end));
-  writer.set_target_ground_truth("other", sampled(second_uav, scene.start_s(), end));
-  writer.finish();
-  return rec;
-}
+using testing_support::two_movers_recording;
 
 TEST(CliAllTargets, EveryMoverIsOneTrackWithItsFileTheTableAndTheMetrics) {
   const fs::path dir = scratch_dir("all_targets");

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "engine/sweep_scratch.hpp"
 #include "engine/synthetic_recording.hpp"
 #include "uavtrack/io/recording.hpp"
 #include "uavtrack/core/error.hpp"
@@ -21,20 +22,7 @@ namespace uavtrack::engine {
 namespace {
 namespace fs = std::filesystem;
 
-// Every deterministic file of a result folder (sweep.json, recordings/, runs/): path -> bytes.
-std::map<std::string, std::string> result_files(const fs::path& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
-    if (!entry.is_regular_file()) continue;
-    const std::string rel = fs::relative(entry.path(), dir).string();
-    if (rel.rfind("timing", 0) == 0) continue;
-    std::ifstream in(entry.path(), std::ios::binary);
-    std::stringstream bytes;
-    bytes << in.rdbuf();
-    files[rel] = bytes.str();
-  }
-  return files;
-}
+using testing_support::result_files;
 
 std::size_t count_partials(const fs::path& dir) {
   std::size_t n = 0;
@@ -46,10 +34,7 @@ std::size_t count_partials(const fs::path& dir) {
 class SweepTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    root_ = new fs::path(fs::path(::testing::TempDir()) /
-                         ("uavtrack_sweep_test_" + std::to_string(::getpid())));
-    fs::remove_all(*root_);
-    fs::create_directories(*root_);
+    root_ = testing_support::new_suite_root("uavtrack_sweep_test_");
     testing_support::write_synthetic_recording(*root_ / "synthetic", 1.5, 7);
   }
   static void TearDownTestSuite() {
@@ -68,12 +53,7 @@ class SweepTest : public ::testing::Test {
     return s;
   }
   static SweepOptions options(const std::string& name, int threads) {
-    SweepOptions o;
-    o.out_dir = *root_ / name;
-    o.threads = threads;
-    o.progress = ProgressMode::quiet;
-    o.timing = false;
-    return o;
+    return testing_support::quiet_sweep_options(*root_ / name, threads);
   }
 
   static fs::path* root_;

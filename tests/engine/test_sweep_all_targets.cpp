@@ -2,12 +2,9 @@
 // x N x mode, its metrics in runs/<hash>.json as run --all-targets computes them, resumed and
 // byte-identical across thread counts; its config key and what it refuses.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <fstream>
-#include <map>
-#include <sstream>
 
+#include "engine/sweep_scratch.hpp"
 #include "engine/synthetic_recording.hpp"
 #include "engine/two_movers_recording.hpp"
 #include "uavtrack/core/error.hpp"
@@ -19,27 +16,12 @@ namespace uavtrack::engine {
 namespace {
 namespace fs = std::filesystem;
 
-// sweep.json, recordings/ and runs/ of a result folder: path -> bytes.
-std::map<std::string, std::string> deterministic_files(const fs::path& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
-    const std::string rel = fs::relative(entry.path(), dir).string();
-    if (!entry.is_regular_file() || rel.rfind("timing", 0) == 0) continue;
-    std::ifstream in(entry.path(), std::ios::binary);
-    std::stringstream bytes;
-    bytes << in.rdbuf();
-    files[rel] = bytes.str();
-  }
-  return files;
-}
+using testing_support::result_files;
 
 class AllTargetsSweep : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    root_ = new fs::path(fs::path(::testing::TempDir()) /
-                         ("uavtrack_all_targets_sweep_" + std::to_string(::getpid())));
-    fs::remove_all(*root_);
-    fs::create_directories(*root_);
+    root_ = testing_support::new_suite_root("uavtrack_all_targets_sweep_");
     testing_support::two_movers_recording(*root_);
     testing_support::write_synthetic_recording(*root_ / "one_target", 1.0, 5);
   }
@@ -56,21 +38,19 @@ class AllTargetsSweep : public ::testing::Test {
     return s;
   }
   static SweepOptions options(const std::string& name, int threads) {
-    SweepOptions o;
-    o.out_dir = *root_ / name;
-    o.threads = threads;
-    o.progress = ProgressMode::quiet;
-    return o;
+    return testing_support::quiet_sweep_options(*root_ / name, threads);
   }
   static fs::path* root_;
 };
 fs::path* AllTargetsSweep::root_ = nullptr;
 
 TEST_F(AllTargetsSweep, StoresEachCellsMotMetricsAsRunAllTargetsComputesThem) {
-  const SweepOutcome out = run_sweep(spec(), options("metrics", 2));
+  SweepOptions timed = options("metrics", 2);
+  timed.timing = true;  // asked for, and still none: nothing of it is a single-target latency
+  const SweepOutcome out = run_sweep(spec(), timed);
   ASSERT_EQ(out.plan.combinations.size(), 2u);  // one recording x robust x N 5, 10 x tumbling
   EXPECT_EQ(out.ran, 2u);
-  EXPECT_EQ(out.timed, 0u);  // no timing pass: nothing of it is a single-target latency
+  EXPECT_EQ(out.timed, 0u);
   const ResultStore store(*root_ / "metrics");
   const nlohmann::json manifest = ResultStore::read_json(store.manifest_path());
   ASSERT_TRUE(manifest.contains("all_targets"));
@@ -105,13 +85,13 @@ TEST_F(AllTargetsSweep, AResumeReusesTheRunsAndTheBytesDoNotDependOnTheThreads) 
   const SweepSpec s = spec();
   const SweepOutcome first = run_sweep(s, options("two_threads", 2));
   EXPECT_EQ(first.ran, 2u);
-  const auto bytes = deterministic_files(*root_ / "two_threads");
+  const auto bytes = result_files(*root_ / "two_threads");
   const SweepOutcome again = run_sweep(s, options("two_threads", 2));
   EXPECT_EQ(again.ran, 0u);
   EXPECT_EQ(again.skipped, 2u);
-  EXPECT_EQ(deterministic_files(*root_ / "two_threads"), bytes);
+  EXPECT_EQ(result_files(*root_ / "two_threads"), bytes);
   run_sweep(s, options("one_thread", 1));
-  EXPECT_EQ(deterministic_files(*root_ / "one_thread"), bytes);
+  EXPECT_EQ(result_files(*root_ / "one_thread"), bytes);
 }
 
 TEST_F(AllTargetsSweep, ARecordingWithOneTargetIsRefusedNamingItBeforeAnythingIsWritten) {

@@ -28,8 +28,10 @@ CommandRegistration register_report{
       on_run(sub, [o] {
         const report::ReportOutcome outcome = report::write_report(
             {{o->sweeps.begin(), o->sweeps.end()}, o->output, !o->no_trajectories});
-        std::cout << o->output << "/report.html: " << outcome.runs << " combinations, "
-                  << outcome.figures << " figures";
+        std::cout << o->output << "/report.html: " << outcome.runs << " combinations, ";
+        if (outcome.all_targets_runs > 0)
+          std::cout << outcome.all_targets_runs << " all-targets runs, ";
+        std::cout << outcome.figures << " figures";
         if (outcome.missing) std::cout << " (" << outcome.missing << " planned runs missing)";
         std::cout << "\n";
         return 0;

@@ -210,6 +210,7 @@ ReportOutcome write_report(const ReportOptions& options) {
   ReportOutcome outcome;
   outcome.runs = data.runs.size();
   outcome.missing = data.missing;
+  outcome.all_targets_runs = data.all_targets_runs.size();
 
   std::vector<std::unique_ptr<Png>> pngs;  // stable addresses for the Document
   auto keep = [&](Png png) -> const Png& {

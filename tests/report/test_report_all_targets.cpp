@@ -53,7 +53,10 @@ TEST(ReportAllTargets, TheSectionShowsEachRunsRoundedFiguresOnlyWhenASweepCarrie
 
   // The all-targets sweep alone.
   const fs::path out = root / "report";
-  write_report({{options.out_dir}, out, true});
+  const ReportOutcome alone = write_report({{options.out_dir}, out, true});
+  EXPECT_EQ(alone.runs, 0u);
+  EXPECT_EQ(alone.all_targets_runs, 1u);
+  EXPECT_EQ(alone.figures, 1u);  // IDF1 against N
   const std::string md = slurp(out / "report.md");
   EXPECT_TRUE(contains(md, "## Several targets\n")) << md;
   EXPECT_TRUE(contains(md, "| recording | tracker | N | mode | MOTA | MOTP | IDF1 | HOTA | DetA | "

@@ -20,6 +20,7 @@ struct ReportOptions {
 
 struct ReportOutcome {
   std::size_t runs = 0;     // combinations found
+  std::size_t all_targets_runs = 0;  // runs of all-targets sweeps found
   std::size_t missing = 0;  // planned but not (yet) run
   std::size_t figures = 0;  // PNG files written
 };

@@ -52,12 +52,18 @@ TEST(Readme, UsingItRunsAsWritten) {
       // every later line meaningful (N up to 50) and the test a few seconds.
       {"simulate --preset open-field-paper -o rec/",
        "simulate --preset open-field-paper --duration 1 -o rec/"},
+      // The two-UAV preset's 69 s likewise; 5 s still holds both targets' starts and the
+      // multi-target tracker's learning of the scene (3 s), so the all-targets sweep tracks.
+      {"-side-by-side -o rec-2uav/", "-side-by-side --duration 5 -o rec-2uav/"},
       // "Any tracker's TUM output": the one `run` wrote two lines earlier.
       {"eval rec/ their-estimate.tum", "eval rec/ out/estimate.tum"},
       // Every backend makes the grid 510 runs and 121 timed groups (11 CPU s of the test's ~20);
       // brute force alone keeps every other axis as written. Each backend is the sweep tests'
       // and the search tests' to check (tests/engine, tests/search).
       {"--sliding --backends all -o sweep/", "--sliding --backends brute -o sweep/"},
+      // Every target at once over 3 N x 2 modes: 6 multi-target runs, 2.4 CPU s; one keeps the
+      // line's meaning (the engine's tests check every cell, tests/engine).
+      {"--all-targets --scans 2,5,10 --sliding -o sweep-mot/", "--all-targets --scans 5 -o sweep-mot/"},
   };
   for (const Substitution& s : substitutions) {
     const std::size_t at = block.find(s.text);

@@ -8,6 +8,7 @@
 #include "engine/synthetic_recording.hpp"
 #include "engine/two_movers_recording.hpp"
 #include "uavtrack/core/error.hpp"
+#include "uavtrack/engine/merge.hpp"
 #include "uavtrack/engine/runner.hpp"
 #include "uavtrack/engine/store.hpp"
 #include "uavtrack/eval/all_targets.hpp"
@@ -92,6 +93,34 @@ TEST_F(AllTargetsSweep, AResumeReusesTheRunsAndTheBytesDoNotDependOnTheThreads) 
   EXPECT_EQ(result_files(*root_ / "two_threads"), bytes);
   run_sweep(s, options("one_thread", 1));
   EXPECT_EQ(result_files(*root_ / "one_thread"), bytes);
+}
+
+TEST_F(AllTargetsSweep, ShardsMergeToTheUnshardedBytesAndOtherCodesRunsAreReusedWhenAsked) {
+  SweepSpec s = spec();
+  s.scans_per_frame = {10};
+  s.sliding = {false};
+  s.recordings.push_back(*root_ / "two_movers_again");  // two runs, one per shard
+  fs::copy(*root_ / "two_movers", *root_ / "two_movers_again");
+  SweepOptions whole = options("whole", 2);
+  whole.code = "00000000000000aa";
+  run_sweep(s, whole);
+  std::vector<fs::path> shards;
+  for (int k = 1; k <= 2; ++k) {
+    SweepOptions shard = options("shard" + std::to_string(k), 1);
+    shard.code = whole.code;
+    shard.shard = {k, 2};
+    EXPECT_EQ(run_sweep(s, shard).ran, 1u);
+    shards.push_back(shard.out_dir);
+  }
+  EXPECT_EQ(merge_shards(shards, *root_ / "merged").runs, 2u);
+  EXPECT_EQ(result_files(*root_ / "merged"), result_files(whole.out_dir));
+  // Another build's resume into the same folder: recomputed unless told to reuse.
+  SweepOptions other = options("whole", 2);
+  other.code = "00000000000000bb";
+  other.reuse_other_code = true;
+  const SweepOutcome reused = run_sweep(s, other);
+  EXPECT_EQ(reused.ran, 0u);
+  EXPECT_EQ(reused.reused.size(), 2u);
 }
 
 TEST_F(AllTargetsSweep, ARecordingWithOneTargetIsRefusedNamingItBeforeAnythingIsWritten) {

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "engine/two_movers_recording.hpp"
+#include "report/hand_made_sweep.hpp"
 #include "report/small_report.hpp"
 #include "results_files.hpp"
 #include "uavtrack/engine/runner.hpp"
@@ -16,11 +17,8 @@ namespace uavtrack::report {
 namespace {
 namespace fs = std::filesystem;
 using engine::ResultStore;
+using testing_support::has;
 using testing_support::slurp;
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 // The table row the report should show for a run file: its figures rounded to 3 decimals.
 std::string expected_row(const nlohmann::json& run) {
@@ -58,18 +56,18 @@ TEST(ReportAllTargets, TheSectionShowsEachRunsRoundedFiguresOnlyWhenASweepCarrie
   EXPECT_EQ(alone.all_targets_runs, 1u);
   EXPECT_EQ(alone.figures, 1u);  // IDF1 against N
   const std::string md = slurp(out / "report.md");
-  EXPECT_TRUE(contains(md, "## Several targets\n")) << md;
-  EXPECT_TRUE(contains(md, "| recording | tracker | N | mode | MOTA | MOTP | IDF1 | HOTA | DetA | "
+  EXPECT_TRUE(has(md, "## Several targets\n")) << md;
+  EXPECT_TRUE(has(md, "| recording | tracker | N | mode | MOTA | MOTP | IDF1 | HOTA | DetA | "
                            "AssA | ID switches | fragmentations | tracks born |"))
       << md;
-  EXPECT_TRUE(contains(md, expected_row(run))) << expected_row(run) << "\n" << md;
+  EXPECT_TRUE(has(md, expected_row(run))) << expected_row(run) << "\n" << md;
   // For people: rounded, not every digit (the run's HOTA, a mean over 19 thresholds, has more
   // than 3 decimals).
   const std::string hota = run.at("summary").at("HOTA").dump();
   ASSERT_GT(hota.size(), 5u) << run.at("summary").dump();
-  EXPECT_FALSE(contains(md, hota)) << hota;
-  EXPECT_FALSE(contains(md, "## Accuracy"));  // no single-target runs to show
-  EXPECT_TRUE(contains(slurp(out / "report.html"), "Several targets"));
+  EXPECT_FALSE(has(md, hota)) << hota;
+  EXPECT_FALSE(has(md, "## Accuracy"));  // no single-target runs to show
+  EXPECT_TRUE(has(slurp(out / "report.html"), "Several targets"));
   EXPECT_LE(testing_support::png_width(out / "figures" / "all_targets_idf1.png"), 2000);
   EXPECT_GT(testing_support::png_width(out / "figures" / "all_targets_idf1.png"), 0);
   const nlohmann::json results = ResultStore::read_json(out / "results.json");
@@ -78,19 +76,19 @@ TEST(ReportAllTargets, TheSectionShowsEachRunsRoundedFiguresOnlyWhenASweepCarrie
   EXPECT_EQ(results.at("all_targets_runs")[0].at("tracks"), run.at("tracks"));
   const std::string csv = slurp(out / "results-all-targets.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2);
-  EXPECT_TRUE(contains(csv, ",robust,kf,5,tumbling,2,")) << csv;
+  EXPECT_TRUE(has(csv, ",robust,kf,5,tumbling,2,")) << csv;
 
   // Beside a single-target sweep: its sections as before, the all-targets runs only here.
   const ReportOutcome both = write_report({{root / "sweep", options.out_dir}, out, true});
   EXPECT_EQ(both.runs, write_report({{root / "sweep"}, root / "single", true}).runs);
   const std::string both_md = slurp(out / "report.md");
-  EXPECT_TRUE(contains(both_md, "## Accuracy"));
-  EXPECT_TRUE(contains(both_md, expected_row(run)));
-  EXPECT_FALSE(contains(both_md, "two_movers (")) << "in the single-target recordings";
+  EXPECT_TRUE(has(both_md, "## Accuracy"));
+  EXPECT_TRUE(has(both_md, expected_row(run)));
+  EXPECT_FALSE(has(both_md, "two_movers (")) << "in the single-target recordings";
 
   // The single-target sweep alone into the same folder: the section and its files are gone.
   write_report({{root / "sweep"}, out, true});
-  EXPECT_FALSE(contains(slurp(out / "report.md"), "Several targets"));
+  EXPECT_FALSE(has(slurp(out / "report.md"), "Several targets"));
   EXPECT_FALSE(fs::exists(out / "results-all-targets.csv"));
   EXPECT_FALSE(ResultStore::read_json(out / "results.json").contains("all_targets_runs"));
   fs::remove_all(root);

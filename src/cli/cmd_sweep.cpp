@@ -1,4 +1,5 @@
-// `uavtrack sweep`: every filter x N x mode x backend x radius combination over recordings,
+// `uavtrack sweep`: every filter x N x mode x backend x radius combination over recordings (or,
+// with --all-targets, the multi-target tracker per profile x N x mode),
 // resumable, shardable; see docs/sweep.md.
 #include <atomic>
 #include <charconv>

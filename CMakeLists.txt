@@ -67,15 +67,17 @@ find_package(nanoflann REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 # OpenCV's CMake config ships only in the meta package libopencv-dev (which pulls in VTK and
-# much more); the three modules the report layer needs are found directly.
+# much more); the two modules the plot layer needs are found directly. Not imgcodecs: it links
+# GDAL and ~120 more libraries (0.15 s of start-up for every process); PNGs go through libpng.
 find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
 add_library(uavtrack_opencv_deps INTERFACE)
 target_include_directories(uavtrack_opencv_deps SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
-foreach(module core imgproc imgcodecs)
+foreach(module core imgproc)
   find_library(OPENCV_${module}_LIBRARY opencv_${module} REQUIRED)
   target_link_libraries(uavtrack_opencv_deps INTERFACE ${OPENCV_${module}_LIBRARY})
 endforeach()
 find_package(Freetype REQUIRED)
+find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 find_package(Threads REQUIRED)
@@ -135,7 +137,7 @@ uavtrack_layer(track DEPS uavtrack_search Boost::headers)
 target_include_directories(uavtrack_track SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 uavtrack_layer(eval DEPS uavtrack_track)
 uavtrack_layer(engine DEPS uavtrack_eval uavtrack_sim TBB::tbb)
-uavtrack_layer(plot DEPS uavtrack_core uavtrack_opencv_deps Freetype::Freetype)
+uavtrack_layer(plot DEPS uavtrack_core uavtrack_opencv_deps Freetype::Freetype PNG::PNG)
 uavtrack_layer(perf DEPS uavtrack_io uavtrack_plot nlohmann_json::nlohmann_json)
 uavtrack_layer(report DEPS uavtrack_engine uavtrack_plot)
 

@@ -1,8 +1,9 @@
 #include "uavtrack/plot/plot.hpp"
 
+#include "uavtrack/plot/png.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "draw.hpp"
@@ -199,9 +200,7 @@ void Figure::suptitle(const std::string& text) {
 }
 
 std::vector<unsigned char> Figure::png() const {
-  std::vector<unsigned char> bytes;
-  cv::imencode(".png", image_, bytes, {cv::IMWRITE_PNG_COMPRESSION, 6});
-  return bytes;
+  return encode_png(image_);
 }
 
 }  // namespace uavtrack::plot

@@ -2,9 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 
 #include "uavtrack/perf/trend.hpp"
+#include "uavtrack/plot/png.hpp"
 
 namespace uavtrack::perf {
 namespace {
@@ -36,7 +36,7 @@ TEST(PerfPlot, OnePanelPerSeriesAndFlagsMarked) {
   const auto steady = dir / "perf-trend-steady.png", flagged = dir / "perf-trend-flagged.png";
   write_trend_png(steady, {run(1'000'000), run(1'000'000), run(1'000'000)});
   write_trend_png(flagged, {run(1'000'000), run(1'100'000), run(1'100'000)});
-  const cv::Mat a = cv::imread(steady.string()), b = cv::imread(flagged.string());
+  const cv::Mat a = plot::read_png(steady), b = plot::read_png(flagged);
   ASSERT_FALSE(a.empty());
   ASSERT_FALSE(b.empty());
   const TrendOptions o;
@@ -50,7 +50,7 @@ TEST(PerfPlot, OnePanelPerSeriesAndFlagsMarked) {
 TEST(PerfPlot, EmptyHistoryStillWritesAnImage) {
   const auto path = std::filesystem::path(::testing::TempDir()) / "perf-trend-empty.png";
   write_trend_png(path, {});
-  EXPECT_FALSE(cv::imread(path.string()).empty());
+  EXPECT_FALSE(plot::read_png(path).empty());
   std::filesystem::remove(path);
 }
 

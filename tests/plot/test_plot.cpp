@@ -1,7 +1,11 @@
 // The plotting toolkit: boxplot statistics, ticks, text and PNG output.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "uavtrack/plot/plot.hpp"
+#include "uavtrack/plot/png.hpp"
 
 namespace uavtrack::plot {
 namespace {
@@ -78,6 +82,15 @@ TEST(Figure, DrawsAxesAndDataIntoAPng) {
   EXPECT_EQ(png[1], 'P');
   EXPECT_EQ(png[2], 'N');
   EXPECT_EQ(png[3], 'G');
+  // Lossless: read back, every pixel is the figure's (BGR order kept).
+  const auto file = std::filesystem::path(::testing::TempDir()) / "plot-round-trip.png";
+  std::ofstream(file, std::ios::binary)
+      .write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+  const cv::Mat back = read_png(file);
+  std::filesystem::remove(file);
+  ASSERT_EQ(back.size(), figure.image().size());
+  EXPECT_EQ(cv::norm(back, figure.image(), cv::NORM_INF), 0.0);
+  EXPECT_TRUE(read_png(file).empty());  // gone: not a PNG
 }
 
 TEST(Ticks, NumbersRoundedForPeople) {

@@ -164,7 +164,7 @@ class AccuracyPass {
   void store_run(std::size_t c, const Loaded& rec, const TrackedRun& run,
                  const FrameSource& source) {
     const Combination& combination = s_.plan.combinations[c];
-    ResultStore::write_streamed(s_.store.run_path(combination.hash), [&](std::ostream& out) {
+    s_.store.write_run(combination.hash, [&](std::ostream& out) {
       write_run_record(out, combination, rec.info, run.frames, run.evaluation, s_.plan.code,
                        source);
     });

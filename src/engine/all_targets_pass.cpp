@@ -103,8 +103,7 @@ void all_targets_pass(Sweep& s, int threads) {
       const Loaded& rec = s.recording_of(group);
       const Combination& c = s.plan.combinations[group.members.front()];
       const AllTargetsEvaluation e = evaluate_all_targets(*rec.tracked, c.config, s.spec.lifecycle);
-      ResultStore::write_json(s.store.run_path(c.hash),
-                              all_targets_record(c, rec.info, e, s.spec, s.plan.code), false);
+      s.store.write_run(c.hash, all_targets_record(c, rec.info, e, s.spec, s.plan.code));
       ++ran;
       if (s.options.on_run_stored) s.options.on_run_stored(c);
       progress.advance();

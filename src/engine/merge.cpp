@@ -20,7 +20,7 @@ void copy_files(const fs::path& from, const fs::path& to, const char* sub, bool 
   for (const auto& entry : fs::directory_iterator(src)) {
     const std::string name = entry.path().filename().string();
     if (!entry.is_regular_file() || name.find(".partial-") != std::string::npos) continue;
-    if (name == "sweep-info.json") continue;
+    if (name == "sweep-info.json" || name == "finished-runs.txt") continue;  // this folder's own
     const fs::path target = to / sub / name;
     if (fs::exists(target)) {
       if (must_match && ResultStore::read_json(target) != ResultStore::read_json(entry.path()))

@@ -56,7 +56,7 @@ std::vector<ReusedRun> reuse_other_code(const ResultStore& store, const Plan& pl
     reused.push_back({found->second, (*run)["code"].get<std::string>()});
     (*run)["hash"] = combination.hash;
     (*run)["reused_by_code"] = plan.code;
-    ResultStore::write_json(store.run_path(combination.hash), *run, false);
+    store.write_run(combination.hash, *run);
     by_identity.erase(found);
   }
   std::sort(reused.begin(), reused.end(),

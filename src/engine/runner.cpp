@@ -260,6 +260,7 @@ SweepOutcome run_sweep(const SweepSpec& spec, const SweepOptions& options) {
   else
     accuracy_pass(s, threads);
   timing_pass(s);
+  s.store.save_finished_runs();
   ResultStore::write_json(s.store.info_path(), sweep_info(s, threads));
   s.outcome.plan = std::move(s.plan);
   return std::move(s.outcome);

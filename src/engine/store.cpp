@@ -3,6 +3,7 @@
 #include <optional>
 #include <ostream>
 
+#include "finished_runs.hpp"
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/io/atomic_file.hpp"
 #include "uavtrack/io/json_reader.hpp"
@@ -10,7 +11,8 @@
 namespace uavtrack::engine {
 namespace fs = std::filesystem;
 
-ResultStore::ResultStore(fs::path dir) : dir_(std::move(dir)) {}
+ResultStore::ResultStore(fs::path dir)
+    : dir_(std::move(dir)), finished_(std::make_shared<FinishedRuns>(dir_)) {}
 
 fs::path ResultStore::run_path(const std::string& hash) const {
   return dir_ / "runs" / (hash + ".json");
@@ -38,10 +40,29 @@ std::optional<nlohmann::json> stored_object(const fs::path& path) {
 }  // namespace
 
 bool ResultStore::has_run(const std::string& hash) const {
-  const auto j = stored_object(run_path(hash));
+  const fs::path path = run_path(hash);
+  if (finished_->known(hash, path)) return true;
+  const auto j = stored_object(path);
   if (!j) return false;
   const auto stored = j->find("hash");  // any JSON may sit in a result folder: check the type
-  return stored != j->end() && stored->is_string() && *stored == hash;
+  const bool whole = stored != j->end() && stored->is_string() && *stored == hash;
+  if (whole) finished_->note(hash, path);
+  return whole;
+}
+
+void ResultStore::write_run(const std::string& hash,
+                            const std::function<void(std::ostream&)>& write) const {
+  write_streamed(run_path(hash), write);
+  finished_->note(hash, run_path(hash));
+}
+
+void ResultStore::write_run(const std::string& hash, const nlohmann::json& run) const {
+  write_json(run_path(hash), run, false);
+  finished_->note(hash, run_path(hash));
+}
+
+void ResultStore::save_finished_runs() const {
+  finished_->save();
 }
 
 bool ResultStore::has_timing(const std::string& group_hash,

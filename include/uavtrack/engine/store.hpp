@@ -5,6 +5,7 @@
 //   runs/<hash>.json         one finished combination (deterministic)
 //   timing/<group>.json      latency of one (recording, N, mode, backend) from the timing pass
 //   timing/sweep-info.json   machine, commit, date, threads, wall times of the last session
+//   timing/finished-runs.txt the run files seen whole, by file state (finished_runs.hpp)
 // Files under runs/ and recordings/ and sweep.json are byte-identical whatever the thread
 // count, the order the tasks ran in, sharding or resuming by one build (the code id is part of
 // every run and group hash, see code_id.hpp); timing/ holds measurements and is excluded from
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -19,6 +21,8 @@
 #include <vector>
 
 namespace uavtrack::engine {
+
+class FinishedRuns;  // finished_runs.hpp
 
 class ResultStore {
  public:
@@ -33,8 +37,14 @@ class ResultStore {
 
   /// A run counts as finished when its file parses and names the same hash (anything else,
   /// e.g. a file truncated by a full disk, is redone). The hash holds the code id, so results
-  /// of other code are never found here.
+  /// of other code are never found here. A file written by write_run or found whole before is
+  /// not parsed again while unchanged (inode, size, times: DIR/timing/finished-runs.txt).
   bool has_run(const std::string& hash) const;
+  /// runs/<hash>.json written atomically by `write`, and noted as whole.
+  void write_run(const std::string& hash, const std::function<void(std::ostream&)>& write) const;
+  void write_run(const std::string& hash, const nlohmann::json& run) const;
+  /// The index of whole run files saved (at the end of a sweep; a killed one loses only that).
+  void save_finished_runs() const;
   /// A group's timing counts as done when its file names the group and was measured under the
   /// same `conditions` (timing_conditions: the timing options and the machine).
   bool has_timing(const std::string& group_hash, const nlohmann::json& conditions) const;
@@ -57,6 +67,7 @@ class ResultStore {
 
  private:
   std::filesystem::path dir_;
+  std::shared_ptr<FinishedRuns> finished_;
 };
 
 }  // namespace uavtrack::engine

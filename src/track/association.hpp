@@ -3,6 +3,7 @@
 // (greedy on distance) rather than an optimal assignment: with a handful of targets the gates
 // rarely overlap, and where they do the nearest pair is the likeliest one; ties go to the lower
 // track, then the lower detection, so the result never depends on the order pairs are listed.
+#include <Eigen/Core>
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -16,5 +17,23 @@ struct GatedPair {
 
 /// The pairs kept, nearest first, among `admissible` (pairs inside the track's gate).
 std::vector<GatedPair> associate_nearest(std::vector<GatedPair> admissible);
+
+/// Two targets closer than a target's size are one cluster: its centroid lies between them,
+/// and given to either it stops that track's motion (at a crossing the other then took the
+/// first's target beyond it). A detection admissible to two `fresh` tracks (measured lately)
+/// whose predictions lie within `apart_m` of each other goes to neither: both coast on their
+/// motion through the crossing; a track coasting longer takes it as any other. Removes those
+/// detections' pairs from `admissible` and returns them. `predicted` and `fresh` by track.
+std::vector<std::size_t> drop_merged(std::vector<GatedPair>& admissible,
+                                     const std::vector<Eigen::Vector3d>& predicted,
+                                     const std::vector<bool>& fresh, double apart_m);
+
+/// Joint association: within each group of tracks whose gates share a detection, the
+/// assignment with the most pairs, then the least sum of squared distances. Where two targets
+/// cross, one track's nearest cluster can be the other's target while its own lies just
+/// beyond: nearest first then gives both the wrong one. Groups of more than kJointTracks
+/// tracks or kJointPairs pairs fall back to nearest first. Sorted by track.
+inline constexpr std::size_t kJointTracks = 6, kJointPairs = 24;
+std::vector<GatedPair> associate_jointly(std::vector<GatedPair> admissible);
 
 }  // namespace uavtrack::detail

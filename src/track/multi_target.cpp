@@ -3,7 +3,6 @@
 #include "uavtrack/track/multi_target.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -12,6 +11,7 @@
 #include "association.hpp"
 #include "gate.hpp"
 #include "multi_target_scene.hpp"
+#include "multi_target_track.hpp"
 #include "target_points.hpp"
 #include "uavtrack/core/error.hpp"
 #include "uavtrack/track/background.hpp"
@@ -23,34 +23,22 @@ namespace uavtrack {
 
 namespace {
 
+using detail::LiveTrack;
+using detail::Stage;
+
 // Nothing is born before the scene was learned this long (the robust tracker's acquisition waits
 // as long), and without known starts persist_s more: until then every unlearned patch of scene
 // is a cluster.
 constexpr double kLearnFirstS = 1.0;
-// A track confirmed this close to a known start whose target was never seen to leave is that
-// target (adopt()): farther than a first sight's gate, as near as a take-off gets unseen.
+// A track confirmed within reach of a known start whose target was never seen to leave is that
+// target (adopt()): kAdoptM (farther than a first sight's gate, as near as a take-off gets
+// unseen) and kAdoptMps for every second since the start's track last measured its target (or
+// since its start): a target lost while leaving slowly and found again once confirmed, at N = 2
+// 5.9 m from its start 5 s later, kept a second identity while its start's track waited.
 constexpr double kAdoptM = 4.0;
+constexpr double kAdoptMps = 2.0;
 // Two confirmed tracks this long on one target (within its radius) are one track too many.
 constexpr double kDuplicateS = 0.5;
-
-enum class Stage { tentative, confirmed };
-
-struct LiveTrack {
-  std::unique_ptr<Filter> filter;
-  Stage stage = Stage::tentative;
-  std::size_t output = 0;  // confirmed: its index in MultiTargetRun::tracks
-  Eigen::Vector3d born_at = Eigen::Vector3d::Zero();
-  double born_s = 0, last_detection_s = 0;
-  std::optional<double> last_update_s;   // the time its last measurement stood for
-  std::optional<double> beside_since_s;  // confirmed, on another confirmed track's target
-  std::size_t detections = 0, points = 0;
-  std::uint64_t history = 0;                  // bit k: detected k frames ago (bit 0: this frame)
-  std::size_t frames = 0;                     // since its birth, that one included
-  std::optional<Eigen::Vector3d> resting_at;  // a known start, the target not seen since
-  std::optional<Eigen::Vector3d> known_start;
-  bool left_start = false;  // known start: once measured farther than max_radius_m from it
-  bool ended = false;
-};
 
 class MultiTargetLoop {
  public:
@@ -71,23 +59,25 @@ class MultiTargetLoop {
     learning_ = end < *first_s_ + (starts_.empty() ? o_.persist_s + kLearnFirstS : kLearnFirstS);
     if (learning_ && starts_.empty()) return;
     for (LiveTrack& t : tracks_) {  // a new frame: nothing detected in it yet
-      t.history <<= 1;
-      ++t.frames;
+      t.detected = false;
     }
     const std::vector<Candidate> candidates = detect(window);
     std::vector<bool> taken(candidates.size(), false);
+    surface_.assign(candidates.size(), detail::SurfaceContact::none);
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+      surface_[i] = detail::surface_contact(candidates[i], background_, c_.background.voxel_m);
     const double query_t = (window.front().start_s() + end) / 2;
     associate(Stage::confirmed, candidates, taken, query_t, window.size(), end);
     if (!learning_) {
       associate(Stage::tentative, candidates, taken, query_t, window.size(), end);
       for (std::size_t i = 0; i < candidates.size(); ++i)
-        if (!taken[i] && candidates[i].points >= o_.birth_points &&
-            !beside_a_track(candidates[i].centroid, end))
+        if (!taken[i] && surface_[i] == detail::SurfaceContact::none &&
+            candidates[i].points >= o_.birth_points && !beside_a_track(candidates[i].centroid, end))
           born(candidates[i]);
     }
     for (LiveTrack& t : tracks_) {
       if (!t.ended && t.stage == Stage::tentative) confirm_or_drop(t, end);
-      if ((t.history & 1) == 0) hold_at_start(t, end);
+      if (!t.detected) hold_at_start(t, end);
     }
     retire(end);
     output(end);
@@ -136,7 +126,8 @@ class MultiTargetLoop {
       const double t = scan.start_s();
       guards.clear();
       for (const LiveTrack& track : tracks_)
-        if (!track.ended) guards.push_back({position(track, t), track.resting_at.has_value()});
+        if (!track.ended)
+          guards.push_back({position(track, t), track.resting_at.has_value(), at_start(track)});
       detail::learn_around_tracks(background_, scan, t, guards, c_.background.guard_m,
                                   o_.target_radius_m,
                                   !starts_.empty() && t < *first_s_ + kLearnFirstS);
@@ -147,11 +138,7 @@ class MultiTargetLoop {
     DetectorOptions d;
     d.target_radius_m = o_.target_radius_m;
     d.min_points = static_cast<std::size_t>(std::max(1, c_.loss.min_points));
-    std::vector<Candidate> found = detect_targets(window, &background_, d);
-    std::erase_if(found, [&](const Candidate& c) {
-      return detail::in_scene_surface(c, background_, c_.background.voxel_m);
-    });
-    return found;
+    return detect_targets(window, &background_, d);
   }
 
   // The candidates not taken yet given to the live tracks of `stage` inside their gates (the
@@ -159,23 +146,41 @@ class MultiTargetLoop {
   void associate(Stage stage, const std::vector<Candidate>& candidates, std::vector<bool>& taken,
                  double query_t, std::size_t scans, double end) {
     std::vector<detail::GatedPair> admissible;
+    std::vector<Eigen::Vector3d> predicted(tracks_.size(), Eigen::Vector3d::Zero());
     for (std::size_t k = 0; k < tracks_.size(); ++k) {
       const LiveTrack& track = tracks_[k];
       if (track.ended || track.stage != stage) continue;
       const Filter& f = *track.filter;
       const detail::Gate gate =
           detail::make_gate(f, gate_size_, std::max(query_t, f.stamp()), scans, c_.radius_m);
+      predicted[k] = gate.centre;
       for (std::size_t i = 0; i < candidates.size(); ++i) {
         const double d = (candidates[i].centroid - gate.centre).norm();
         // A target resting unseen at its known start is first seen once clear of the surface
         // it sits on (in_scene_surface), farther from its start than its held gate reaches:
         // the widest gate is its own.
         const bool first_sight = track.resting_at && !learning_ && d <= c_.gate.max_radius_m;
-        if (!taken[i] && (first_sight || (d <= gate.radius && gate.admits(candidates[i].centroid))))
-          admissible.push_back({k, i, d});
+        // A cluster beside a learned surface may be a patch of it, so it neither starts nor
+        // confirms a track; a confirmed track already following its target keeps it (a UAV
+        // flying low far away has floor within the margin: lost there, it was never re-found),
+        // but only when no cluster clear of the surface is its to take: the floor a target
+        // uncovers at take-off lies nearer the track than the target climbing away, and a
+        // track that took it stayed there.
+        const detail::SurfaceContact contact = surface_[i];
+        const bool followed = stage == Stage::confirmed && !track.resting_at;
+        if (taken[i] || (contact != detail::SurfaceContact::none && !followed)) continue;
+        if (first_sight || (d <= gate.radius && gate.admits(candidates[i].centroid)))
+          admissible.push_back(
+              {k, i, contact == detail::SurfaceContact::within ? d + c_.gate.max_radius_m : d});
       }
     }
-    for (const detail::GatedPair& p : detail::associate_nearest(std::move(admissible))) {
+    std::vector<bool> fresh(tracks_.size(), false);  // measured within coast_s, not resting
+    for (std::size_t k = 0; k < tracks_.size(); ++k)
+      fresh[k] = end - tracks_[k].last_detection_s <= o_.coast_s && !tracks_[k].resting_at;
+    for (const std::size_t i :
+         detail::drop_merged(admissible, predicted, fresh, 2 * o_.target_radius_m))
+      taken[i] = true;
+    for (const detail::GatedPair& p : detail::associate_jointly(std::move(admissible))) {
       taken[p.detection] = true;
       update(tracks_[p.track], candidates[p.detection], end);
     }
@@ -194,7 +199,8 @@ class MultiTargetLoop {
                     detail::centroid_noise_scale(c_.measurement.point_spread, o_.target_radius_m,
                                                  measurement_sigma(c_), c.points));
     track.last_update_s = t;
-    track.history |= 1;
+    track.detected = true;
+    if (track.stage == Stage::tentative) track.hits_s.push_back(t);
     track.resting_at.reset();  // seen: a first sight of a resting target starts tracking it
     if (track.known_start && (c.centroid - *track.known_start).norm() >= c_.gate.max_radius_m)
       track.left_start = true;
@@ -220,34 +226,41 @@ class MultiTargetLoop {
     track.last_update_s = c.mean_time_s;
     track.detections = 1;
     track.points = c.points;
-    track.history = 1;
-    track.frames = 1;
+    track.detected = true;
+    track.hits_s.push_back(c.mean_time_s);
   }
 
-  // M-of-N over the last confirm_frames frames, and the motion that tells a mover from scene.
+  // M detections within the last confirm_window_s, and the motion that tells a mover from
+  // scene. A window of time, not of frames: at N = 2 a frame is 20 ms and a UAV 19 m away gives
+  // a cluster in fewer than 3 of 5 of them, so M-of-N frames dropped each of its births.
   void confirm_or_drop(LiveTrack& t, double end) {
-    const std::uint64_t window = o_.confirm_frames == 64 ? ~0ull : (1ull << o_.confirm_frames) - 1;
-    const auto hits = static_cast<std::size_t>(std::popcount(t.history & window));
+    const double since = end - o_.confirm_window_s;
+    const auto hits = static_cast<std::size_t>(
+        std::count_if(t.hits_s.begin(), t.hits_s.end(), [&](double h) { return h > since; }));
     const bool moved = (t.filter->position() - t.born_at).norm() >= o_.confirm_motion_m;
     if (hits >= o_.confirm_hits && moved) {
-      if (LiveTrack* resting = resting_near(t.born_at)) {
+      if (LiveTrack* resting = resting_near(t.born_at, t.born_s)) {
         adopt(*resting, t);
       } else {
         confirm(t);
       }
-    } else if ((t.frames >= o_.confirm_frames && hits < o_.confirm_hits) ||
+    } else if ((end - t.born_s >= o_.confirm_window_s && hits < o_.confirm_hits) ||
                end - t.born_s > o_.confirm_within_s) {
       end_track(t, TrackEnd::unconfirmed, end);
     }
   }
 
-  // The track of a known start still resting within kAdoptM of `p`, the nearest; null if none.
-  LiveTrack* resting_near(const Eigen::Vector3d& p) {
+  // The track of a known start still resting with `p` (born at `born_s`) within its reach, the
+  // nearest; null if none.
+  LiveTrack* resting_near(const Eigen::Vector3d& p, double born_s) {
     LiveTrack* best = nullptr;
-    for (LiveTrack& r : tracks_)
-      if (!r.ended && r.resting_at && !r.left_start && (*r.resting_at - p).norm() < kAdoptM &&
-          (!best || (*r.resting_at - p).norm() < (*best->resting_at - p).norm()))
+    for (LiveTrack& r : tracks_) {
+      if (r.ended || !r.resting_at || r.left_start) continue;
+      const double unseen_s = std::max(0.0, born_s - r.last_update_s.value_or(r.born_s));
+      const double d = (*r.resting_at - p).norm();
+      if (d < kAdoptM + kAdoptMps * unseen_s && (!best || d < (*best->resting_at - p).norm()))
         best = &r;
+    }
     return best;
   }
 
@@ -261,7 +274,7 @@ class MultiTargetLoop {
     resting.left_start = true;
     resting.last_detection_s = newborn.last_detection_s;
     resting.last_update_s = newborn.last_update_s;
-    resting.history = newborn.history;
+    resting.detected = newborn.detected;
     resting.detections += newborn.detections;
     resting.points += newborn.points;
     run_.tracks[resting.output].detections = resting.detections;
@@ -325,6 +338,13 @@ class MultiTargetLoop {
     }
   }
 
+  // Seen at its known start and not gone from it (within half its radius): the robust
+  // tracker's at_start, where the floor beside it is learned at once.
+  bool at_start(const LiveTrack& t) const {
+    return t.known_start && !t.resting_at && !t.left_start &&
+           (t.filter->position() - *t.known_start).norm() < o_.target_radius_m / 2;
+  }
+
   // The track's motion model at `stamp_s`, or at its own stamp if that is later.
   static Eigen::Vector3d position(const LiveTrack& t, double stamp_s) {
     return t.filter->extrapolate(std::max(stamp_s, t.filter->stamp()));
@@ -347,7 +367,8 @@ class MultiTargetLoop {
   detail::GateSize gate_size_;
   std::vector<LiveTrack> tracks_;  // in order of birth; ended ones stay (their indices hold)
   std::optional<double> first_s_;
-  bool learning_ = true;  // the scene is being learned: nothing is born
+  std::vector<detail::SurfaceContact> surface_;  // per candidate of this frame
+  bool learning_ = true;                         // the scene is being learned: nothing is born
   MultiTargetRun run_;
 };
 

@@ -368,6 +368,7 @@ TEST(Actors, ShippedPresetsSimulateAndListEveryActor) {
       {"hall-holybro-track-1-person-along", {"holybro-x500", "walker"}},
       {"hall-holybro-track-1-uav-crossing", {"holybro-x500", "intruder"}},
       {"hall-holybro-track-1-uav-side-by-side", {"holybro-x500", "wingman"}},
+      {"hall-holybro-track-1-three-uavs", {"holybro-x500", "intruder", "pathfinder"}},
   };
   const fs::path root = fs::path(testing::TempDir()) / ("uavtrack-actors-shipped-" + std::to_string(::getpid()));
   fs::remove_all(root);
@@ -388,6 +389,25 @@ TEST(Actors, ShippedPresetsSimulateAndListEveryActor) {
     EXPECT_EQ(rec.meta().target.name, movers[1]);
   }
   fs::remove_all(root);
+}
+
+TEST(Actors, TheShippedUavPresetsTakeOffApart) {
+  // Several UAVs in one hall start where their bodies do not overlap (each bounding sphere clear
+  // of the others'), and the recording lists each one's own start.
+  for (const char* name : {"hall-holybro-track-1-uav-crossing",
+                           "hall-holybro-track-1-uav-side-by-side",
+                           "hall-holybro-track-1-three-uavs"}) {
+    PresetOverrides o;
+    o.duration_s = 0.2;
+    const PreparedSimulation p = prepare_simulation(find_preset(name, kDatasets), o);
+    const std::vector<ActorInfo> targets = targets_of(p.meta);
+    ASSERT_GE(targets.size(), 2u) << name;
+    for (std::size_t a = 0; a < targets.size(); ++a)
+      for (std::size_t b = a + 1; b < targets.size(); ++b)
+        EXPECT_GT((targets[a].start_position_world - targets[b].start_position_world).norm(),
+                  targets[a].bounding_radius_m + targets[b].bounding_radius_m)
+            << name << ": " << targets[a].name << " and " << targets[b].name;
+  }
 }
 
 TEST(Actors, APresetWithoutActorsIsAsBefore) {

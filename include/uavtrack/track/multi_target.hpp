@@ -10,9 +10,9 @@
 //     track cannot take a confirmed track's target);
 //   - a cluster no track takes is born as a tentative track, unless it lies beside a live track
 //     (a second cluster of a target already tracked);
-//   - a tentative track is confirmed after `confirm_hits` detections in its last `confirm_frames`
-//     frames once it has moved `confirm_motion_m` from where it was born, and gets the next
-//     identity: scene that a mover uncovers (the floor a UAV took off from) is target-sized
+//   - a tentative track is confirmed after `confirm_hits` detections in its last
+//     `confirm_window_s` once it has moved `confirm_motion_m` from where it was born, and gets the
+//     next identity: scene that a mover uncovers (the floor a UAV took off from) is target-sized
 //     foreground until learned, but it does not move. A tentative track detected less often,
 //     or not moving within `confirm_within_s`, is dropped (and what it guarded is learned);
 //   - a cluster with learned scene just beyond it is a patch of a surface (floor, wall) not
@@ -34,14 +34,15 @@
 namespace uavtrack {
 
 struct MultiTargetOptions {
-  /// M-of-N confirmation: a tentative track is confirmed once it was detected in `confirm_hits`
-  /// of its last `confirm_frames` frames and has moved `confirm_motion_m` from where it was
-  /// born. It is dropped when fewer of its last `confirm_frames` frames detected it, or when it
-  /// has not moved that far within `confirm_within_s`.
+  /// M-of-N confirmation: a tentative track is confirmed once it was detected `confirm_hits`
+  /// times within its last `confirm_window_s` and has moved `confirm_motion_m` from where it was
+  /// born. It is dropped when it was detected fewer times in its last `confirm_window_s`, or
+  /// when it has not moved that far within `confirm_within_s`. A window of time (5 frames at
+  /// N = 10), so that M-of-N asks the same of a target at every N and in sliding windows.
   /// ctu-mrs confirms after 2 detections; on the hall flights that confirmed patches of far
   /// floor that flicker in and out of the sparse returns (docs/tracking.md, "Every target").
   std::size_t confirm_hits = 3;
-  std::size_t confirm_frames = 5;
+  double confirm_window_s = 0.5;
   double confirm_motion_m = 0.3;
   double confirm_within_s = 2.0;
   /// A cluster starts a track only with this many returns (a live track takes clusters of

@@ -60,6 +60,7 @@ class MultiTargetLoop {
     if (learning_ && starts_.empty()) return;
     for (LiveTrack& t : tracks_) {  // a new frame: nothing detected in it yet
       t.detected = false;
+      ++t.frames;
     }
     const std::vector<Candidate> candidates = detect(window);
     std::vector<bool> taken(candidates.size(), false);
@@ -200,7 +201,7 @@ class MultiTargetLoop {
                                                  measurement_sigma(c_), c.points));
     track.last_update_s = t;
     track.detected = true;
-    if (track.stage == Stage::tentative) track.hits_s.push_back(t);
+    if (track.stage == Stage::tentative) track.hits_s.push_back(end);
     track.resting_at.reset();  // seen: a first sight of a resting target starts tracking it
     if (track.known_start && (c.centroid - *track.known_start).norm() >= c_.gate.max_radius_m)
       track.left_start = true;
@@ -227,16 +228,21 @@ class MultiTargetLoop {
     track.detections = 1;
     track.points = c.points;
     track.detected = true;
-    track.hits_s.push_back(c.mean_time_s);
+    track.frames = 1;
+    track.hits_s.push_back(run_.frame_stamps_s.back());
   }
 
-  // M detections within the last confirm_window_s, and the motion that tells a mover from
-  // scene. A window of time, not of frames: at N = 2 a frame is 20 ms and a UAV 19 m away gives
-  // a cluster in fewer than 3 of 5 of them, so M-of-N frames dropped each of its births.
+  // M detections within the last confirm_frames frames or confirm_window_s, whichever is the
+  // longer, and the motion that tells a mover from scene. Frames alone asked more of a target
+  // at a small N: at N = 2 a frame is 20 ms and a UAV 19 m away gives a cluster in fewer than 3
+  // of 5 of them, so each of its births was dropped.
   void confirm_or_drop(LiveTrack& t, double end) {
-    const double since = end - o_.confirm_window_s;
-    const auto hits = static_cast<std::size_t>(
-        std::count_if(t.hits_s.begin(), t.hits_s.end(), [&](double h) { return h > since; }));
+    const std::vector<double>& frames = run_.frame_stamps_s;
+    const double frames_from = frames[frames.size() - std::min(frames.size(), o_.confirm_frames)];
+    const auto hits =
+        static_cast<std::size_t>(std::count_if(t.hits_s.begin(), t.hits_s.end(), [&](double h) {
+          return h > end - o_.confirm_window_s || h >= frames_from;
+        }));
     const bool moved = (t.filter->position() - t.born_at).norm() >= o_.confirm_motion_m;
     if (hits >= o_.confirm_hits && moved) {
       if (LiveTrack* resting = resting_near(t.born_at, t.born_s)) {
@@ -244,7 +250,8 @@ class MultiTargetLoop {
       } else {
         confirm(t);
       }
-    } else if ((end - t.born_s >= o_.confirm_window_s && hits < o_.confirm_hits) ||
+    } else if ((t.frames >= o_.confirm_frames && end - t.born_s >= o_.confirm_window_s &&
+                hits < o_.confirm_hits) ||
                end - t.born_s > o_.confirm_within_s) {
       end_track(t, TrackEnd::unconfirmed, end);
     }

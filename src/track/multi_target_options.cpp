@@ -30,7 +30,8 @@ void validate(const TrackerConfig& config, const MultiTargetOptions& options) {
     throw UsageError(
         "--all-targets: adaptive and dynamic integration choose their windows for one target; "
         "use a fixed N");
-  if (options.confirm_hits < 1) throw UsageError("--all-targets: confirm_hits must be >= 1");
+  if (options.confirm_hits < 1 || options.confirm_hits > options.confirm_frames)
+    throw UsageError("--all-targets: confirm_hits must be within 1..confirm_frames");
   if (options.birth_points < 1) throw UsageError("--all-targets: birth_points must be >= 1");
   if (!(options.confirm_motion_m >= 0))
     throw UsageError("--all-targets: confirm_motion_m must be >= 0");

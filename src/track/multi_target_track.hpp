@@ -22,8 +22,9 @@ struct LiveTrack {
   std::optional<double> last_update_s;   // the time its last measurement stood for
   std::optional<double> beside_since_s;  // confirmed, on another confirmed track's target
   std::size_t detections = 0, points = 0;
-  bool detected = false;                      // in this frame
-  std::vector<double> hits_s;                 // tentative: the stamps of its detections
+  bool detected = false;       // in this frame
+  std::vector<double> hits_s;  // tentative: the stamps of the frames that detected it
+  std::size_t frames = 0;      // since its birth, that one included
   std::optional<Eigen::Vector3d> resting_at;  // a known start, the target not seen since
   std::optional<Eigen::Vector3d> known_start;
   bool left_start = false;  // known start: once measured farther than max_radius_m from it

@@ -190,9 +190,11 @@ TEST(MultiTarget, RefusesConfigurationsItCannotTrackWith) {
   TrackerConfig adaptive = multi_robust();
   adaptive.integration.adaptive = AdaptiveIntegration{};
   EXPECT_THROW(track_all_targets(scans, adaptive, {}), UsageError);
-  MultiTargetOptions never;
-  never.confirm_hits = 0;
-  EXPECT_THROW(track_all_targets(scans, multi_robust(), never), UsageError);
+  for (const std::size_t hits : {std::size_t{0}, std::size_t{6}}) {  // of confirm_frames 5
+    MultiTargetOptions never;
+    never.confirm_hits = hits;
+    EXPECT_THROW(track_all_targets(scans, multi_robust(), never), UsageError) << hits;
+  }
   MultiTargetOptions no_window;
   no_window.confirm_window_s = 0;
   EXPECT_THROW(track_all_targets(scans, multi_robust(), no_window), UsageError);

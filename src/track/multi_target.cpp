@@ -166,9 +166,10 @@ class MultiTargetLoop {
         // flying low far away has floor within the margin: lost there, it was never re-found),
         // but only when no cluster clear of the surface is its to take: the floor a target
         // uncovers at take-off lies nearer the track than the target climbing away, and a
-        // track that took it stayed there.
+        // track that took it stayed there. Only a known start's track: a born one walked along
+        // the open field's ground on such clusters (autel_track_6 by detection, IDF1 0.84 -> 0.70).
         const detail::SurfaceContact contact = surface_[i];
-        const bool followed = stage == Stage::confirmed && !track.resting_at;
+        const bool followed = stage == Stage::confirmed && !track.resting_at && track.known_start;
         if (taken[i] || (contact != detail::SurfaceContact::none && !followed)) continue;
         if (first_sight || (d <= gate.radius && gate.admits(candidates[i].centroid)))
           admissible.push_back(
@@ -232,17 +233,12 @@ class MultiTargetLoop {
     track.hits_s.push_back(run_.frame_stamps_s.back());
   }
 
-  // M detections within the last confirm_frames frames or confirm_window_s, whichever is the
-  // longer, and the motion that tells a mover from scene. Frames alone asked more of a target
-  // at a small N: at N = 2 a frame is 20 ms and a UAV 19 m away gives a cluster in fewer than 3
-  // of 5 of them, so each of its births was dropped.
+  // M-of-N over the last confirm_frames frames, and the motion that tells a mover from scene.
   void confirm_or_drop(LiveTrack& t, double end) {
     const std::vector<double>& frames = run_.frame_stamps_s;
     const double frames_from = frames[frames.size() - std::min(frames.size(), o_.confirm_frames)];
-    const auto hits =
-        static_cast<std::size_t>(std::count_if(t.hits_s.begin(), t.hits_s.end(), [&](double h) {
-          return h > end - o_.confirm_window_s || h >= frames_from;
-        }));
+    const auto hits = static_cast<std::size_t>(std::count_if(
+        t.hits_s.begin(), t.hits_s.end(), [&](double h) { return h >= frames_from; }));
     const bool moved = (t.filter->position() - t.born_at).norm() >= o_.confirm_motion_m;
     if (hits >= o_.confirm_hits && moved) {
       if (LiveTrack* resting = resting_near(t.born_at, t.born_s)) {
@@ -250,8 +246,7 @@ class MultiTargetLoop {
       } else {
         confirm(t);
       }
-    } else if ((t.frames >= o_.confirm_frames && end - t.born_s >= o_.confirm_window_s &&
-                hits < o_.confirm_hits) ||
+    } else if ((t.frames >= o_.confirm_frames && hits < o_.confirm_hits) ||
                end - t.born_s > o_.confirm_within_s) {
       end_track(t, TrackEnd::unconfirmed, end);
     }

@@ -35,8 +35,8 @@ void validate(const TrackerConfig& config, const MultiTargetOptions& options) {
   if (options.birth_points < 1) throw UsageError("--all-targets: birth_points must be >= 1");
   if (!(options.confirm_motion_m >= 0))
     throw UsageError("--all-targets: confirm_motion_m must be >= 0");
-  for (const double v : {options.confirm_window_s, options.confirm_within_s, options.coast_s,
-                         options.delete_sigma_m, options.target_radius_m, options.persist_s})
+  for (const double v : {options.confirm_within_s, options.coast_s, options.delete_sigma_m,
+                         options.target_radius_m, options.persist_s})
     if (!(v > 0) || !std::isfinite(v))
       throw UsageError("--all-targets: the lifecycle's times and sizes must be positive");
 }

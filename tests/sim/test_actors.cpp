@@ -384,30 +384,20 @@ TEST(Actors, ShippedPresetsSimulateAndListEveryActor) {
       EXPECT_EQ(targets[k].name, movers[k]) << name;
       EXPECT_FALSE(rec.target_ground_truths()[k].empty()) << name << " " << movers[k];
     }
+    // Several UAVs start where their bodies do not overlap (each bounding sphere clear of the
+    // others'), each at its own start in the recording.
+    for (std::size_t a = 0; a < targets.size(); ++a)
+      for (std::size_t b = a + 1; b < targets.size(); ++b)
+        if (targets[a].model != "person" && targets[b].model != "person") {
+          EXPECT_GT((targets[a].start_position_world - targets[b].start_position_world).norm(),
+                    targets[a].bounding_radius_m + targets[b].bounding_radius_m)
+              << name << ": " << targets[a].name << " and " << targets[b].name;
+        }
     EXPECT_EQ(rec.meta().target.name, "holybro-x500") << name;
     rec.select_target(movers[1]);  // `run --target NAME`
     EXPECT_EQ(rec.meta().target.name, movers[1]);
   }
   fs::remove_all(root);
-}
-
-TEST(Actors, TheShippedUavPresetsTakeOffApart) {
-  // Several UAVs in one hall start where their bodies do not overlap (each bounding sphere clear
-  // of the others'), and the recording lists each one's own start.
-  for (const char* name : {"hall-holybro-track-1-uav-crossing",
-                           "hall-holybro-track-1-uav-side-by-side",
-                           "hall-holybro-track-1-three-uavs"}) {
-    PresetOverrides o;
-    o.duration_s = 0.2;
-    const PreparedSimulation p = prepare_simulation(find_preset(name, kDatasets), o);
-    const std::vector<ActorInfo> targets = targets_of(p.meta);
-    ASSERT_GE(targets.size(), 2u) << name;
-    for (std::size_t a = 0; a < targets.size(); ++a)
-      for (std::size_t b = a + 1; b < targets.size(); ++b)
-        EXPECT_GT((targets[a].start_position_world - targets[b].start_position_world).norm(),
-                  targets[a].bounding_radius_m + targets[b].bounding_radius_m)
-            << name << ": " << targets[a].name << " and " << targets[b].name;
-  }
 }
 
 TEST(Actors, APresetWithoutActorsIsAsBefore) {

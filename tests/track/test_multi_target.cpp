@@ -195,9 +195,6 @@ TEST(MultiTarget, RefusesConfigurationsItCannotTrackWith) {
     never.confirm_hits = hits;
     EXPECT_THROW(track_all_targets(scans, multi_robust(), never), UsageError) << hits;
   }
-  MultiTargetOptions no_window;
-  no_window.confirm_window_s = 0;
-  EXPECT_THROW(track_all_targets(scans, multi_robust(), no_window), UsageError);
 }
 
 TEST(NearestFirstAssociation, EachTrackAndDetectionOnceNearestFirstTiesByIndex) {

@@ -13,16 +13,16 @@
 //   - a cluster no track takes is born as a tentative track, unless it lies beside a live track
 //     (a second cluster of a target already tracked);
 //   - a tentative track is confirmed after `confirm_hits` detections in its last
-//     `confirm_frames` frames or `confirm_window_s`, the longer, once it has moved
-//     `confirm_motion_m` from where it was born, and gets the next identity: scene that a mover
-//     uncovers (the floor a UAV took off from) is target-sized foreground until learned, but it
-//     does not move. A tentative track detected less often, or not moving within
-//     `confirm_within_s`, is dropped (and what it guarded is learned);
+//     `confirm_frames` frames once it has moved `confirm_motion_m` from where it was born, and
+//     gets the next identity: scene that a mover uncovers (the floor a UAV took off from) is
+//     target-sized foreground until learned, but it does not move. A tentative track detected
+//     less often, or not moving within `confirm_within_s`, is dropped (and what it guarded is
+//     learned);
 //   - a cluster with learned scene just beyond it is a patch of a surface (floor, wall) not
-//     learned yet: it starts no track, and a confirmed track takes it only while following its
-//     target (a UAV flying low far away), one with scene all round it only when nothing clear
-//     of the surface is in its gate; the floor beside a target seen at its start is learned at
-//     once;
+//     learned yet: it starts no track, and a confirmed track of a known start takes it only
+//     while following its target (a UAV flying low far away), one with scene all round it
+//     only when nothing clear of the surface is in its gate; the floor beside a target seen at
+//     its start is learned at once;
 //   - a confirmed track is output while it was measured within `coast_s`; unseen it coasts on
 //     its motion model, ready to be re-associated, and is deleted once its position's sigma
 //     passes `delete_sigma_m` (ctu-mrs: 5 m) or two confirmed tracks sit on one target (the
@@ -40,17 +40,16 @@
 namespace uavtrack {
 
 struct MultiTargetOptions {
-  /// M-of-N confirmation: a tentative track is confirmed once it was detected in
-  /// `confirm_hits` frames of its last `confirm_frames` frames or its last `confirm_window_s`,
-  /// whichever is the longer, and has moved `confirm_motion_m` from where it was born. It is
-  /// dropped when it was detected less often over both, or when it has not moved that far
-  /// within `confirm_within_s`. The time asks the same of a target at every N (5 frames are
-  /// 0.5 s at N = 10, 0.1 s at N = 2) and in sliding windows.
+  /// M-of-N confirmation: a tentative track is confirmed once it was detected in `confirm_hits`
+  /// of its last `confirm_frames` frames and has moved `confirm_motion_m` from where it was
+  /// born. It is dropped when fewer of its last `confirm_frames` frames detected it, or when it
+  /// has not moved that far within `confirm_within_s`.
   /// ctu-mrs confirms after 2 detections; on the hall flights that confirmed patches of far
   /// floor that flicker in and out of the sparse returns (docs/tracking.md, "Every target").
+  /// (A window of 0.5 s instead, the same at every N, confirmed more false tracks by detection
+  /// on the open field at N = 2 and 5, and the presets with several UAVs did not need it.)
   std::size_t confirm_hits = 3;
   std::size_t confirm_frames = 5;
-  double confirm_window_s = 0.5;
   double confirm_motion_m = 0.3;
   double confirm_within_s = 2.0;
   /// A cluster starts a track only with this many returns (a live track takes clusters of

@@ -20,16 +20,16 @@ namespace {
 using test::FloorScene;
 
 // Two movers crossing the view in opposite directions at 1.5 m/s each, level with each other at
-// 6 s, one 0.4 m above the other (the near one 0.6 m above the floor): their returns (spheres of
+// 6 s, one 0.4 m above the other (the lower 0.8 m above the floor): their returns (spheres of
 // 0.25 m) touch there and are one cluster, as two UAVs' are in the hall at 0.6 m (the Holybro's
 // bounding radius is 0.38 m). Nearest first without the merged-cluster rule swapped them at
-// every N here.
+// N = 2, 5 and sliding 10 here.
 constexpr double kCrossS = 6.0;
 Eigen::Vector3d low_mover(double s) {
-  return {9.0, 1.5 * (s - kCrossS), -0.6};
+  return {9.0, 1.5 * (s - kCrossS), -0.4};
 }
 Eigen::Vector3d high_mover(double s) {
-  return {9.0, -1.5 * (s - kCrossS), -0.2};
+  return {9.0, -1.5 * (s - kCrossS), 0.0};
 }
 
 struct ThreeMovers {

@@ -368,6 +368,7 @@ TEST(Actors, ShippedPresetsSimulateAndListEveryActor) {
       {"hall-holybro-track-1-person-along", {"holybro-x500", "walker"}},
       {"hall-holybro-track-1-uav-crossing", {"holybro-x500", "intruder"}},
       {"hall-holybro-track-1-uav-side-by-side", {"holybro-x500", "wingman"}},
+      {"hall-holybro-track-1-three-uavs", {"holybro-x500", "intruder", "pathfinder"}},
   };
   const fs::path root = fs::path(testing::TempDir()) / ("uavtrack-actors-shipped-" + std::to_string(::getpid()));
   fs::remove_all(root);
@@ -383,6 +384,15 @@ TEST(Actors, ShippedPresetsSimulateAndListEveryActor) {
       EXPECT_EQ(targets[k].name, movers[k]) << name;
       EXPECT_FALSE(rec.target_ground_truths()[k].empty()) << name << " " << movers[k];
     }
+    // Several UAVs start where their bodies do not overlap (each bounding sphere clear of the
+    // others'), each at its own start in the recording.
+    for (std::size_t a = 0; a < targets.size(); ++a)
+      for (std::size_t b = a + 1; b < targets.size(); ++b)
+        if (targets[a].model != "person" && targets[b].model != "person") {
+          EXPECT_GT((targets[a].start_position_world - targets[b].start_position_world).norm(),
+                    targets[a].bounding_radius_m + targets[b].bounding_radius_m)
+              << name << ": " << targets[a].name << " and " << targets[b].name;
+        }
     EXPECT_EQ(rec.meta().target.name, "holybro-x500") << name;
     rec.select_target(movers[1]);  // `run --target NAME`
     EXPECT_EQ(rec.meta().target.name, movers[1]);

@@ -5,18 +5,24 @@
 //   - the scene is learned as the robust tracker learns it (background.hpp), only slower
 //     (persist_s), except around every live track; once it is learned the detector finds
 //     target-sized foreground clusters in each frame's window;
-//   - each live track predicts to a cluster's time, and clusters are given to tracks nearest
-//     first within each track's gate (confirmed tracks before tentative ones, so a newborn
-//     track cannot take a confirmed track's target);
+//   - each live track predicts to a cluster's time, and clusters are given to tracks within
+//     each track's gate jointly (the most pairs, then the least squared distances, over each
+//     group of tracks sharing a cluster; confirmed tracks before tentative ones, so a newborn
+//     track cannot take a confirmed track's target); a cluster between two tracks predicted
+//     within two target radii of each other is both targets merged and goes to neither;
 //   - a cluster no track takes is born as a tentative track, unless it lies beside a live track
 //     (a second cluster of a target already tracked);
-//   - a tentative track is confirmed after `confirm_hits` detections in its last `confirm_frames`
-//     frames once it has moved `confirm_motion_m` from where it was born, and gets the next
-//     identity: scene that a mover uncovers (the floor a UAV took off from) is target-sized
-//     foreground until learned, but it does not move. A tentative track detected less often,
-//     or not moving within `confirm_within_s`, is dropped (and what it guarded is learned);
+//   - a tentative track is confirmed after `confirm_hits` detections in its last
+//     `confirm_frames` frames once it has moved `confirm_motion_m` from where it was born, and
+//     gets the next identity: scene that a mover uncovers (the floor a UAV took off from) is
+//     target-sized foreground until learned, but it does not move. A tentative track detected
+//     less often, or not moving within `confirm_within_s`, is dropped (and what it guarded is
+//     learned);
 //   - a cluster with learned scene just beyond it is a patch of a surface (floor, wall) not
-//     learned yet, not a target;
+//     learned yet: it starts no track, and a confirmed track of a known start takes it only
+//     while following its target (a UAV flying low far away), one with scene all round it
+//     only when nothing clear of the surface is in its gate; the floor beside a target seen at
+//     its start is learned at once;
 //   - a confirmed track is output while it was measured within `coast_s`; unseen it coasts on
 //     its motion model, ready to be re-associated, and is deleted once its position's sigma
 //     passes `delete_sigma_m` (ctu-mrs: 5 m) or two confirmed tracks sit on one target (the
@@ -40,6 +46,8 @@ struct MultiTargetOptions {
   /// has not moved that far within `confirm_within_s`.
   /// ctu-mrs confirms after 2 detections; on the hall flights that confirmed patches of far
   /// floor that flicker in and out of the sparse returns (docs/tracking.md, "Every target").
+  /// (A window of 0.5 s instead, the same at every N, confirmed more false tracks by detection
+  /// on the open field at N = 2 and 5, and the presets with several UAVs did not need it.)
   std::size_t confirm_hits = 3;
   std::size_t confirm_frames = 5;
   double confirm_motion_m = 0.3;

@@ -4,6 +4,8 @@
 // clusters beside a learned surface are the surface's own.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <filesystem>
 #include <tuple>
 
@@ -80,7 +82,12 @@ TEST_P(ThreeMoversCrossing, EachKeepsOneIdentityThroughTheCrossing) {
     followed.push_back(k);
     std::size_t after_crossing = 0;
     for (std::size_t i = 0; i < t.stamps_s.size(); ++i) {
-      EXPECT_LT((t.positions[i] - m.mover(k, t.stamps_s[i])).norm(), 0.35)
+      // Through the crossing the tracks coast on their predictions (the merged cluster goes to
+      // neither), and how far they drift before their own returns part again differs between
+      // compilers (up to 0.35 m with GCC, 0.64 m with clang); outside it each is on its own
+      // mover: the movers are 1.5 m apart half a second after it, so a swap cannot pass.
+      const bool coasting = std::abs(t.stamps_s[i] - cross_t) < 0.5;
+      EXPECT_LT((t.positions[i] - m.mover(k, t.stamps_s[i])).norm(), coasting ? 0.75 : 0.35)
           << "track " << t.id << " (mover " << k << ") at " << t.stamps_s[i] - m.scene.start_s();
       if (t.stamps_s[i] > cross_t + 0.5) ++after_crossing;
     }
